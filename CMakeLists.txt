@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(viewpoint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(VP_WERROR "Treat warnings as errors on the project's own targets" ON)
+option(VP_TESTS "Build the tests" ON)
+option(VP_BENCH "Build the benchmarks" ON)
+set(VP_SANITIZE "" CACHE STRING "Sanitizers for every project target: e.g. address,undefined or thread")
+
+# Warnings for our own targets only (third-party headers come in as SYSTEM).
+add_library(vp_warnings INTERFACE)
+target_compile_options(vp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${VP_WERROR}>:-Werror>)
+
+if(VP_SANITIZE)
+  add_compile_options(-fsanitize=${VP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${VP_SANITIZE})
+endif()
+
+find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(client)
+if(EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
+  add_subdirectory(server)
+endif()
+if(VP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

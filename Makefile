@@ -1,0 +1,51 @@
+# Thin wrapper over CMake. `make run` and `make test` are the two set-up commands of the README.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+NPM_DIR := client/web
+
+.PHONY: all deps build run test unit bench sanitize tsan format format-check fuzz clean
+
+all: build
+
+deps:
+	@.ci/install-deps
+	@if [ -f $(NPM_DIR)/package.json ] && [ ! -f $(NPM_DIR)/node_modules/.package-lock.json ]; then \
+	  echo "npm: installing $(NPM_DIR) packages" >&2; \
+	  cd $(NPM_DIR) && npm ci --no-audit --no-fund --loglevel=error; fi
+
+$(BUILD)/build.ninja:
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@tests/run_main.sh $(BUILD)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+bench: build
+	@tests/bench/run.sh $(BUILD)
+
+# ASan+UBSan build of the tests (what .ci/run runs besides `make test`).
+sanitize: deps
+	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVP_SANITIZE=address,undefined -DVP_BENCH=OFF
+	cmake --build build-asan -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j $(JOBS) -L unit
+
+tsan: deps
+	cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVP_SANITIZE=thread -DVP_BENCH=OFF
+	cmake --build build-tsan -j $(JOBS)
+	ctest --test-dir build-tsan --output-on-failure -j $(JOBS) -L tsan
+
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.h')
+format:
+	clang-format -i $(FORMAT_FILES)
+
+format-check:
+	clang-format --dry-run -Werror $(FORMAT_FILES)
+
+clean:
+	rm -rf $(BUILD) build-asan build-tsan

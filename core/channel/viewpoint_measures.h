@@ -1,0 +1,64 @@
+#pragma once
+// Viewpoint quality measures on the viewpoint channel (thesis ch. 2.2 and 3).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "channel/channel.h"
+#include "sphere/viewpoint_sphere.h"
+
+namespace vp {
+
+struct ChannelTotals {
+  double H_O = 0;          ///< H(O), entropy of p(O)
+  double H_O_given_V = 0;  ///< H(O|V), eq. (3.2)
+  double I_VO = 0;         ///< I(V,O), eq. (3.3)
+};
+
+/// H(O), H(O|V) and I(V,O) of the channel.
+ChannelTotals channel_totals(const ViewpointChannel& channel);
+
+/// Viewpoint entropy H(O|v), eq. (2.8) (background not counted).
+double viewpoint_entropy(const ViewpointChannel& channel, std::size_t v);
+
+/// Viewpoint mutual information I(v,O) = KL(p(O|v) | p(O)), eq. (3.4); lower is better.
+double viewpoint_mutual_information(const ViewpointChannel& channel, std::size_t v);
+
+/// Viewpoint Kullback-Leibler distance KL_v to the actual areas, eq. (2.9). `triangle_areas` #F.
+double viewpoint_kullback_leibler(const ViewpointChannel& channel, std::size_t v,
+                                  std::span<const double> triangle_areas);
+
+/// Heuristic measure C(v) of Plemenos and Benayada, eq. (2.7): visible fraction of polygons plus the
+/// fraction of the image the object covers (as solid angle). Higher is better.
+double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double view_solid_angle);
+
+/// I(v,O) of every viewpoint (#N), computed in parallel.
+std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& channel);
+
+/// Viewpoint dissimilarity D(vi,vj) by the merging form, eq. (3.8).
+double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, std::size_t vj);
+
+/// The same dissimilarity by its Jensen-Shannon form, eq. (3.9).
+double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj);
+
+/// Viewpoint unstability U(v), eq. (3.10): mean dissimilarity to the icosphere neighbours.
+double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSphere& sphere,
+                             std::size_t v);
+
+/// A merged ("virtual") viewpoint v^ = v_i (+) v_j (+) ... (3.5, 3.6) as a dense #F distribution.
+struct MergedViewpoint {
+  double p = 0;                     ///< p(v^) = sum of the merged p(v), eq. (3.5)
+  std::vector<double> weighted;     ///< #F sum of p(v) p(o|v) over merged viewpoints
+};
+
+/// An empty merge over #F triangles.
+MergedViewpoint empty_merge(std::size_t triangle_count);
+/// Adds viewpoint v to the merge (3.5, 3.6).
+void merge_into(MergedViewpoint& merged, const ViewpointChannel& channel, std::size_t v);
+/// I(v^,O) of a merged viewpoint, eq. (3.4) on p(O|v^) of (3.6).
+double merged_mutual_information(const MergedViewpoint& merged, const ViewpointChannel& channel);
+/// I(v^,O) of the merge plus viewpoint v, without changing the merge (for greedy selection).
+double merged_mutual_information_with(const MergedViewpoint& merged, const ViewpointChannel& channel,
+                                      std::size_t v);
+
+}  // namespace vp

@@ -1,0 +1,1 @@
+vp_stage(common SOURCES error.cpp)

@@ -1,0 +1,1 @@
+vp_stage(sphere SOURCES viewpoint_sphere.cpp DEPS vp_common)

@@ -1,0 +1,28 @@
+#pragma once
+// RAII for an Embree device and a robust static triangle scene of a mesh. Errors from Embree become
+// vp::Error(internal) through one error callback registered on the device.
+#include <embree3/rtcore.h>
+
+#include "mesh/mesh.h"
+
+namespace vp {
+
+class EmbreeScene {
+ public:
+  explicit EmbreeScene(const Mesh& mesh);
+  ~EmbreeScene();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+  RTCScene scene() const { return scene_; }
+  RTCDevice device() const { return device_; }
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+/// Sets flush-to-zero and denormals-are-zero on the calling thread (Embree's advice for speed).
+void set_flush_denormals();
+
+}  // namespace vp
