@@ -8,7 +8,7 @@ function(vp_stage name)
 endfunction()
 
 # In data-flow order.
-foreach(stage common mesh sphere visibility channel selection saliency occlusion render similarity pipeline)
+foreach(stage common mesh sphere visibility channel selection saliency occlusion render similarity report pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -7,7 +7,7 @@ target_link_libraries(vp_cli_support PUBLIC vp_channel nlohmann_json::nlohmann_j
 add_executable(viewpoint main.cpp commands.cpp ${vp_cli_commands})
 target_link_libraries(viewpoint PRIVATE vp_cli_support vp_warnings)
 # Every core stage the subcommands use.
-foreach(stage selection saliency occlusion render similarity pipeline)
+foreach(stage selection saliency occlusion render similarity report pipeline)
   if(TARGET vp_${stage})
     target_link_libraries(viewpoint PRIVATE vp_${stage})
   endif()
