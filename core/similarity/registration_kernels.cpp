@@ -1,0 +1,137 @@
+#include "similarity/registration_kernels.h"
+
+#include <algorithm>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define VP_HAVE_AVX2_KERNELS 1
+#endif
+
+namespace vp::kernels {
+
+namespace {
+
+// The bound is checked once per block: often enough to stop early, rarely enough to stay cheap.
+constexpr std::size_t block = 32;
+
+float nearest_scalar(const float* f, const float* g, const std::uint16_t* map, std::size_t first,
+                     std::size_t last, float sum, float give_up_at) {
+  for (std::size_t start = first; start < last; start += block) {
+    const std::size_t end = std::min(last, start + block);
+    float s0 = 0, s1 = 0;
+    std::size_t i = start;
+    for (; i + 1 < end; i += 2) {
+      const float d0 = f[i] - g[map[i]];
+      const float d1 = f[i + 1] - g[map[i + 1]];
+      s0 += d0 * d0;
+      s1 += d1 * d1;
+    }
+    if (i < end) {
+      const float d = f[i] - g[map[i]];
+      s0 += d * d;
+    }
+    sum += s0 + s1;
+    if (sum >= give_up_at) return sum;
+  }
+  return sum;
+}
+
+float barycentric_scalar(const float* f, const float* g, const std::uint16_t* map, const float* w,
+                         std::size_t stride, std::size_t first, std::size_t last, float sum,
+                         float give_up_at) {
+  const std::uint16_t *m0 = map, *m1 = map + stride, *m2 = map + 2 * stride;
+  const float *w0 = w, *w1 = w + stride, *w2 = w + 2 * stride;
+  for (std::size_t start = first; start < last; start += block) {
+    const std::size_t end = std::min(last, start + block);
+    for (std::size_t i = start; i < end; ++i) {
+      const float d = f[i] - (w0[i] * g[m0[i]] + w1[i] * g[m1[i]] + w2[i] * g[m2[i]]);
+      sum += d * d;
+    }
+    if (sum >= give_up_at) return sum;
+  }
+  return sum;
+}
+
+#ifdef VP_HAVE_AVX2_KERNELS
+
+__attribute__((target("avx2,fma"))) float horizontal_sum(__m256 v) {
+  const __m128 low = _mm256_castps256_ps128(v), high = _mm256_extractf128_ps(v, 1);
+  __m128 s = _mm_add_ps(low, high);
+  s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
+  return _mm_cvtss_f32(s);
+}
+
+__attribute__((target("avx2,fma"))) __m256i load_indices(const std::uint16_t* p) {
+  return _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+
+__attribute__((target("avx2,fma"))) float nearest_avx2(const float* f, const float* g,
+                                                       const std::uint16_t* map, std::size_t first,
+                                                       std::size_t last, float sum,
+                                                       float give_up_at) {
+  std::size_t i = first;
+  while (i + block <= last) {
+    __m256 acc = _mm256_setzero_ps();
+    for (std::size_t k = 0; k < block; k += 8) {
+      const __m256 values = _mm256_i32gather_ps(g, load_indices(map + i + k), 4);
+      const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(f + i + k), values);
+      acc = _mm256_fmadd_ps(d, d, acc);
+    }
+    sum += horizontal_sum(acc);
+    i += block;
+    if (sum >= give_up_at) return sum;
+  }
+  return nearest_scalar(f, g, map, i, last, sum, give_up_at);
+}
+
+__attribute__((target("avx2,fma"))) float barycentric_avx2(const float* f, const float* g,
+                                                           const std::uint16_t* map, const float* w,
+                                                           std::size_t stride, std::size_t first,
+                                                           std::size_t last, float sum,
+                                                           float give_up_at) {
+  std::size_t i = first;
+  while (i + block <= last) {
+    __m256 acc = _mm256_setzero_ps();
+    for (std::size_t k = 0; k < block; k += 8) {
+      const std::size_t j = i + k;
+      __m256 value =
+          _mm256_mul_ps(_mm256_loadu_ps(w + j), _mm256_i32gather_ps(g, load_indices(map + j), 4));
+      value = _mm256_fmadd_ps(_mm256_loadu_ps(w + stride + j),
+                              _mm256_i32gather_ps(g, load_indices(map + stride + j), 4), value);
+      value = _mm256_fmadd_ps(_mm256_loadu_ps(w + 2 * stride + j),
+                              _mm256_i32gather_ps(g, load_indices(map + 2 * stride + j), 4), value);
+      const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(f + j), value);
+      acc = _mm256_fmadd_ps(d, d, acc);
+    }
+    sum += horizontal_sum(acc);
+    i += block;
+    if (sum >= give_up_at) return sum;
+  }
+  return barycentric_scalar(f, g, map, w, stride, i, last, sum, give_up_at);
+}
+
+const bool cpu_has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+
+#endif
+
+}  // namespace
+
+float nearest_squared_distance(const float* f, const float* g, const std::uint16_t* map,
+                               std::size_t first, std::size_t last, float sum, float give_up_at) {
+#ifdef VP_HAVE_AVX2_KERNELS
+  if (cpu_has_avx2) return nearest_avx2(f, g, map, first, last, sum, give_up_at);
+#endif
+  return nearest_scalar(f, g, map, first, last, sum, give_up_at);
+}
+
+float barycentric_squared_distance(const float* f, const float* g, const std::uint16_t* map,
+                                   const float* w, std::size_t stride, std::size_t first,
+                                   std::size_t last, float sum, float give_up_at) {
+#ifdef VP_HAVE_AVX2_KERNELS
+  if (cpu_has_avx2) return barycentric_avx2(f, g, map, w, stride, first, last, sum, give_up_at);
+#endif
+  return barycentric_scalar(f, g, map, w, stride, first, last, sum, give_up_at);
+}
+
+}  // namespace vp::kernels
