@@ -6,7 +6,8 @@
 
 namespace vp::cli {
 
-Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& value_options,
+Arguments::Arguments(const std::vector<std::string>& args,
+                     const std::set<std::string>& value_options,
                      const std::set<std::string>& switches) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -70,7 +71,8 @@ long Arguments::integer_or(const std::string& name, long fallback, long min, lon
   return n;
 }
 
-double Arguments::number_or(const std::string& name, double fallback, double min, double max) const {
+double Arguments::number_or(const std::string& name, double fallback, double min,
+                            double max) const {
   const auto text = value(name);
   if (!text) return fallback;
   char* end = nullptr;

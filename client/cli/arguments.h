@@ -18,8 +18,8 @@ class UsageError : public std::runtime_error {
 
 class Arguments {
  public:
-  /// Parses `args` (without the program and subcommand names). `--name=value` and `--name value` both
-  /// work for value options; switches take no value.
+  /// Parses `args` (without the program and subcommand names). `--name=value` and `--name value`
+  /// both work for value options; switches take no value.
   Arguments(const std::vector<std::string>& args, const std::set<std::string>& value_options,
             const std::set<std::string>& switches);
 

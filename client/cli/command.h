@@ -1,6 +1,6 @@
 #pragma once
-// A subcommand of `viewpoint`: a name, a usage line and a function from arguments to an exit status.
-// Each lives in its own file cmd_<name>.cpp and is listed once in commands.cpp.
+// A subcommand of `viewpoint`: a name, a usage line and a function from arguments to an exit
+// status. Each lives in its own file cmd_<name>.cpp and is listed once in commands.cpp.
 #include <span>
 #include <string>
 #include <vector>

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
     try {
       return command.run(args);
     } catch (const vp::cli::UsageError& e) {
-      std::cerr << "viewpoint " << name << ": " << e.what() << "\nusage: viewpoint " << command.usage
-                << "\n";
+      std::cerr << "viewpoint " << name << ": " << e.what() << "\nusage: viewpoint "
+                << command.usage << "\n";
       return 2;
     } catch (const vp::Error& e) {
       std::cerr << "viewpoint " << name << ": " << e.what() << "\n";

@@ -1,6 +1,7 @@
 #pragma once
 // The reversed channel O -> V (thesis 5.1): p(V|O) by Bayes, p(v|o) = p(v) p(o|v) / p(o), and the
-// polygonal mutual information. Computed row by row from the forward channel, with no transpose kept.
+// polygonal mutual information. Computed row by row from the forward channel, with no transpose
+// kept.
 #include <cstddef>
 #include <vector>
 

@@ -28,8 +28,8 @@ double viewpoint_mutual_information(const ViewpointChannel& channel, std::size_t
 double viewpoint_kullback_leibler(const ViewpointChannel& channel, std::size_t v,
                                   std::span<const double> triangle_areas);
 
-/// Heuristic measure C(v) of Plemenos and Benayada, eq. (2.7): visible fraction of polygons plus the
-/// fraction of the image the object covers (as solid angle). Higher is better.
+/// Heuristic measure C(v) of Plemenos and Benayada, eq. (2.7): visible fraction of polygons plus
+/// the fraction of the image the object covers (as solid angle). Higher is better.
 double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double view_solid_angle);
 
 /// I(v,O) of every viewpoint (#N), computed in parallel.
@@ -47,8 +47,9 @@ double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSph
 
 /// A merged ("virtual") viewpoint v^ = v_i (+) v_j (+) ... (3.5, 3.6) as a dense #F distribution.
 struct MergedViewpoint {
-  double p = 0;                     ///< p(v^) = sum of the merged p(v), eq. (3.5)
-  std::vector<double> weighted;     ///< #F sum of p(v) p(o|v) over merged viewpoints
+  double p = 0;                  ///< p(v^) = sum of the merged p(v), eq. (3.5)
+  std::vector<double> weighted;  ///< #F w(o) = sum of p(v) p(o|v) over merged viewpoints
+  double weighted_log_sum = 0;   ///< sum_o w(o) log2(w(o)/p(o)); I(v^,O) = this / p - log2 p
 };
 
 /// An empty merge over #F triangles.
@@ -58,7 +59,7 @@ void merge_into(MergedViewpoint& merged, const ViewpointChannel& channel, std::s
 /// I(v^,O) of a merged viewpoint, eq. (3.4) on p(O|v^) of (3.6).
 double merged_mutual_information(const MergedViewpoint& merged, const ViewpointChannel& channel);
 /// I(v^,O) of the merge plus viewpoint v, without changing the merge (for greedy selection).
-double merged_mutual_information_with(const MergedViewpoint& merged, const ViewpointChannel& channel,
-                                      std::size_t v);
+double merged_mutual_information_with(const MergedViewpoint& merged,
+                                      const ViewpointChannel& channel, std::size_t v);
 
 }  // namespace vp

@@ -1,14 +1,15 @@
 #pragma once
-// The one error mechanism of Viewpoint: a function that cannot do its job throws vp::Error with a code
-// that boundaries map to an exit status (CLI) or an HTTP status (server). Broken invariants use VP_CHECK.
+// The one error mechanism of Viewpoint: a function that cannot do its job throws vp::Error with a
+// code that boundaries map to an exit status (CLI) or an HTTP status (server). Broken invariants
+// use VP_CHECK.
 #include <stdexcept>
 #include <string>
 
 namespace vp {
 
 enum class ErrorCode {
-  invalid_argument,    ///< a caller passed a setting outside its range (HTTP 400, CLI 2)
-  bad_input,           ///< input data is malformed, truncated, NaN, degenerate (HTTP 400/422, CLI 1)
+  invalid_argument,  ///< a caller passed a setting outside its range (HTTP 400, CLI 2)
+  bad_input,         ///< input data is malformed, truncated, NaN, degenerate (HTTP 400/422, CLI 1)
   unsupported_format,  ///< the file format is not one we read (HTTP 415, CLI 1)
   too_large,           ///< over a configured limit (HTTP 413, CLI 1)
   not_found,           ///< (HTTP 404)
@@ -33,9 +34,9 @@ class Error : public std::runtime_error {
 }  // namespace vp
 
 /// Checks an invariant that only a bug can break; throws vp::Error(internal) when it fails.
-#define VP_CHECK(condition)                                       \
-  do {                                                            \
-    if (!(condition)) {                                           \
-      ::vp::throw_check_failure(#condition, __FILE__, __LINE__);  \
-    }                                                             \
+#define VP_CHECK(condition)                                      \
+  do {                                                           \
+    if (!(condition)) {                                          \
+      ::vp::throw_check_failure(#condition, __FILE__, __LINE__); \
+    }                                                            \
   } while (false)

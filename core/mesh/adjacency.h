@@ -10,7 +10,8 @@ namespace vp {
 /// For each triangle, the triangles that share an edge with it (#F lists, sorted, no self).
 std::vector<std::vector<std::uint32_t>> edge_adjacent_triangles(const Mesh& mesh);
 
-/// For each triangle, the triangles that share at least one vertex with it (#F lists, sorted, no self).
+/// For each triangle, the triangles that share at least one vertex with it (#F lists, sorted, no
+/// self).
 std::vector<std::vector<std::uint32_t>> vertex_ring_triangles(const Mesh& mesh);
 
 }  // namespace vp

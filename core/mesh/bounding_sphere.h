@@ -12,7 +12,8 @@ struct BoundingSphere {
   double radius = 0;
 };
 
-/// The smallest sphere enclosing all points (Welzl's algorithm, expected linear time; deterministic).
+/// The smallest sphere enclosing all points (Welzl's algorithm, expected linear time;
+/// deterministic).
 BoundingSphere minimal_enclosing_sphere(std::span<const Vec3> points);
 
 /// The mesh translated so that its smallest enclosing sphere is centred at the origin and scaled to

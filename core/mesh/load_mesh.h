@@ -1,7 +1,7 @@
 #pragma once
-// Reading meshes from files or memory (OBJ, OFF, PLY ascii/binary, STL ascii/binary, glTF/GLB) through
-// assimp, triangulated and validated as hostile input. Throws vp::Error (bad_input, unsupported_format,
-// too_large) with a one-line reason.
+// Reading meshes from files or memory (OBJ, OFF, PLY ascii/binary, STL ascii/binary, glTF/GLB)
+// through assimp, triangulated and validated as hostile input. Throws vp::Error (bad_input,
+// unsupported_format, too_large) with a one-line reason.
 #include <cstddef>
 #include <filesystem>
 #include <span>
@@ -17,8 +17,8 @@ struct LoadOptions {
 };
 
 struct LoadedMesh {
-  Mesh mesh;                              ///< valid: finite vertices, in-range indices, no degenerate triangle
-  std::string format;                     ///< "obj", "off", "ply", "stl", "gltf", "glb"
+  Mesh mesh;           ///< valid: finite vertices, in-range indices, no degenerate triangle
+  std::string format;  ///< "obj", "off", "ply", "stl", "gltf", "glb"
   std::size_t input_triangles = 0;        ///< triangles after triangulation, before dropping
   std::size_t degenerate_dropped = 0;     ///< zero-area or repeated-index triangles removed
   std::size_t unreferenced_vertices = 0;  ///< vertices no triangle uses (removed)
@@ -34,8 +34,8 @@ LoadedMesh load_mesh_memory(std::span<const std::byte> bytes, std::string_view f
 /// The format the bytes look like ("obj", "off", "ply", "stl", "gltf", "glb"), or empty.
 std::string sniff_mesh_format(std::span<const std::byte> bytes);
 
-/// Validates an in-memory mesh as the loader does (throws bad_input / too_large), dropping degenerate
-/// triangles and unreferenced vertices.
+/// Validates an in-memory mesh as the loader does (throws bad_input / too_large), dropping
+/// degenerate triangles and unreferenced vertices.
 LoadedMesh validate_mesh(Mesh mesh, const LoadOptions& options = {});
 
 }  // namespace vp

@@ -12,8 +12,8 @@ namespace vp {
 using Triangle = std::array<std::uint32_t, 3>;
 
 struct Mesh {
-  std::vector<Vec3> vertices;      ///< #V positions
-  std::vector<Triangle> triangles; ///< #F triangles, counter-clockwise seen from outside
+  std::vector<Vec3> vertices;       ///< #V positions
+  std::vector<Triangle> triangles;  ///< #F triangles, counter-clockwise seen from outside
 };
 
 /// Area of triangle t of the mesh.
@@ -28,6 +28,7 @@ Vec3 triangle_centroid(const Mesh& mesh, std::size_t t);
 double surface_area(const Mesh& mesh);
 
 /// Per-vertex values from per-triangle values, each triangle weighted by its area (#V values).
-std::vector<double> area_weighted_vertex_values(const Mesh& mesh, std::span<const double> per_triangle);
+std::vector<double> area_weighted_vertex_values(const Mesh& mesh,
+                                                std::span<const double> per_triangle);
 
 }  // namespace vp

@@ -14,8 +14,8 @@ Mesh make_icosphere(int level, double radius = 1.0);
 Mesh make_torus(double major_radius, double minor_radius, int u_segments, int v_segments);
 /// Closed cylinder along Z (radius r, height h, `segments` around).
 Mesh make_cylinder(double radius, double height, int segments);
-/// An open-top cup: a cylinder with a bottom, a wall of thickness `wall`, and an inner cavity (a cavity
-/// test shape: the inside is more occluded than the outside).
+/// An open-top cup: a cylinder with a bottom, a wall of thickness `wall`, and an inner cavity (a
+/// cavity test shape: the inside is more occluded than the outside).
 Mesh make_cup(double radius, double height, double wall, int segments);
 /// Appends b to a (indices of b shifted).
 void append_mesh(Mesh& a, const Mesh& b);

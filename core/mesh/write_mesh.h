@@ -13,8 +13,9 @@ using Rgb8 = std::array<std::uint8_t, 3>;
 
 void write_obj(const Mesh& mesh, const std::filesystem::path& path);
 
-/// `colors` (#V or empty) and `quality` (#V or empty) become vertex properties red/green/blue, quality.
-void write_ply(const Mesh& mesh, const std::filesystem::path& path, std::span<const Rgb8> colors = {},
-               std::span<const double> quality = {});
+/// `colors` (#V or empty) and `quality` (#V or empty) become vertex properties red/green/blue,
+/// quality.
+void write_ply(const Mesh& mesh, const std::filesystem::path& path,
+               std::span<const Rgb8> colors = {}, std::span<const double> quality = {});
 
 }  // namespace vp

@@ -1,10 +1,10 @@
 #pragma once
-// The sphere of viewpoints: an icosahedron subdivided `level` times (levels 0..4 give 12, 42, 162, 642,
-// 2562 viewpoints), projected onto a sphere of radius 3.
+// The sphere of viewpoints: an icosahedron subdivided `level` times (levels 0..4 give 12, 42, 162,
+// 642, 2562 viewpoints), projected onto a sphere of radius 3.
 //
 // Ids are deterministic: the 12 icosahedron vertices first (in the order of make_icosahedron), then
-// each subdivision appends the midpoints of the previous level's edges in the order the edges are met
-// walking the faces in order, each face's edges (a,b), (b,c), (c,a). So the first
+// each subdivision appends the midpoints of the previous level's edges in the order the edges are
+// met walking the faces in order, each face's edges (a,b), (b,c), (c,a). So the first
 // viewpoint_count_for_level(k) ids of a finer sphere are exactly the viewpoints of level k.
 #include <array>
 #include <cstdint>
@@ -17,9 +17,10 @@ namespace vp {
 struct ViewpointSphere {
   int level = 0;
   double radius = 3.0;
-  std::vector<Vec3> positions;                          ///< #N viewpoint positions (|p| = radius)
-  std::vector<std::vector<std::uint32_t>> neighbours;   ///< #N lists of icosphere neighbours (5 or 6)
-  std::vector<std::array<std::uint32_t, 3>> faces;      ///< spherical triangles of the layout
+  std::vector<Vec3> positions;  ///< #N viewpoint positions (|p| = radius)
+  std::vector<std::vector<std::uint32_t>>
+      neighbours;                                   ///< #N lists of icosphere neighbours (5 or 6)
+  std::vector<std::array<std::uint32_t, 3>> faces;  ///< spherical triangles of the layout
 
   std::size_t size() const { return positions.size(); }
 };

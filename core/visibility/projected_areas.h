@@ -1,6 +1,6 @@
 #pragma once
-// Projected areas a(o,v): the solid angle that the visible part of triangle o subtends at viewpoint v,
-// stored sparsely (per viewpoint only the visible triangles), so memory grows with what is seen.
+// Projected areas a(o,v): the solid angle that the visible part of triangle o subtends at viewpoint
+// v, stored sparsely (per viewpoint only the visible triangles), so memory grows with what is seen.
 #include <cstdint>
 #include <span>
 #include <vector>

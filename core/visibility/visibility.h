@@ -2,9 +2,9 @@
 // Computing a(o,v) for every viewpoint with Embree.
 //
 // Image estimator: a pinhole image per viewpoint; each pixel whose ray hits triangle o adds that
-// pixel's exact solid angle to a(o,v). Object estimator: the exact solid angle of each triangle at v
-// times its visible fraction, estimated by occlusion rays to stratified sample points on the triangle;
-// it does not lose triangles smaller than a pixel.
+// pixel's exact solid angle to a(o,v). Object estimator: the exact solid angle of each triangle at
+// v times its visible fraction, estimated by occlusion rays to stratified sample points on the
+// triangle; it does not lose triangles smaller than a pixel.
 #include <cstddef>
 #include <functional>
 
@@ -18,9 +18,10 @@ enum class Estimator { image, object };
 
 struct VisibilitySettings {
   Estimator estimator = Estimator::image;
-  int width = 640;           ///< image estimator: resolution
+  int width = 640;  ///< image estimator: resolution
   int height = 480;
-  int object_samples = 16;   ///< object estimator: sample points per triangle (a square number is best)
+  int object_samples =
+      16;  ///< object estimator: sample points per triangle (a square number is best)
 };
 
 /// Called with (viewpoints done, total) from worker threads; must be thread-safe and cheap.

@@ -11,7 +11,8 @@ namespace vp::bench {
 double now_seconds();
 /// Peak resident set size of this process so far, in MiB (VmHWM).
 double peak_memory_mib();
-/// Resets the peak RSS counter where the kernel allows it (writes /proc/self/clear_refs); false if not.
+/// Resets the peak RSS counter where the kernel allows it (writes /proc/self/clear_refs); false if
+/// not.
 bool reset_peak_memory();
 /// ../shared/data/<relative> if present.
 std::optional<std::filesystem::path> shared_data(const std::string& relative);

@@ -25,9 +25,15 @@ std::vector<std::filesystem::path>& temporaries() {
 
 }  // namespace
 
-std::filesystem::path test_data_dir() { return VP_TEST_DATA; }
-std::filesystem::path generated_data_dir() { return VP_GENERATED_DATA; }
-std::filesystem::path binary_dir() { return VP_BINARY_DIR; }
+std::filesystem::path test_data_dir() {
+  return VP_TEST_DATA;
+}
+std::filesystem::path generated_data_dir() {
+  return VP_GENERATED_DATA;
+}
+std::filesystem::path binary_dir() {
+  return VP_BINARY_DIR;
+}
 
 std::optional<std::filesystem::path> shared_data(const std::string& relative) {
   const char* env = std::getenv("VP_SHARED_DATA");
@@ -41,8 +47,9 @@ std::filesystem::path temporary_directory(const std::string& tag) {
   static std::mutex mutex;
   static int counter = 0;
   std::lock_guard lock(mutex);
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("vp-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("vp-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   temporaries().push_back(dir);

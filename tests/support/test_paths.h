@@ -21,12 +21,13 @@ std::filesystem::path temporary_directory(const std::string& tag);
 }  // namespace vp::test
 
 /// Inside a TEST: the shared data file, or GTEST_SKIP with a message when ../shared is absent.
-#define VP_SHARED_DATA_OR_SKIP(var, relative)                                             \
-  const auto var##_optional = ::vp::test::shared_data(relative);                          \
-  if (!var##_optional) GTEST_SKIP() << "../shared/data/" << (relative) << " absent";       \
+#define VP_SHARED_DATA_OR_SKIP(var, relative)                                        \
+  const auto var##_optional = ::vp::test::shared_data(relative);                     \
+  if (!var##_optional) GTEST_SKIP() << "../shared/data/" << (relative) << " absent"; \
   const std::filesystem::path var = *var##_optional
 
 /// Inside a TEST: a generated file (npm meshes), or skip when the npm packages are not installed.
-#define VP_GENERATED_OR_SKIP(var, name)                                                   \
-  const std::filesystem::path var = ::vp::test::generated_data_dir() / (name);            \
-  if (!std::filesystem::exists(var)) GTEST_SKIP() << (name) << " not generated (npm packages absent)"
+#define VP_GENERATED_OR_SKIP(var, name)                                        \
+  const std::filesystem::path var = ::vp::test::generated_data_dir() / (name); \
+  if (!std::filesystem::exists(var))                                           \
+  GTEST_SKIP() << (name) << " not generated (npm packages absent)"

@@ -1,0 +1,88 @@
+// viewpoint analyze: the channel and every viewpoint measure of ch. 2-3.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include "channel/viewpoint_measures.h"
+#include "command.h"
+#include "json_output.h"
+
+namespace vp::cli {
+
+namespace {
+
+struct ViewpointRow {
+  double vmi, ve, vkl, hm, unstability;
+};
+
+std::vector<ViewpointRow> measure_viewpoints(const ChannelAnalysis& a, const Mesh& mesh) {
+  const auto areas = triangle_areas(mesh);
+  std::vector<ViewpointRow> rows(a.channel.viewpoint_count());
+  tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t v) {
+    rows[v] = {viewpoint_mutual_information(a.channel, v), viewpoint_entropy(a.channel, v),
+               viewpoint_kullback_leibler(a.channel, v, areas),
+               heuristic_measure(a.channel, v, a.view_solid_angle),
+               viewpoint_unstability(a.channel, a.sphere, v)};
+  });
+  return rows;
+}
+
+int run(const std::vector<std::string>& raw) {
+  const Arguments args(raw, with_channel_options({}), {"json"});
+  args.expect_positional(1, 1);
+  const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
+  const ChannelSettings settings = channel_settings_from(args);
+  const ChannelAnalysis analysis = analyze_from_options(mesh, args);
+  const ChannelTotals totals = channel_totals(analysis.channel);
+  const auto rows = measure_viewpoints(analysis, mesh.normalized);
+
+  if (args.has("json")) {
+    nlohmann::json viewpoints = nlohmann::json::array();
+    for (std::size_t v = 0; v < rows.size(); ++v) {
+      viewpoints.push_back({{"id", v},
+                            {"position", vec3_json(analysis.sphere.positions[v])},
+                            {"p", analysis.channel.p_v[v]},
+                            {"vmi", rows[v].vmi},
+                            {"ve", rows[v].ve},
+                            {"vkl", rows[v].vkl},
+                            {"hm", rows[v].hm},
+                            {"unstability", rows[v].unstability}});
+    }
+    print_json({{"mesh", mesh_json(mesh)},
+                {"settings", settings_json(settings)},
+                {"channel",
+                 {{"H_O", totals.H_O}, {"H_O_given_V", totals.H_O_given_V}, {"I_VO", totals.I_VO}}},
+                {"viewpoints", viewpoints}});
+    return 0;
+  }
+  const auto best = std::min_element(rows.begin(), rows.end(),
+                                     [](const auto& a, const auto& b) { return a.vmi < b.vmi; });
+  const auto worst = std::max_element(rows.begin(), rows.end(),
+                                      [](const auto& a, const auto& b) { return a.vmi < b.vmi; });
+  std::printf("%s: %zu triangles, %zu vertices (%s", mesh.path.c_str(),
+              mesh.loaded.mesh.triangles.size(), mesh.loaded.mesh.vertices.size(),
+              mesh.loaded.format.c_str());
+  if (mesh.loaded.degenerate_dropped > 0)
+    std::printf(", %zu degenerate dropped", mesh.loaded.degenerate_dropped);
+  std::printf(")\n%zu viewpoints, %dx%d, input %s\n", settings.viewpoints,
+              settings.visibility.width, settings.visibility.height,
+              settings.input == InputDistribution::area ? "area" : "uniform");
+  std::printf("H(O) = %.4f  H(O|V) = %.4f  I(V,O) = %.4f bits\n", totals.H_O, totals.H_O_given_V,
+              totals.I_VO);
+  std::printf("best viewpoint  %zu  VMI %.4f\nworst viewpoint %zu  VMI %.4f\n",
+              static_cast<std::size_t>(best - rows.begin()), best->vmi,
+              static_cast<std::size_t>(worst - rows.begin()), worst->vmi);
+  return 0;
+}
+
+}  // namespace
+
+extern const Command analyze_command{
+    "analyze",
+    "analyze MESH [--viewpoints 642] [--resolution 640x480] [--input area|uniform] "
+    "[--estimator image|object] [--samples 16] [--json]",
+    "the viewpoint channel and every viewpoint's VMI, VE, VKL, HM and unstability", run};
+
+}  // namespace vp::cli

@@ -1,0 +1,64 @@
+// Merged viewpoints (3.5, 3.6) with an incremental I(v^,O): since sum_o w(o) = p(v^),
+// I(v^,O) = sum_o (w/p^) log2(w/(p^ p(o))) = S/p^ - log2 p^ with S = sum_o w log2(w/p(o)),
+// so adding a viewpoint only touches the triangles it sees.
+#include <cmath>
+
+#include "channel/viewpoint_measures.h"
+#include "common/error.h"
+
+namespace vp {
+
+namespace {
+
+double weighted_log(double w, double p_o) {
+  return w > 0 ? w * std::log2(w / p_o) : 0.0;
+}
+
+double mutual_information_of(double p, double log_sum) {
+  return p > 0 ? log_sum / p - std::log2(p) : 0.0;
+}
+
+}  // namespace
+
+MergedViewpoint empty_merge(std::size_t triangle_count) {
+  MergedViewpoint merged;
+  merged.weighted.assign(triangle_count, 0.0);
+  return merged;
+}
+
+void merge_into(MergedViewpoint& merged, const ViewpointChannel& channel, std::size_t v) {
+  VP_CHECK(merged.weighted.size() == channel.triangle_count() && v < channel.viewpoint_count());
+  const double pv = channel.p_v[v];
+  const auto tris = channel.conditional.row_triangles(v);
+  const auto probs = channel.conditional.row_areas(v);
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    double& w = merged.weighted[tris[k]];
+    const double p_o = channel.p_o[tris[k]];
+    merged.weighted_log_sum -= weighted_log(w, p_o);
+    w += pv * probs[k];  // eq. (3.6), before dividing by p(v^)
+    merged.weighted_log_sum += weighted_log(w, p_o);
+  }
+  merged.p += pv;  // eq. (3.5)
+}
+
+double merged_mutual_information(const MergedViewpoint& merged, const ViewpointChannel& channel) {
+  VP_CHECK(merged.weighted.size() == channel.triangle_count());
+  return std::max(0.0, mutual_information_of(merged.p, merged.weighted_log_sum));
+}
+
+double merged_mutual_information_with(const MergedViewpoint& merged,
+                                      const ViewpointChannel& channel, std::size_t v) {
+  VP_CHECK(merged.weighted.size() == channel.triangle_count() && v < channel.viewpoint_count());
+  const double pv = channel.p_v[v];
+  const auto tris = channel.conditional.row_triangles(v);
+  const auto probs = channel.conditional.row_areas(v);
+  double log_sum = merged.weighted_log_sum;
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    const double w = merged.weighted[tris[k]];
+    const double p_o = channel.p_o[tris[k]];
+    log_sum += weighted_log(w + pv * probs[k], p_o) - weighted_log(w, p_o);
+  }
+  return std::max(0.0, mutual_information_of(merged.p + pv, log_sum));
+}
+
+}  // namespace vp

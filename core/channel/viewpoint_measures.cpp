@@ -1,0 +1,148 @@
+#include "channel/viewpoint_measures.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "channel/information.h"
+#include "common/error.h"
+
+namespace vp {
+
+namespace {
+
+void check_viewpoint(const ViewpointChannel& channel, std::size_t v) {
+  if (v >= channel.viewpoint_count()) {
+    throw Error(ErrorCode::invalid_argument, "viewpoint " + std::to_string(v) + " out of range");
+  }
+}
+
+// Walks the union of two sorted sparse rows, calling f(pi, pj, o) with 0 where a row lacks o.
+template <typename F>
+void for_each_union(const ViewpointChannel& channel, std::size_t vi, std::size_t vj, F&& f) {
+  const auto ti = channel.conditional.row_triangles(vi), tj = channel.conditional.row_triangles(vj);
+  const auto pi = channel.conditional.row_areas(vi), pj = channel.conditional.row_areas(vj);
+  std::size_t a = 0, b = 0;
+  while (a < ti.size() || b < tj.size()) {
+    if (b == tj.size() || (a < ti.size() && ti[a] < tj[b])) {
+      f(static_cast<double>(pi[a]), 0.0, ti[a]);
+      ++a;
+    } else if (a == ti.size() || tj[b] < ti[a]) {
+      f(0.0, static_cast<double>(pj[b]), tj[b]);
+      ++b;
+    } else {
+      f(static_cast<double>(pi[a]), static_cast<double>(pj[b]), ti[a]);
+      ++a;
+      ++b;
+    }
+  }
+}
+
+/// KL term p log2(p/q) with 0 log 0 = 0.
+double kl_term(double p, double q) {
+  return p > 0 ? p * std::log2(p / q) : 0.0;
+}
+
+}  // namespace
+
+double viewpoint_entropy(const ViewpointChannel& channel, std::size_t v) {
+  check_viewpoint(channel, v);
+  double h = 0;
+  for (const float p : channel.conditional.row_areas(v)) h += entropy_term(p);  // eq. (2.8)
+  return h;
+}
+
+double viewpoint_mutual_information(const ViewpointChannel& channel, std::size_t v) {
+  check_viewpoint(channel, v);
+  const auto tris = channel.conditional.row_triangles(v);
+  const auto probs = channel.conditional.row_areas(v);
+  double i = 0;
+  for (std::size_t k = 0; k < tris.size(); ++k)
+    i += kl_term(probs[k], channel.p_o[tris[k]]);  // (3.4)
+  return i;
+}
+
+double viewpoint_kullback_leibler(const ViewpointChannel& channel, std::size_t v,
+                                  std::span<const double> triangle_areas) {
+  check_viewpoint(channel, v);
+  VP_CHECK(triangle_areas.size() == channel.triangle_count());
+  double total_area = 0;
+  for (const double a : triangle_areas) total_area += a;
+  const auto tris = channel.conditional.row_triangles(v);
+  const auto probs = channel.conditional.row_areas(v);
+  double kl = 0;
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    kl += kl_term(probs[k], triangle_areas[tris[k]] / total_area);  // eq. (2.9)
+  }
+  return kl;
+}
+
+double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double view_solid_angle) {
+  check_viewpoint(channel, v);
+  VP_CHECK(view_solid_angle > 0);
+  // eq. (2.7): ceil(P/(P+1)) is 1 for every visible polygon; pixel counts become solid angles.
+  return static_cast<double>(channel.visible_count[v]) /
+             static_cast<double>(channel.triangle_count()) +
+         channel.view_area[v] / view_solid_angle;
+}
+
+std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& channel) {
+  std::vector<double> vmi(channel.viewpoint_count());
+  tbb::parallel_for(std::size_t{0}, vmi.size(),
+                    [&](std::size_t v) { vmi[v] = viewpoint_mutual_information(channel, v); });
+  return vmi;
+}
+
+ChannelTotals channel_totals(const ViewpointChannel& channel) {
+  ChannelTotals totals;
+  totals.H_O = entropy(channel.p_o);
+  for (std::size_t v = 0; v < channel.viewpoint_count(); ++v) {
+    if (channel.p_v[v] == 0) continue;
+    totals.H_O_given_V += channel.p_v[v] * viewpoint_entropy(channel, v);      // eq. (3.2)
+    totals.I_VO += channel.p_v[v] * viewpoint_mutual_information(channel, v);  // eq. (3.3)
+  }
+  return totals;
+}
+
+double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, std::size_t vj) {
+  check_viewpoint(channel, vi);
+  check_viewpoint(channel, vj);
+  const double merged_p = channel.p_v[vi] + channel.p_v[vj];  // eq. (3.5)
+  if (!(merged_p > 0)) return 0.0;
+  const double wi = channel.p_v[vi] / merged_p, wj = channel.p_v[vj] / merged_p;
+  double merged_vmi = 0;
+  for_each_union(channel, vi, vj, [&](double pi, double pj, std::uint32_t o) {
+    merged_vmi += kl_term(wi * pi + wj * pj, channel.p_o[o]);  // I(v^,O) with p(o|v^) of eq. (3.6)
+  });
+  // eq. (3.8)
+  return wi * viewpoint_mutual_information(channel, vi) +
+         wj * viewpoint_mutual_information(channel, vj) - merged_vmi;
+}
+
+double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj) {
+  check_viewpoint(channel, vi);
+  check_viewpoint(channel, vj);
+  const double merged_p = channel.p_v[vi] + channel.p_v[vj];
+  if (!(merged_p > 0)) return 0.0;
+  const double wi = channel.p_v[vi] / merged_p, wj = channel.p_v[vj] / merged_p;
+  double mixture = 0, hi = 0, hj = 0;
+  for_each_union(channel, vi, vj, [&](double pi, double pj, std::uint32_t) {
+    mixture += entropy_term(wi * pi + wj * pj);
+    hi += entropy_term(pi);
+    hj += entropy_term(pj);
+  });
+  return mixture - wi * hi - wj * hj;  // eq. (3.9) with JS of eq. (2.6)
+}
+
+double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSphere& sphere,
+                             std::size_t v) {
+  check_viewpoint(channel, v);
+  VP_CHECK(sphere.size() == channel.viewpoint_count());
+  const auto& neighbours = sphere.neighbours[v];
+  if (neighbours.empty()) return 0.0;
+  double sum = 0;
+  for (const auto j : neighbours) sum += viewpoint_dissimilarity(channel, v, j);
+  return sum / static_cast<double>(neighbours.size());  // eq. (3.10)
+}
+
+}  // namespace vp

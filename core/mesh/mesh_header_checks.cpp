@@ -1,0 +1,123 @@
+#include "mesh/mesh_header_checks.h"
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <string_view>
+
+#include "common/error.h"
+
+namespace vp {
+
+namespace {
+
+void check_face_limit(std::uint64_t faces, std::size_t max_triangles) {
+  if (faces > max_triangles) {
+    throw Error(ErrorCode::too_large, "header declares " + std::to_string(faces) +
+                                          " faces, over the limit of " +
+                                          std::to_string(max_triangles));
+  }
+}
+
+void check_fits(std::uint64_t count, std::uint64_t min_bytes_each, std::size_t available,
+                const char* what) {
+  if (count > 0 && count > available / min_bytes_each) {
+    throw Error(ErrorCode::bad_input, std::string("header declares ") + std::to_string(count) +
+                                          " " + what + " but the file has only " +
+                                          std::to_string(available) + " bytes (truncated?)");
+  }
+}
+
+std::string_view as_text(std::span<const std::byte> bytes, std::size_t max) {
+  return {reinterpret_cast<const char*>(bytes.data()), std::min(bytes.size(), max)};
+}
+
+void check_ply(std::span<const std::byte> bytes, std::size_t max_triangles) {
+  const std::string_view text = as_text(bytes, 64 * 1024);
+  const auto end = text.find("end_header");
+  if (end == std::string_view::npos)
+    throw Error(ErrorCode::bad_input, "PLY header has no end_header");
+  std::istringstream header{std::string(text.substr(0, end))};
+  std::string line;
+  bool binary = false;
+  std::uint64_t vertices = 0, faces = 0;
+  while (std::getline(header, line)) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    words >> keyword;
+    if (keyword == "format") {
+      words >> name;
+      binary = name != "ascii";
+    } else if (keyword == "element") {
+      long long count = -1;
+      words >> name >> count;
+      if (!words || count < 0)
+        throw Error(ErrorCode::bad_input, "PLY header: bad element line '" + line + "'");
+      if (name == "vertex") vertices = static_cast<std::uint64_t>(count);
+      if (name == "face") faces = static_cast<std::uint64_t>(count);
+    }
+  }
+  const std::size_t body = bytes.size() - end;
+  check_face_limit(faces, max_triangles);
+  // Smallest records: binary vertex 3 floats, face a count byte + 3 bytes; ascii "0 0 0\n", "3 0 0
+  // 0\n".
+  check_fits(vertices, binary ? 12 : 6, body, "vertices");
+  check_fits(faces, binary ? 4 : 8, body, "faces");
+}
+
+void check_off(std::span<const std::byte> bytes, std::size_t max_triangles) {
+  std::istringstream in{std::string(as_text(bytes, 4096))};
+  std::string magic;
+  in >> magic;
+  // Skip comment lines between the magic and the counts.
+  long long v = -1, f = -1;
+  while (in >> std::ws && in.peek() == '#') {
+    std::string comment;
+    std::getline(in, comment);
+  }
+  in >> v >> f;
+  if (!in || v < 0 || f < 0)
+    throw Error(ErrorCode::bad_input, "OFF header has no vertex/face counts");
+  check_face_limit(static_cast<std::uint64_t>(f), max_triangles);
+  check_fits(static_cast<std::uint64_t>(v), 6, bytes.size(), "vertices");
+  check_fits(static_cast<std::uint64_t>(f), 8, bytes.size(), "faces");
+}
+
+void check_stl(std::span<const std::byte> bytes, std::size_t max_triangles) {
+  const std::string_view text = as_text(bytes, 1024);
+  const bool ascii = text.substr(0, 5) == "solid" && text.find("facet") != std::string_view::npos;
+  if (ascii) return;
+  if (bytes.size() < 84)
+    throw Error(ErrorCode::bad_input, "binary STL shorter than its 84-byte header");
+  std::uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  check_face_limit(count, max_triangles);
+  if (84 + 50ull * count != bytes.size()) {
+    throw Error(ErrorCode::bad_input, "binary STL declares " + std::to_string(count) +
+                                          " triangles (" + std::to_string(84 + 50ull * count) +
+                                          " bytes) but has " + std::to_string(bytes.size()) +
+                                          " bytes");
+  }
+}
+
+void check_glb(std::span<const std::byte> bytes) {
+  if (bytes.size() < 12) throw Error(ErrorCode::bad_input, "GLB shorter than its 12-byte header");
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 8, 4);
+  if (length > bytes.size()) {
+    throw Error(ErrorCode::bad_input, "GLB declares " + std::to_string(length) + " bytes but has " +
+                                          std::to_string(bytes.size()));
+  }
+}
+
+}  // namespace
+
+void check_declared_counts(std::span<const std::byte> bytes, const std::string& format,
+                           std::size_t max_triangles) {
+  if (format == "ply") check_ply(bytes, max_triangles);
+  if (format == "off") check_off(bytes, max_triangles);
+  if (format == "stl") check_stl(bytes, max_triangles);
+  if (format == "glb") check_glb(bytes);
+}
+
+}  // namespace vp
