@@ -1,0 +1,42 @@
+#include "render/color_map.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace vp {
+
+Rgb8 map_color(ColorMap map, double t) {
+  t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) : 0.0;
+  if (map == ColorMap::grey) {
+    const auto g = static_cast<std::uint8_t>(std::lround(255 * t));
+    return {g, g, g};
+  }
+  static constexpr std::array<std::array<double, 3>, 5> stops{{
+      {0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}};
+  const double x = t * (stops.size() - 1);
+  const std::size_t i = std::min(static_cast<std::size_t>(x), stops.size() - 2);
+  const double f = x - static_cast<double>(i);
+  Rgb8 color;
+  for (int c = 0; c < 3; ++c) {
+    color[c] = static_cast<std::uint8_t>(std::lround(255 * ((1 - f) * stops[i][c] + f * stops[i + 1][c])));
+  }
+  return color;
+}
+
+std::vector<double> normalize_range(std::span<const double> values) {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (const double v : values) {
+    if (!std::isfinite(v)) continue;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  std::vector<double> t(values.size(), 0.5);
+  if (!(high > low)) return t;
+  for (std::size_t i = 0; i < values.size(); ++i) t[i] = (values[i] - low) / (high - low);
+  return t;
+}
+
+}  // namespace vp
