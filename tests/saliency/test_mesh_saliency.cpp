@@ -1,10 +1,12 @@
 // Properties of the polygon side of the channel (thesis ch. 5) on hand-made projected areas.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "channel/reversed_channel.h"
 #include "channel/viewpoint_measures.h"
+#include "common/error.h"
 #include "saliency/mesh_saliency.h"
 #include "support/random_channel.h"
 
@@ -117,7 +119,8 @@ TEST(ExtendedViewpointMutualInformation, ConstantImportanceGivesViewpointMutualI
   const std::vector<double> importance(channel.triangle_count(), 2.5);
   const std::vector<double> evmi = extended_viewpoint_mutual_information(channel, importance);
   for (std::size_t v = 0; v < channel.viewpoint_count(); ++v) {
-    EXPECT_NEAR(evmi[v], viewpoint_mutual_information(channel, v), 1e-9) << v;
+    // p(O|V) is stored in float, so sum_o p(o) is 1 only to ~1e-9.
+    EXPECT_NEAR(evmi[v], viewpoint_mutual_information(channel, v), 1e-7) << v;
   }
 }
 
