@@ -15,8 +15,8 @@ namespace {
 constexpr std::uint8_t magic[4] = {'V', 'P', 'S', 'D'};
 constexpr std::uint16_t format_version = 1;
 // magic 4, version 2, level 1, estimator 1, input 1, reserved 1, width 4, height 4, samples 4,
-// count 4
-constexpr std::size_t header_size = 26;
+// radius 8, count 4
+constexpr std::size_t header_size = 34;
 constexpr std::size_t checksum_size = 4;
 
 class Writer {
@@ -32,6 +32,7 @@ class Writer {
     }
   }
   void real(float value) { little(std::bit_cast<std::uint32_t>(value)); }
+  void real64(double value) { little(std::bit_cast<std::uint64_t>(value)); }
   std::vector<std::uint8_t> out;
 };
 
@@ -47,6 +48,7 @@ class Reader {
     return static_cast<T>(value);
   }
   float real() { return std::bit_cast<float>(little<std::uint32_t>()); }
+  double real64() { return std::bit_cast<double>(little<std::uint64_t>()); }
 
  private:
   void need(std::size_t size) const {
@@ -72,19 +74,26 @@ std::uint64_t fnv1a_64(std::span<const std::uint8_t> bytes, std::uint64_t seed) 
   return h;
 }
 
+bool same_descriptor_settings(const ChannelSettings& a, const ChannelSettings& b) {
+  return a.viewpoints == b.viewpoints && a.sphere_radius == b.sphere_radius &&
+         a.visibility.estimator == b.visibility.estimator &&
+         a.visibility.width == b.visibility.width && a.visibility.height == b.visibility.height &&
+         a.visibility.object_samples == b.visibility.object_samples && a.input == b.input;
+}
+
 std::vector<std::uint8_t> encode_descriptor(const Descriptor& d) {
-  VP_CHECK(d.vmi.size() == d.saliency.size());
-  VP_CHECK(d.vmi.size() == viewpoint_count_for_level(d.settings.sphere_level));
+  VP_CHECK(d.vmi.size() == d.saliency.size() && d.vmi.size() == d.settings.viewpoints);
   Writer w;
   w.bytes(magic, sizeof magic);
   w.little(format_version);
-  w.little(static_cast<std::uint8_t>(d.settings.sphere_level));
+  w.little(static_cast<std::uint8_t>(level_for_viewpoint_count(d.vmi.size())));
   w.little(static_cast<std::uint8_t>(d.settings.visibility.estimator));
   w.little(static_cast<std::uint8_t>(d.settings.input));
   w.little(std::uint8_t{0});
   w.little(static_cast<std::uint32_t>(d.settings.visibility.width));
   w.little(static_cast<std::uint32_t>(d.settings.visibility.height));
   w.little(static_cast<std::uint32_t>(d.settings.visibility.object_samples));
+  w.real64(d.settings.sphere_radius);
   w.little(static_cast<std::uint32_t>(d.vmi.size()));
   for (float v : d.vmi) w.real(v);
   for (float v : d.saliency) w.real(v);
@@ -112,9 +121,11 @@ Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
   const auto width = r.little<std::uint32_t>();
   const auto height = r.little<std::uint32_t>();
   const auto samples = r.little<std::uint32_t>();
+  const double radius = r.real64();
   const auto count = r.little<std::uint32_t>();
   if (level > 6 || estimator > 1 || input > 1 || width > 1u << 16 || height > 1u << 16 ||
-      samples > 1u << 16 || count != viewpoint_count_for_level(level)) {
+      samples > 1u << 16 || !(radius > 0 && radius < 1e6) ||
+      count != viewpoint_count_for_level(level)) {
     throw Error(ErrorCode::bad_input, "descriptor: inconsistent header");
   }
   const std::size_t expected = header_size + 8 * std::size_t{count} + checksum_size;
@@ -129,7 +140,8 @@ Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
   if (stored != checksum(bytes.first(expected - checksum_size))) {
     throw Error(ErrorCode::bad_input, "descriptor: checksum mismatch (corrupt)");
   }
-  d.settings.sphere_level = level;
+  d.settings.viewpoints = count;
+  d.settings.sphere_radius = radius;
   d.settings.visibility.estimator = static_cast<Estimator>(estimator);
   d.settings.input = static_cast<InputDistribution>(input);
   d.settings.visibility.width = static_cast<int>(width);

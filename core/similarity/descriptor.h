@@ -6,30 +6,23 @@
 #include <span>
 #include <vector>
 
-#include "channel/channel.h"
-#include "visibility/visibility.h"
+#include "sphere/viewpoint_sphere.h"
+
+#include "channel/channel_analysis.h"
 
 namespace vp {
 
-/// What a descriptor depends on besides the mesh (two descriptors compare only if these match).
-struct DescriptorSettings {
-  int sphere_level = 3;  ///< 642 viewpoints (thesis 7.2)
-  VisibilitySettings visibility;
-  InputDistribution input = InputDistribution::area;
-
-  friend bool operator==(const DescriptorSettings& a, const DescriptorSettings& b) {
-    return a.sphere_level == b.sphere_level && a.visibility.estimator == b.visibility.estimator &&
-           a.visibility.width == b.visibility.width && a.visibility.height == b.visibility.height &&
-           a.visibility.object_samples == b.visibility.object_samples && a.input == b.input;
-  }
-};
+/// True when two channel settings give comparable descriptors (same sphere, camera and input).
+bool same_descriptor_settings(const ChannelSettings& a, const ChannelSettings& b);
 
 struct Descriptor {
-  DescriptorSettings settings;
+  ChannelSettings settings;  ///< what the spheres were computed with
+
   std::vector<float> vmi;       ///< #N viewpoint mutual information I(v,O), eq. (3.4)
   std::vector<float> saliency;  ///< #N viewpoint saliency S(v), eq. (5.7)
 
   std::size_t viewpoint_count() const { return vmi.size(); }
+  int sphere_level() const { return level_for_viewpoint_count(vmi.size()); }
 };
 
 /// Bytes of the binary form: magic "VPSD", version, settings, #N, then #N float32 VMI and #N
