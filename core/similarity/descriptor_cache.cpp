@@ -5,8 +5,6 @@
 #include <iterator>
 
 #include "common/error.h"
-#include "mesh/bounding_sphere.h"
-#include "similarity/compute_descriptor.h"
 
 namespace vp {
 
@@ -101,20 +99,6 @@ void DescriptorCache::save() const {
 
 std::uint64_t file_content_hash(const std::filesystem::path& path) {
   return fnv1a_64(read_bytes(path));
-}
-
-Descriptor descriptor_of_file(const std::filesystem::path& path, const ChannelSettings& settings,
-                              const LoadOptions& load, DescriptorCache* cache,
-                              const ProgressCallback& progress) {
-  const std::uint64_t hash = cache ? file_content_hash(path) : 0;
-  if (cache) {
-    if (auto found = cache->find(hash, settings)) return *found;
-  }
-  const LoadedMesh loaded = load_mesh_file(path, load);
-  const Mesh normalized = normalize_to_unit_sphere(loaded.mesh);
-  Descriptor d = compute_descriptor(normalized, settings, progress);
-  if (cache) cache->insert(hash, d);
-  return d;
 }
 
 }  // namespace vp

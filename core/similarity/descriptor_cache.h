@@ -8,7 +8,6 @@
 #include <utility>
 #include <vector>
 
-#include "mesh/load_mesh.h"
 #include "similarity/descriptor.h"
 
 namespace vp {
@@ -33,11 +32,5 @@ class DescriptorCache {
 
 /// 64-bit FNV-1a of a file's bytes. Throws bad_input when it cannot be read.
 std::uint64_t file_content_hash(const std::filesystem::path& path);
-
-/// Descriptor of a mesh file: loaded, validated, normalized and analysed, or taken from `cache`
-/// (which receives it when computed). `progress` reports visibility progress.
-Descriptor descriptor_of_file(const std::filesystem::path& path, const ChannelSettings& settings,
-                              const LoadOptions& load, DescriptorCache* cache = nullptr,
-                              const ProgressCallback& progress = {});
 
 }  // namespace vp

@@ -1,0 +1,31 @@
+#pragma once
+// The dissimilarity map of thesis figs. 7.4, 7.6 and 7.8: a matrix of models, each cell coloured
+// from blue (similar) to red (dissimilar) over the matrix's range, with labelled rows and columns;
+// as an image, an SVG document and CSV text.
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+
+namespace vp {
+
+using DistanceMatrix = std::vector<std::vector<double>>;
+
+/// Colour of a dissimilarity in [low, high]: blue -> cyan -> green -> yellow -> red.
+Rgb8 dissimilarity_color(double value, double low, double high);
+
+/// The map as a raster, `cell` pixels per model (no labels: the SVG and HTML carry them).
+Image dissimilarity_map_image(const DistanceMatrix& d, int cell = 16);
+
+/// The map as a standalone SVG document: title, column labels on top, row labels on the left, one
+/// cell per pair with its value as a tooltip, and a colour scale.
+std::string dissimilarity_map_svg(const std::vector<std::string>& names, const DistanceMatrix& d,
+                                  const std::string& title);
+
+/// CSV: a header row ("", names...), then one row per model (name, values...).
+std::string dissimilarity_csv(const std::vector<std::string>& names, const DistanceMatrix& d);
+
+/// Text escaped for XML/HTML content and attributes.
+std::string escape_xml(const std::string& text);
+
+}  // namespace vp
