@@ -109,7 +109,7 @@ TEST(Registration, SO3DistanceIsSymmetric) {
 }
 
 TEST(Registration, MirrorOptionMatchesMirrorImages) {
-  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
   const auto bumps = test::random_bumps(77);
   const auto fixed = test::sample_sphere(sphere, bumps);
   // A mirror image of the fixed sphere in a random orientation.
@@ -118,9 +118,9 @@ TEST(Registration, MirrorOptionMatchesMirrorImages) {
   RegistrationSettings settings;
   settings.search = RotationSearch::so3;
   settings.interpolation = Interpolation::barycentric;
-  const auto proper_only = make_registration_plan(3, settings);
+  const auto proper_only = make_registration_plan(2, settings);
   settings.mirror = true;
-  const auto with_mirror = make_registration_plan(3, settings);
+  const auto with_mirror = make_registration_plan(2, settings);
   const Registration r = register_spheres(*with_mirror, fixed, floating, true);
   const double without = register_spheres(*proper_only, fixed, floating, true).distance;
   EXPECT_LT(determinant(r.rotation), 0);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "similarity/prefilter_features.h"
 #include "similarity/registration.h"
 #include "similarity/spherical_harmonics.h"
 #include "synthetic_spheres.h"
@@ -63,6 +64,41 @@ TEST(SphericalHarmonics, BoundRegisteredDistanceFromBelow) {
     if (bound > 0.3 * registered) ++informative;
   }
   EXPECT_GE(informative, 4);  // a bound that is not trivially zero
+}
+
+}  // namespace
+}  // namespace vp
+
+namespace vp {
+namespace {
+
+TEST(PrefilterFeatures, BoundTheCombinedDissimilarityFromBelow) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
+  SimilaritySettings settings;
+  settings.registration.search = RotationSearch::so3;
+  settings.registration.interpolation = Interpolation::barycentric;
+  const Comparer comparer(2, settings);
+  auto descriptor = [&](unsigned seed, const Matrix3& rotation) {
+    Descriptor d;
+    d.settings.viewpoints = sphere.size();
+    d.vmi = test::sample_sphere(sphere, test::random_bumps(seed), rotation);
+    d.saliency = test::sample_sphere(sphere, test::random_bumps(seed + 1000, 4), rotation);
+    return d;
+  };
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const Descriptor a = descriptor(seed, {}),
+                     b = descriptor(seed + 50, test::random_rotation(seed));
+    const auto fa = prefilter_features(basis, a, settings),
+               fb = prefilter_features(basis, b, settings);
+    ASSERT_EQ(fa.size(), 2u * (prefilter_max_band + 1));
+    EXPECT_LE(band_energy_lower_bound(fa, fb), 1.03 * comparer.compare(a, b).d) << seed;
+  }
+  // Invariance: the features of a rotated descriptor are (nearly) the same.
+  const auto f = prefilter_features(basis, descriptor(3, {}), settings);
+  const auto g = prefilter_features(basis, descriptor(3, test::random_rotation(77)), settings);
+  EXPECT_LT(band_energy_lower_bound(f, g),
+            0.05 * comparer.compare(descriptor(3, {}), descriptor(90, {})).d);
 }
 
 }  // namespace
