@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <thread>
 
 #include "common/error.h"
@@ -97,6 +98,14 @@ DissimilarityMatrices dissimilarity_matrices(const Comparer& comparer,
                                              std::span<const Descriptor> descriptors,
                                              unsigned threads, const PairProgress& progress) {
   const std::size_t m = descriptors.size();
+  // Checked here, not in the workers: an exception must not escape a thread.
+  for (const auto& d : descriptors) {
+    if (d.vmi.size() != comparer.plan().viewpoint_count() || d.saliency.size() != d.vmi.size()) {
+      throw Error(ErrorCode::invalid_argument,
+                  "descriptors must all have " + std::to_string(comparer.plan().viewpoint_count()) +
+                      " viewpoints to be compared");
+    }
+  }
   DissimilarityMatrices out;
   out.d.assign(m, std::vector<double>(m, 0.0));
   out.d_vmi = out.d;
