@@ -103,14 +103,13 @@ inline nlohmann::json rotation_json(const Registration& r, const SimilaritySetti
 }
 
 /// Descriptors of the files (same order), from the --cache file when it holds them; the cache is
-/// saved when anything was computed.
+/// saved after each computed descriptor, so an interrupted run resumes where it stopped.
 inline std::vector<Descriptor> descriptors_of_files(const std::vector<std::filesystem::path>& paths,
                                                     const Arguments& args) {
   const ChannelSettings settings = channel_settings_from(args);
   std::optional<DescriptorCache> cache;
   if (const auto file = args.value("cache")) cache.emplace(*file);
   std::vector<Descriptor> descriptors;
-  bool computed = false;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     const std::uint64_t hash = cache ? file_content_hash(paths[i]) : 0;
     if (cache) {
@@ -123,9 +122,11 @@ inline std::vector<Descriptor> descriptors_of_files(const std::vector<std::files
     const std::string label =
         "descriptor " + std::to_string(i + 1) + "/" + std::to_string(paths.size());
     descriptors.push_back(compute_descriptor(mesh.normalized, settings, terminal_progress(label)));
-    if (cache) cache->insert(hash, descriptors.back()), computed = true;
+    if (cache) {
+      cache->insert(hash, descriptors.back());
+      cache->save();
+    }
   }
-  if (cache && computed) cache->save();
   return descriptors;
 }
 
