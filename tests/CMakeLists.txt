@@ -7,7 +7,7 @@ set(VP_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(VP_NPM_MODULES "${PROJECT_SOURCE_DIR}/client/web/node_modules")
 set(VP_GENERATED_DATA "${PROJECT_BINARY_DIR}/data")
 
-add_library(vp_test_support STATIC support/test_paths.cpp)
+add_library(vp_test_support STATIC support/test_paths.cpp support/run_viewpoint.cpp)
 target_include_directories(vp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vp_test_support PRIVATE
   VP_SHARED_DATA="${VP_SHARED_DATA}" VP_TEST_DATA="${VP_TEST_DATA}"
@@ -36,7 +36,7 @@ function(vp_test name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-file(GLOB vp_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+file(GLOB vp_test_dirs CONFIGURE_DEPENDS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${vp_test_dirs})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

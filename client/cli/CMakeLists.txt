@@ -1,5 +1,4 @@
 file(GLOB vp_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-find_package(nlohmann_json 3 REQUIRED)
 add_library(vp_cli_support STATIC arguments.cpp channel_options.cpp json_output.cpp)
 target_include_directories(vp_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_cli_support PUBLIC vp_channel nlohmann_json::nlohmann_json PRIVATE vp_warnings)

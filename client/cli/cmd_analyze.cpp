@@ -32,8 +32,8 @@ std::vector<ViewpointRow> measure_viewpoints(const ChannelAnalysis& a, const Mes
 int run(const std::vector<std::string>& raw) {
   const Arguments args(raw, with_channel_options({}), {"json"});
   args.expect_positional(1, 1);
+  const ChannelSettings settings = channel_settings_from(args);  // usage errors before any work
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
-  const ChannelSettings settings = channel_settings_from(args);
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
   const ChannelTotals totals = channel_totals(analysis.channel);
   const auto rows = measure_viewpoints(analysis, mesh.normalized);

@@ -16,6 +16,8 @@
 
 #include "common/error.h"
 #include "mesh/mesh_header_checks.h"
+#include "mesh/read_off.h"
+#include "mesh/read_ply.h"
 
 namespace vp {
 
@@ -185,13 +187,22 @@ Mesh mesh_from_scene(const aiScene& scene, const LoadOptions& options) {
 LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
                   const LoadOptions& options, std::optional<std::filesystem::path> sibling_dir) {
   check_declared_counts(bytes, format, options.max_triangles);
+  if (format == "off" || format == "ply") {
+    LoadedMesh loaded = validate_mesh(
+        format == "off" ? read_off({reinterpret_cast<const char*>(bytes.data()), bytes.size()})
+                        : read_ply(bytes),
+        options);
+    loaded.format = format;
+    return loaded;
+  }
   Assimp::Importer importer;
   const std::string main_name = std::string(kMainName) + "." + format;
   importer.SetIOHandler(new SandboxedIoSystem(bytes, main_name, std::move(sibling_dir)));
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags =
-      aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType;
+  // Validation first: the later steps index without checking, and hostile files carry bad indices.
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                         aiProcess_PreTransformVertices | aiProcess_SortByPType;
   const aiScene* scene = importer.ReadFile(main_name, flags);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     std::string why = importer.GetErrorString();

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "mesh/bounding_sphere.h"
+#include "mesh/procedural.h"
+#include "visibility/camera.h"
+#include "visibility/visibility.h"
+
+namespace vp {
+namespace {
+
+double row_total(const ProjectedAreas& a, std::size_t v) {
+  double total = 0;
+  for (const float x : a.row_areas(v)) total += x;
+  return total;
+}
+
+TEST(Camera, EnclosesTheUnitSphereAndIsOrthonormal) {
+  const Camera c = make_viewpoint_camera({0, 0, 3}, 640, 480);
+  EXPECT_NEAR(dot(c.forward, Vec3{0, 0, -1}), 1.0, 1e-12);
+  EXPECT_NEAR(dot(c.right, c.up), 0.0, 1e-12);
+  EXPECT_NEAR(dot(c.right, c.forward), 0.0, 1e-12);
+  // The top-centre ray is tangent to the unit sphere: its angle to the axis is asin(1/3).
+  const Vec3 top = normalized(c.forward + c.up * (0.5 * c.height * c.pixel_size));
+  EXPECT_NEAR(std::acos(dot(top, c.forward)), std::asin(1.0 / 3.0), 1e-12);
+}
+
+TEST(Camera, PixelSolidAnglesSumToTheImage) {
+  const Camera c = make_viewpoint_camera({1, 2, 2}, 64, 48);
+  const auto omega = pixel_solid_angles(c);
+  double total = 0;
+  for (const float w : omega) total += w;
+  EXPECT_NEAR(total, image_solid_angle(c), 1e-6);
+  // The corner pixel is seen at a slant: smaller than the centre one.
+  EXPECT_LT(omega.front(), omega[24 * 64 + 32]);
+}
+
+TEST(SolidAngle, OctantIsAnEighthOfTheSphere) {
+  EXPECT_NEAR(triangle_solid_angle({1, 0, 0}, {0, 1, 0}, {0, 0, 1}), 4 * std::numbers::pi / 8,
+              1e-12);
+  EXPECT_NEAR(triangle_solid_angle({1, 0, 0}, {0, 0, 1}, {0, 1, 0}), 4 * std::numbers::pi / 8,
+              1e-12);
+}
+
+// From radius 3 the unit sphere subtends a cap of solid angle 2 pi (1 - cos a), sin a = 1/3.
+TEST(Visibility, BothEstimatorsSeeTheSphereCap) {
+  const Mesh sphere_mesh = make_icosphere(4);  // inscribed in the unit sphere: a hair smaller
+  const auto sphere = make_viewpoint_sphere(1);
+  const double cap = 2 * std::numbers::pi * (1 - std::sqrt(8.0) / 3.0);
+  VisibilitySettings image;
+  image.width = 320;
+  image.height = 240;
+  VisibilitySettings object;
+  object.estimator = Estimator::object;
+  object.object_samples = 9;
+  const auto by_image = compute_projected_areas(sphere_mesh, sphere, image);
+  const auto by_object = compute_projected_areas(sphere_mesh, sphere, object);
+  ASSERT_EQ(by_image.viewpoint_count(), sphere.size());
+  for (std::size_t v = 0; v < sphere.size(); ++v) {
+    EXPECT_NEAR(row_total(by_image, v), cap, 0.02 * cap) << v;
+    EXPECT_NEAR(row_total(by_object, v), cap, 0.02 * cap) << v;
+    // Rows are sorted and hold only seen triangles: about a third of a sphere seen from radius 3.
+    const auto tris = by_image.row_triangles(v);
+    EXPECT_TRUE(std::is_sorted(tris.begin(), tris.end()));
+    EXPECT_NEAR(static_cast<double>(tris.size()) / sphere_mesh.triangles.size(), 1.0 / 3.0, 0.05);
+  }
+}
+
+TEST(Visibility, EstimatorsAgreeOnAConvexBox) {
+  const Mesh box = normalize_to_unit_sphere(make_box(1, 0.6, 0.3, 2));
+  const auto sphere = make_viewpoint_sphere(1);
+  VisibilitySettings image;
+  image.width = 400;
+  image.height = 300;
+  VisibilitySettings object;
+  object.estimator = Estimator::object;
+  const auto a = compute_projected_areas(box, sphere, image);
+  const auto b = compute_projected_areas(box, sphere, object);
+  for (std::size_t v = 0; v < sphere.size(); ++v) {
+    EXPECT_NEAR(row_total(a, v), row_total(b, v), 0.01 * row_total(b, v));
+  }
+}
+
+TEST(Visibility, HiddenTrianglesAreNotSeen) {
+  // A small box inside a large one is never visible from outside.
+  Mesh m = make_box(0.5, 0.5, 0.5, 1);
+  const std::size_t outer = m.triangles.size();
+  append_mesh(m, make_box(0.1, 0.1, 0.1, 1));
+  const auto sphere = make_viewpoint_sphere(1, 3.0 / 0.87);
+  for (const Estimator e : {Estimator::image, Estimator::object}) {
+    VisibilitySettings s;
+    s.estimator = e;
+    s.width = 160;
+    s.height = 120;
+    const auto a = compute_projected_areas(m, sphere, s);
+    for (std::size_t v = 0; v < sphere.size(); ++v) {
+      for (const auto t : a.row_triangles(v)) EXPECT_LT(t, outer);
+    }
+  }
+}
+
+TEST(Visibility, ProgressReachesTotal) {
+  const auto sphere = make_viewpoint_sphere(0);
+  std::atomic<std::size_t> calls{0}, last{0};
+  VisibilitySettings s;
+  s.width = 32;
+  s.height = 24;
+  compute_projected_areas(make_icosphere(1), sphere, s, [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 12u);
+    ++calls;
+    std::size_t prev = last.load();
+    while (done > prev && !last.compare_exchange_weak(prev, done)) {
+    }
+  });
+  EXPECT_EQ(calls.load(), 12u);
+  EXPECT_EQ(last.load(), 12u);
+}
+
+}  // namespace
+}  // namespace vp
