@@ -21,21 +21,18 @@ struct SparseRow {
   std::vector<float> areas;
 };
 
-// Moves the accumulator's touched entries into a sorted sparse row and clears the accumulator.
+// Moves the accumulator's nonzero entries, in triangle order, into a sparse row and clears it.
 SparseRow take_row(RowAccumulator& acc) {
-  std::sort(acc.touched.begin(), acc.touched.end());
   SparseRow row;
-  row.triangles.reserve(acc.touched.size());
-  row.areas.reserve(acc.touched.size());
-  for (const auto t : acc.touched) {
-    const auto a = static_cast<float>(acc.area[t]);
-    if (a > 0.0f) {
+  float* area = acc.area.data();
+  const auto n = static_cast<std::uint32_t>(acc.area.size());
+  for (std::uint32_t t = 0; t < n; ++t) {
+    if (area[t] > 0.0f) {
       row.triangles.push_back(t);
-      row.areas.push_back(a);
+      row.areas.push_back(area[t]);
+      area[t] = 0.0f;
     }
-    acc.area[t] = 0.0;
   }
-  acc.touched.clear();
   return row;
 }
 
