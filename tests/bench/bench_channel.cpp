@@ -1,10 +1,12 @@
-// Channel benchmark (issue: foundation): 642 viewpoints x 640x480 on a ~60k and a ~1M triangle mesh:
-// seconds, Mrays/s, peak memory, against a bare Embree loop casting the same rays with no
+// Channel benchmark (issue: foundation): 642 viewpoints x 640x480 on a ~60k and a ~1M triangle
+// mesh: seconds, Mrays/s, peak memory, against a bare Embree loop casting the same rays with no
 // bookkeeping, in the same run.
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "bench_support.h"
@@ -56,7 +58,8 @@ double bare_embree_seconds(const Mesh& mesh, const ViewpointSphere& sphere, int 
           packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
         }
         rtcIntersect16(valid, scene.scene(), &context, &packet);
-        for (int lane = 0; lane < 16; ++lane) local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+        for (int lane = 0; lane < 16; ++lane)
+          local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
       }
     }
   });
@@ -67,29 +70,38 @@ double bare_embree_seconds(const Mesh& mesh, const ViewpointSphere& sphere, int 
   return seconds;
 }
 
-void run_case(const std::string& name, const Mesh& raw, std::size_t viewpoints, int width, int height) {
+void run_case(const std::string& name, const Mesh& raw, std::size_t viewpoints, int width,
+              int height) {
   const Mesh mesh = normalize_to_unit_sphere(raw);
   ChannelSettings settings;
   settings.viewpoints = viewpoints;
   settings.visibility.width = width;
   settings.visibility.height = height;
-  bench::reset_peak_memory();
-  const double memory_before = bench::peak_memory_mib();
-  const double start = bench::now_seconds();
-  const ChannelAnalysis analysis = analyze_channel(mesh, settings);
-  const double channel_seconds = bench::now_seconds() - start;
-  const double peak = bench::peak_memory_mib();
+  // Interleaved repetitions, best of each: the ratio stays meaningful on a busy machine.
+  constexpr int kRepetitions = 2;
+  double channel_seconds = 1e30, bare = 1e30, peak = 0, memory_before = 0;
+  std::optional<ChannelAnalysis> analysis;
+  for (int rep = 0; rep < kRepetitions; ++rep) {
+    analysis.reset();
+    bench::reset_peak_memory();
+    memory_before = bench::peak_memory_mib();
+    const double start = bench::now_seconds();
+    analysis = analyze_channel(mesh, settings);
+    channel_seconds = std::min(channel_seconds, bench::now_seconds() - start);
+    peak = std::max(peak, bench::peak_memory_mib());
+    bare = std::min(bare, bare_embree_seconds(mesh, analysis->sphere, width, height));
+  }
   const double measures_start = bench::now_seconds();
-  const ChannelTotals totals = channel_totals(analysis.channel);
-  const auto vmi = all_viewpoint_mutual_information(analysis.channel);
+  const ChannelTotals totals = channel_totals(analysis->channel);
+  const auto vmi = all_viewpoint_mutual_information(analysis->channel);
   const double measures_seconds = bench::now_seconds() - measures_start;
-  const double bare = bare_embree_seconds(mesh, analysis.sphere, width, height);
   const double rays = static_cast<double>(viewpoints) * width * height;
   std::printf("%s: %zu triangles, %zu viewpoints x %dx%d = %.0f Mrays\n", name.c_str(),
               mesh.triangles.size(), viewpoints, width, height, rays / 1e6);
+  std::printf("  (best of %d interleaved runs)\n", kRepetitions);
   std::printf("  channel   %7.2f s  %6.1f Mrays/s  (nonzeros %zu, I(V,O) %.4f, H(O) %.4f)\n",
-              channel_seconds, rays / channel_seconds / 1e6, analysis.channel.conditional.triangles.size(),
-              totals.I_VO, totals.H_O);
+              channel_seconds, rays / channel_seconds / 1e6,
+              analysis->channel.conditional.triangles.size(), totals.I_VO, totals.H_O);
   std::printf("  bare loop %7.2f s  %6.1f Mrays/s\n", bare, rays / bare / 1e6);
   std::printf("  ratio channel/bare %.3f\n", channel_seconds / bare);
   std::printf("  measures (totals + %zu VMI) %.3f s\n", vmi.size(), measures_seconds);
