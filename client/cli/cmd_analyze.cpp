@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "channel/viewpoint_measures.h"
+#include "mesh/adjacency.h"
+#include "saliency/mesh_saliency.h"
 #include "command.h"
 #include "json_output.h"
 
@@ -37,6 +39,9 @@ int run(const std::vector<std::string>& raw) {
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
   const ChannelTotals totals = channel_totals(analysis.channel);
   const auto rows = measure_viewpoints(analysis, mesh.normalized);
+  // Viewpoint saliency S(v,O) (5.7) from the mesh saliency over edge-adjacent triangles (5.6).
+  const std::vector<double> saliency = viewpoint_saliency(
+      analysis.channel, mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh.normalized)));
 
   if (args.has("json")) {
     nlohmann::json viewpoints = nlohmann::json::array();
@@ -48,7 +53,8 @@ int run(const std::vector<std::string>& raw) {
                             {"ve", rows[v].ve},
                             {"vkl", rows[v].vkl},
                             {"hm", rows[v].hm},
-                            {"unstability", rows[v].unstability}});
+                            {"unstability", rows[v].unstability},
+                            {"saliency", saliency[v]}});
     }
     print_json({{"mesh", mesh_json(mesh)},
                 {"settings", settings_json(settings)},

@@ -3,10 +3,22 @@
 namespace vp::cli {
 
 extern const Command analyze_command;
+extern const Command best_views_command;
+extern const Command tour_command;
+extern const Command saliency_command;
+extern const Command ao_command;
+extern const Command render_command;
+extern const Command sphere_command;
 
 std::span<const Command> all_commands() {
   static const Command commands[] = {
       analyze_command,
+      best_views_command,
+      tour_command,
+      saliency_command,
+      ao_command,
+      render_command,
+      sphere_command,
   };
   return commands;
 }

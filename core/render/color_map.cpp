@@ -39,4 +39,26 @@ std::vector<double> normalize_range(std::span<const double> values) {
   return t;
 }
 
+std::vector<double> normalize_quantiles(std::span<const double> values, double tail) {
+  std::vector<double> finite;
+  finite.reserve(values.size());
+  for (const double v : values) {
+    if (std::isfinite(v)) finite.push_back(v);
+  }
+  std::vector<double> t(values.size(), 0.5);
+  if (finite.empty()) return t;
+  const auto at = [&](double q) {
+    const auto k = static_cast<std::size_t>(std::lround(q * static_cast<double>(finite.size() - 1)));
+    std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(k), finite.end());
+    return finite[k];
+  };
+  const double low = at(std::clamp(tail, 0.0, 0.5));
+  const double high = at(1 - std::clamp(tail, 0.0, 0.5));
+  if (!(high > low)) return normalize_range(values);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    t[i] = std::clamp((values[i] - low) / (high - low), 0.0, 1.0);
+  }
+  return t;
+}
+
 }  // namespace vp

@@ -45,7 +45,7 @@ Image render_view(const Mesh& mesh, const EmbreeScene& scene, const Camera& came
   VP_CHECK(options.vertex_values.empty() || options.vertex_values.size() == mesh.vertices.size());
   const bool per_vertex = !options.vertex_values.empty();
   const std::span<const double> field = per_vertex ? options.vertex_values : options.triangle_values;
-  const std::vector<double> t = options.normalize ? normalize_range(field)
+  const std::vector<double> t = options.normalize ? normalize_quantiles(field, options.quantile_tail)
                                                   : std::vector<double>(field.begin(), field.end());
 
   Image image(camera.width, camera.height, options.background);

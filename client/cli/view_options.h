@@ -1,0 +1,55 @@
+#pragma once
+// Options shared by the selection, saliency, occlusion and picture subcommands.
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arguments.h"
+#include "mesh/adjacency.h"
+#include "selection/best_views.h"
+
+namespace vp::cli {
+
+/// --neighbours edge|vertex: the triangle neighbourhood of mesh saliency (5.6), edge by default.
+inline std::vector<std::vector<std::uint32_t>> saliency_neighbours(const Arguments& args,
+                                                                   const Mesh& mesh) {
+  const std::string kind = args.value_or("neighbours", "edge");
+  if (kind == "edge") return edge_adjacent_triangles(mesh);
+  if (kind == "vertex") return vertex_ring_triangles(mesh);
+  throw UsageError("--neighbours must be edge or vertex, got '" + kind + "'");
+}
+
+/// --count N and --ratio R of the best-view selection (4.1): 6 views by default; a ratio alone
+/// selects until the VMI-ratio falls below it.
+inline BestViewSettings best_view_settings(const Arguments& args, std::size_t viewpoint_count) {
+  BestViewSettings settings;
+  const bool ratio_only = args.has("ratio") && !args.has("count");
+  settings.max_views = ratio_only ? viewpoint_count
+                                  : static_cast<std::size_t>(args.integer_or(
+                                        "count", 6, 1, static_cast<long>(viewpoint_count)));
+  settings.ratio_threshold = args.number_or("ratio", 0.0, 0.0, 1.0);
+  return settings;
+}
+
+inline std::vector<std::uint32_t> selected_ids(const BestViewSelection& selection) {
+  std::vector<std::uint32_t> ids;
+  for (const auto& view : selection.views) ids.push_back(view.id);
+  return ids;
+}
+
+/// --name WxH for a picture size, within 8..8192 per side.
+inline std::pair<int, int> picture_size(const Arguments& args, const std::string& name, int width,
+                                        int height) {
+  const auto text = args.value(name);
+  if (!text) return {width, height};
+  int w = 0, h = 0;
+  char tail = 0;
+  if (std::sscanf(text->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 8 || h < 8 || w > 8192 ||
+      h > 8192) {
+    throw UsageError("--" + name + " must look like 640x480 (8..8192 per side), got '" + *text + "'");
+  }
+  return {w, h};
+}
+
+}  // namespace vp::cli
