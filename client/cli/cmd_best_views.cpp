@@ -21,6 +21,7 @@ int run(const std::vector<std::string>& raw) {
   const Arguments args(raw, with_channel_options({"count", "ratio", "neighbours", "sheet", "size"}),
                        {"json", "saliency", "clusters"});
   args.expect_positional(1, 1);
+  const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const ChannelSettings settings = channel_settings_from(args);
   const BestViewSettings selection_settings = best_view_settings(args, settings.viewpoints);
@@ -31,7 +32,7 @@ int run(const std::vector<std::string>& raw) {
   BestViewSelection selection;
   if (args.has("saliency")) {
     const std::vector<double> saliency =
-        mesh_saliency(channel, saliency_neighbours(args, mesh.normalized));
+        mesh_saliency(channel, saliency_neighbours(neighbourhood, mesh.normalized));
     selection = select_best_views(channel, selection_settings,
                                   extended_target_distribution(channel, saliency));
   } else {

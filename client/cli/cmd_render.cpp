@@ -26,6 +26,7 @@ int run(const std::vector<std::string>& raw) {
   if (color != "none" && color != "saliency" && color != "ao" && color != "pmi") {
     throw UsageError("--color must be saliency, ao or pmi, got '" + color + "'");
   }
+  const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const ChannelSettings settings = channel_settings_from(args);
   std::optional<std::uint32_t> viewpoint;
   if (which != "best") {
@@ -53,7 +54,7 @@ int run(const std::vector<std::string>& raw) {
   std::vector<double> vertex_values;
   if (color == "saliency") {
     vertex_values = area_weighted_vertex_values(
-        normalized, mesh_saliency(analysis->channel, saliency_neighbours(args, normalized)));
+        normalized, mesh_saliency(analysis->channel, saliency_neighbours(neighbourhood, normalized)));
   } else if (color == "pmi") {
     vertex_values =
         area_weighted_vertex_values(normalized, polygonal_mutual_information(analysis->channel));

@@ -16,8 +16,9 @@ namespace {
 int run(const std::vector<std::string>& raw) {
   const Arguments args(raw, with_channel_options({"neighbours"}), {"json"});
   args.expect_positional(1, 1);
+  const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
-  const auto neighbours = saliency_neighbours(args, mesh.normalized);
+  const auto neighbours = saliency_neighbours(neighbourhood, mesh.normalized);
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
   const ViewpointChannel& channel = analysis.channel;
   const std::vector<double> pmi = polygonal_mutual_information(channel);

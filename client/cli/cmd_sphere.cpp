@@ -21,11 +21,11 @@ struct Measure {
 };
 
 Measure measure_values(const std::string& name, const ChannelAnalysis& analysis, const Mesh& mesh,
-                       const Arguments& args) {
+                       Neighbourhood neighbourhood) {
   const ViewpointChannel& channel = analysis.channel;
   const std::size_t count = channel.viewpoint_count();
   if (name == "saliency") {
-    return {viewpoint_saliency(channel, mesh_saliency(channel, saliency_neighbours(args, mesh))),
+    return {viewpoint_saliency(channel, mesh_saliency(channel, saliency_neighbours(neighbourhood, mesh))),
             MeasureSense::higher_is_better};
   }
   if (name == "vmi") return {all_viewpoint_mutual_information(channel), MeasureSense::lower_is_better};
@@ -58,13 +58,14 @@ int run(const std::vector<std::string>& raw) {
       name != "unstability") {
     throw UsageError("--measure must be vmi, ve, vkl, hm, saliency or unstability, got '" + name + "'");
   }
+  const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const ChannelSettings settings = channel_settings_from(args);
   const int size = static_cast<int>(args.integer_or("size", 320, 16, 4096));
   const auto marks = static_cast<std::size_t>(
       args.integer_or("count", 6, 0, static_cast<long>(settings.viewpoints)));
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
-  const Measure measure = measure_values(name, analysis, mesh.normalized, args);
+  const Measure measure = measure_values(name, analysis, mesh.normalized, neighbourhood);
   const std::vector<std::uint32_t> marked =
       marks > 0 ? selected_ids(select_best_views(analysis.channel, {marks, 0.0}))
                 : std::vector<std::uint32_t>{};

@@ -11,13 +11,19 @@
 
 namespace vp::cli {
 
+enum class Neighbourhood { edge, vertex };
+
 /// --neighbours edge|vertex: the triangle neighbourhood of mesh saliency (5.6), edge by default.
-inline std::vector<std::vector<std::uint32_t>> saliency_neighbours(const Arguments& args,
-                                                                   const Mesh& mesh) {
+inline Neighbourhood saliency_neighbourhood(const Arguments& args) {
   const std::string kind = args.value_or("neighbours", "edge");
-  if (kind == "edge") return edge_adjacent_triangles(mesh);
-  if (kind == "vertex") return vertex_ring_triangles(mesh);
+  if (kind == "edge") return Neighbourhood::edge;
+  if (kind == "vertex") return Neighbourhood::vertex;
   throw UsageError("--neighbours must be edge or vertex, got '" + kind + "'");
+}
+
+inline std::vector<std::vector<std::uint32_t>> saliency_neighbours(Neighbourhood kind,
+                                                                   const Mesh& mesh) {
+  return kind == Neighbourhood::edge ? edge_adjacent_triangles(mesh) : vertex_ring_triangles(mesh);
 }
 
 /// --count N and --ratio R of the best-view selection (4.1): 6 views by default; a ratio alone
