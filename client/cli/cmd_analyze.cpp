@@ -6,10 +6,10 @@
 #include <iostream>
 
 #include "channel/viewpoint_measures.h"
-#include "mesh/adjacency.h"
-#include "saliency/mesh_saliency.h"
 #include "command.h"
 #include "json_output.h"
+#include "mesh/adjacency.h"
+#include "saliency/mesh_saliency.h"
 
 namespace vp::cli {
 

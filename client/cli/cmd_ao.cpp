@@ -1,5 +1,6 @@
 // viewpoint ao: information-theoretic ambient occlusion (ch. 6), or classic ambient occlusion and
-// obscurances by hemisphere rays (2.3) for comparison; per triangle and per vertex, optionally as PLY.
+// obscurances by hemisphere rays (2.3) for comparison; per triangle and per vertex, optionally as
+// PLY.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +36,8 @@ std::vector<Rgb> vertex_colors(const Mesh& mesh, const std::vector<Rgb>& per_tri
 
 int run(const std::vector<std::string>& raw) {
   const Arguments args(
-      raw, with_channel_options({"method", "rays", "dmax", "best-views", "rest", "environment", "out"}),
+      raw,
+      with_channel_options({"method", "rays", "dmax", "best-views", "rest", "environment", "out"}),
       {"json"});
   args.expect_positional(1, 1);
   const std::string method = args.value_or("method", "it");
@@ -62,16 +64,18 @@ int run(const std::vector<std::string>& raw) {
     ChannelAnalysis analysis = analyze_from_options(mesh, args);
     if (best > 0) {
       // Viewpoint importance (6.2.1): weight 1 on the k best views, `rest` elsewhere.
-      const auto ids = selected_ids(
-          select_best_views(analysis.channel, {static_cast<std::size_t>(best), 0.0}));
-      analysis.channel = with_input_distribution(
-          std::move(analysis.channel), view_importance(analysis.channel.viewpoint_count(), ids, rest));
+      const auto ids =
+          selected_ids(select_best_views(analysis.channel, {static_cast<std::size_t>(best), 0.0}));
+      analysis.channel =
+          with_input_distribution(std::move(analysis.channel),
+                                  view_importance(analysis.channel.viewpoint_count(), ids, rest));
     }
     triangle_ao = information_ambient_occlusion(analysis.channel);
     if (environment) {
       const std::vector<Rgb> colors = equirectangular_viewpoint_colors(
           analysis.sphere, environment->width, environment->height, environment->rgb);
-      vertex_color_ao = vertex_colors(normalized, color_ambient_occlusion(analysis.channel, colors));
+      vertex_color_ao =
+          vertex_colors(normalized, color_ambient_occlusion(analysis.channel, colors));
     }
   } else {
     const EmbreeScene scene(normalized);
@@ -96,7 +100,8 @@ int run(const std::vector<std::string>& raw) {
   }
 
   if (args.has("json")) {
-    nlohmann::json document{{"method", method}, {"triangle_ao", triangle_ao}, {"vertex_ao", vertex_ao}};
+    nlohmann::json document{
+        {"method", method}, {"triangle_ao", triangle_ao}, {"vertex_ao", vertex_ao}};
     if (!vertex_color_ao.empty()) document["vertex_color_ao"] = vertex_color_ao;
     print_json(document);
     return 0;
@@ -114,8 +119,10 @@ int run(const std::vector<std::string>& raw) {
 
 extern const Command ao_command{
     "ao",
-    "ao MESH [--method it|classic|obscurance] [--rays 64] [--dmax 0.5] [--best-views K] [--rest 0.01] "
+    "ao MESH [--method it|classic|obscurance] [--rays 64] [--dmax 0.5] [--best-views K] [--rest "
+    "0.01] "
     "[--environment sky.png] [--out model.ply] [channel options] [--json]",
-    "ambient occlusion per triangle and vertex: information-theoretic, classic or obscurances", run};
+    "ambient occlusion per triangle and vertex: information-theoretic, classic or obscurances",
+    run};
 
 }  // namespace vp::cli

@@ -1,5 +1,5 @@
-// viewpoint best-views: the N best views (4.1), optionally saliency-driven (5.4), with clusters and a
-// contact sheet.
+// viewpoint best-views: the N best views (4.1), optionally saliency-driven (5.4), with clusters and
+// a contact sheet.
 #include <cstdio>
 
 #include "channel/viewpoint_measures.h"
@@ -45,7 +45,8 @@ int run(const std::vector<std::string>& raw) {
     const EmbreeScene scene(mesh.normalized);
     std::vector<Image> views;
     for (const std::uint32_t id : ids) {
-      const Camera camera = make_viewpoint_camera(analysis.sphere.positions[id], sheet_width, sheet_height);
+      const Camera camera =
+          make_viewpoint_camera(analysis.sphere.positions[id], sheet_width, sheet_height);
       views.push_back(render_view(mesh.normalized, scene, camera));
     }
     write_png(contact_sheet(views, 3), *sheet);
@@ -93,7 +94,8 @@ int run(const std::vector<std::string>& raw) {
 
 extern const Command best_views_command{
     "best-views",
-    "best-views MESH [--count 6] [--ratio 0.1] [--saliency] [--neighbours edge|vertex] [--clusters] "
+    "best-views MESH [--count 6] [--ratio 0.1] [--saliency] [--neighbours edge|vertex] "
+    "[--clusters] "
     "[--sheet views.png] [--size 320x240] [channel options] [--json]",
     "the N most representative views by greedy VMI merging (optionally saliency-driven)", run};
 

@@ -1,4 +1,5 @@
-// viewpoint render: a shaded picture of the mesh from one viewpoint, optionally coloured by a field.
+// viewpoint render: a shaded picture of the mesh from one viewpoint, optionally coloured by a
+// field.
 #include <cstdio>
 
 #include "channel/reversed_channel.h"
@@ -16,8 +17,8 @@ namespace vp::cli {
 namespace {
 
 int run(const std::vector<std::string>& raw) {
-  const Arguments args(raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours"}),
-                       {"json"});
+  const Arguments args(
+      raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours"}), {"json"});
   args.expect_positional(1, 1);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out view.png is required");
@@ -54,7 +55,8 @@ int run(const std::vector<std::string>& raw) {
   std::vector<double> vertex_values;
   if (color == "saliency") {
     vertex_values = area_weighted_vertex_values(
-        normalized, mesh_saliency(analysis->channel, saliency_neighbours(neighbourhood, normalized)));
+        normalized,
+        mesh_saliency(analysis->channel, saliency_neighbours(neighbourhood, normalized)));
   } else if (color == "pmi") {
     vertex_values =
         area_weighted_vertex_values(normalized, polygonal_mutual_information(analysis->channel));

@@ -33,8 +33,9 @@ int run(const std::vector<std::string>& raw) {
   const auto least = std::min_element(per_viewpoint.begin(), per_viewpoint.end());
   std::printf("%s: %zu triangles, mean saliency %.5f, max %.5f\n", mesh.path.c_str(),
               saliency.size(),
-              saliency.empty() ? 0.0 : std::accumulate(saliency.begin(), saliency.end(), 0.0) /
-                                           static_cast<double>(saliency.size()),
+              saliency.empty() ? 0.0
+                               : std::accumulate(saliency.begin(), saliency.end(), 0.0) /
+                                     static_cast<double>(saliency.size()),
               saliency.empty() ? 0.0 : *std::max_element(saliency.begin(), saliency.end()));
   std::printf("most salient viewpoint  %zu  S(v) %.5f\nleast salient viewpoint %zu  S(v) %.5f\n",
               static_cast<std::size_t>(most - per_viewpoint.begin()), *most,

@@ -25,10 +25,12 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
   const ViewpointChannel& channel = analysis.channel;
   const std::size_t count = channel.viewpoint_count();
   if (name == "saliency") {
-    return {viewpoint_saliency(channel, mesh_saliency(channel, saliency_neighbours(neighbourhood, mesh))),
+    return {viewpoint_saliency(channel,
+                               mesh_saliency(channel, saliency_neighbours(neighbourhood, mesh))),
             MeasureSense::higher_is_better};
   }
-  if (name == "vmi") return {all_viewpoint_mutual_information(channel), MeasureSense::lower_is_better};
+  if (name == "vmi")
+    return {all_viewpoint_mutual_information(channel), MeasureSense::lower_is_better};
   std::vector<double> values(count);
   const std::vector<double> areas = triangle_areas(mesh);
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t v) {
@@ -56,7 +58,8 @@ int run(const std::vector<std::string>& raw) {
   const std::string name = args.value_or("measure", "vmi");
   if (name != "vmi" && name != "ve" && name != "vkl" && name != "hm" && name != "saliency" &&
       name != "unstability") {
-    throw UsageError("--measure must be vmi, ve, vkl, hm, saliency or unstability, got '" + name + "'");
+    throw UsageError("--measure must be vmi, ve, vkl, hm, saliency or unstability, got '" + name +
+                     "'");
   }
   const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const ChannelSettings settings = channel_settings_from(args);

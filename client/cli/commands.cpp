@@ -12,13 +12,8 @@ extern const Command sphere_command;
 
 std::span<const Command> all_commands() {
   static const Command commands[] = {
-      analyze_command,
-      best_views_command,
-      tour_command,
-      saliency_command,
-      ao_command,
-      render_command,
-      sphere_command,
+      analyze_command, best_views_command, tour_command,   saliency_command,
+      ao_command,      render_command,     sphere_command,
   };
   return commands;
 }

@@ -53,7 +53,8 @@ inline std::pair<int, int> picture_size(const Arguments& args, const std::string
   char tail = 0;
   if (std::sscanf(text->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 8 || h < 8 || w > 8192 ||
       h > 8192) {
-    throw UsageError("--" + name + " must look like 640x480 (8..8192 per side), got '" + *text + "'");
+    throw UsageError("--" + name + " must look like 640x480 (8..8192 per side), got '" + *text +
+                     "'");
   }
   return {w, h};
 }

@@ -1,4 +1,5 @@
-// Colour ambient occlusion (thesis 6.2.2, eq. 6.2) and the environment image warped onto the sphere.
+// Colour ambient occlusion (thesis 6.2.2, eq. 6.2) and the environment image warped onto the
+// sphere.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,24 +21,26 @@ std::vector<Rgb> color_ambient_occlusion(const ViewpointChannel& channel,
   const std::size_t triangle_count = channel.triangle_count();
 
   // I_a(o,V) row by row: I(o,v) = p(v|o) log p(v|o)/p(v) = p(v|o) log p(o|v)/p(o) (Bayes).
-  tbb::enumerable_thread_specific<std::vector<Rgb>> partial(
-      [&] { return std::vector<Rgb>(triangle_count, Rgb{0, 0, 0}); });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, channel.viewpoint_count()), [&](const auto& range) {
-    auto& sums = partial.local();
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      const auto triangles = channel.conditional.row_triangles(v);
-      const auto probabilities = channel.conditional.row_areas(v);
-      const Rgb& color = viewpoint_colors[v];
-      for (std::size_t k = 0; k < triangles.size(); ++k) {
-        const std::uint32_t o = triangles[k];
-        const double p_o = channel.p_o[o];
-        if (p_o <= 0) continue;
-        const double x = probabilities[k];
-        const double element = channel.p_v[v] * x / p_o * std::log2(x / p_o);
-        for (int a = 0; a < 3; ++a) sums[o][a] += element * (1.0 - color[a]);
-      }
-    }
+  tbb::enumerable_thread_specific<std::vector<Rgb>> partial([&] {
+    return std::vector<Rgb>(triangle_count, Rgb{0, 0, 0});
   });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, channel.viewpoint_count()),
+                    [&](const auto& range) {
+                      auto& sums = partial.local();
+                      for (std::size_t v = range.begin(); v != range.end(); ++v) {
+                        const auto triangles = channel.conditional.row_triangles(v);
+                        const auto probabilities = channel.conditional.row_areas(v);
+                        const Rgb& color = viewpoint_colors[v];
+                        for (std::size_t k = 0; k < triangles.size(); ++k) {
+                          const std::uint32_t o = triangles[k];
+                          const double p_o = channel.p_o[o];
+                          if (p_o <= 0) continue;
+                          const double x = probabilities[k];
+                          const double element = channel.p_v[v] * x / p_o * std::log2(x / p_o);
+                          for (int a = 0; a < 3; ++a) sums[o][a] += element * (1.0 - color[a]);
+                        }
+                      }
+                    });
   std::vector<Rgb> information(triangle_count, Rgb{0, 0, 0});
   partial.combine_each([&](const std::vector<Rgb>& sums) {
     for (std::size_t o = 0; o < triangle_count; ++o) {
@@ -65,8 +68,8 @@ std::vector<Rgb> color_ambient_occlusion(const ViewpointChannel& channel,
   return occlusion;
 }
 
-std::vector<Rgb> equirectangular_viewpoint_colors(const ViewpointSphere& sphere, int width, int height,
-                                                  std::span<const std::uint8_t> rgb) {
+std::vector<Rgb> equirectangular_viewpoint_colors(const ViewpointSphere& sphere, int width,
+                                                  int height, std::span<const std::uint8_t> rgb) {
   if (width <= 0 || height <= 0 ||
       rgb.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3) {
     throw Error(ErrorCode::invalid_argument, "environment image size does not match its pixels");

@@ -1,8 +1,8 @@
 // Classic ambient occlusion (2.14) and obscurances (2.10) by Monte Carlo over the hemisphere.
 //
 // Each ray starts at its own stratified point of the triangle and leaves in a cosine-weighted
-// direction (Malley's method), so the cos(theta)/pi of both integrals is the sampling density and the
-// estimate is the plain mean of V or rho over the rays.
+// direction (Malley's method), so the cos(theta)/pi of both integrals is the sampling density and
+// the estimate is the plain mean of V or rho over the rays.
 #include "occlusion/hemisphere_occlusion.h"
 
 #include <algorithm>
@@ -17,7 +17,8 @@ namespace vp {
 
 namespace {
 
-/// A small counter-based generator (SplitMix64): sample k of triangle t depends only on (seed, t, k).
+/// A small counter-based generator (SplitMix64): sample k of triangle t depends only on (seed, t,
+/// k).
 class SampleGenerator {
  public:
   SampleGenerator(std::uint32_t seed, std::size_t triangle)
@@ -77,7 +78,8 @@ std::vector<double> hemisphere_mean(const Mesh& mesh, const RayCaster& cast,
       const double r = std::sqrt(random.uniform());
       const double phi = 2 * std::numbers::pi * random.uniform();
       const double z = std::sqrt(std::max(0.0, 1 - r * r));
-      const Vec3 direction = r * std::cos(phi) * tangent + r * std::sin(phi) * bitangent + z * normal;
+      const Vec3 direction =
+          r * std::cos(phi) * tangent + r * std::sin(phi) * bitangent + z * normal;
       sum += falloff(cast(origin, direction));
     }
     values[t] = sum / rays;

@@ -11,8 +11,8 @@
 
 namespace vp {
 
-/// Distance from `origin` along the unit `direction` to the first surface hit, +infinity when the ray
-/// escapes. Called from several threads at once.
+/// Distance from `origin` along the unit `direction` to the first surface hit, +infinity when the
+/// ray escapes. Called from several threads at once.
 using RayCaster = std::function<double(const Vec3& origin, const Vec3& direction)>;
 
 struct HemisphereSettings {
@@ -26,7 +26,8 @@ struct HemisphereSettings {
 std::vector<double> hemisphere_ambient_occlusion(const Mesh& mesh, const RayCaster& cast,
                                                  const HemisphereSettings& settings);
 
-/// Obscurance rho(d) = sqrt(min(d / dmax, 1)) of a hit at distance d (Iones et al.), fig. 2.2 shape.
+/// Obscurance rho(d) = sqrt(min(d / dmax, 1)) of a hit at distance d (Iones et al.), fig. 2.2
+/// shape.
 double obscurance_falloff(double distance, double dmax);
 
 /// Obscurances W(x) per triangle, eq. (2.10): the cosine-weighted mean of rho(d) over hemisphere

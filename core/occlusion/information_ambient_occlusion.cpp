@@ -32,8 +32,8 @@ std::vector<double> information_ambient_occlusion(const ViewpointChannel& channe
   return ambient_occlusion_from_information(polygonal_mutual_information(channel), channel.p_o);
 }
 
-std::vector<double> view_importance(std::size_t viewpoint_count, std::span<const std::uint32_t> views,
-                                    double rest) {
+std::vector<double> view_importance(std::size_t viewpoint_count,
+                                    std::span<const std::uint32_t> views, double rest) {
   std::vector<double> importance(viewpoint_count, rest);
   for (const std::uint32_t v : views) {
     VP_CHECK(v < viewpoint_count);

@@ -13,14 +13,15 @@ Rgb8 map_color(ColorMap map, double t) {
     const auto g = static_cast<std::uint8_t>(std::lround(255 * t));
     return {g, g, g};
   }
-  static constexpr std::array<std::array<double, 3>, 5> stops{{
-      {0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}};
+  static constexpr std::array<std::array<double, 3>, 5> stops{
+      {{0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}};
   const double x = t * (stops.size() - 1);
   const std::size_t i = std::min(static_cast<std::size_t>(x), stops.size() - 2);
   const double f = x - static_cast<double>(i);
   Rgb8 color;
   for (int c = 0; c < 3; ++c) {
-    color[c] = static_cast<std::uint8_t>(std::lround(255 * ((1 - f) * stops[i][c] + f * stops[i + 1][c])));
+    color[c] =
+        static_cast<std::uint8_t>(std::lround(255 * ((1 - f) * stops[i][c] + f * stops[i + 1][c])));
   }
   return color;
 }
@@ -48,7 +49,8 @@ std::vector<double> normalize_quantiles(std::span<const double> values, double t
   std::vector<double> t(values.size(), 0.5);
   if (finite.empty()) return t;
   const auto at = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::lround(q * static_cast<double>(finite.size() - 1)));
+    const auto k =
+        static_cast<std::size_t>(std::lround(q * static_cast<double>(finite.size() - 1)));
     std::nth_element(finite.begin(), finite.begin() + static_cast<std::ptrdiff_t>(k), finite.end());
     return finite[k];
   };

@@ -37,7 +37,8 @@ Image decode_png(std::span<const std::uint8_t> bytes) {
     throw Error(ErrorCode::bad_input, std::string("not a readable PNG: ") + header.message);
   }
   constexpr png_uint_32 max_side = 1 << 14;
-  if (header.width == 0 || header.height == 0 || header.width > max_side || header.height > max_side) {
+  if (header.width == 0 || header.height == 0 || header.width > max_side ||
+      header.height > max_side) {
     png_image_free(&header);
     throw Error(ErrorCode::too_large, "PNG larger than 16384 pixels on a side");
   }
@@ -53,7 +54,8 @@ Image decode_png(std::span<const std::uint8_t> bytes) {
 void write_png(const Image& image, const std::filesystem::path& path) {
   const std::vector<std::uint8_t> bytes = encode_png(image);
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
   if (!out) throw Error(ErrorCode::bad_input, "cannot write " + path.string());
 }
 

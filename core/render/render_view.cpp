@@ -2,62 +2,38 @@
 #include "render/render_view.h"
 
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include <tbb/parallel_for.h>
 
 #include "common/error.h"
+#include "occlusion/embree_ray_caster.h"
 
 namespace vp {
 
-namespace {
-
-struct Hit {
-  std::uint32_t triangle = RTC_INVALID_GEOMETRY_ID;
-  double u = 0, v = 0;  ///< barycentric weights of the triangle's second and third vertices
-};
-
-Hit trace(RTCScene scene, const Vec3& origin, const Vec3& direction) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit query{};
-  query.ray.org_x = static_cast<float>(origin.x);
-  query.ray.org_y = static_cast<float>(origin.y);
-  query.ray.org_z = static_cast<float>(origin.z);
-  query.ray.dir_x = static_cast<float>(direction.x);
-  query.ray.dir_y = static_cast<float>(direction.y);
-  query.ray.dir_z = static_cast<float>(direction.z);
-  query.ray.tnear = 0.0f;
-  query.ray.tfar = std::numeric_limits<float>::infinity();
-  query.ray.mask = static_cast<unsigned>(-1);
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &context, &query);
-  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-  return {query.hit.primID, query.hit.u, query.hit.v};
-}
-
-}  // namespace
-
 Image render_view(const Mesh& mesh, const EmbreeScene& scene, const Camera& camera,
                   const RenderOptions& options) {
-  VP_CHECK(options.triangle_values.empty() || options.triangle_values.size() == mesh.triangles.size());
+  VP_CHECK(options.triangle_values.empty() ||
+           options.triangle_values.size() == mesh.triangles.size());
   VP_CHECK(options.vertex_values.empty() || options.vertex_values.size() == mesh.vertices.size());
   const bool per_vertex = !options.vertex_values.empty();
-  const std::span<const double> field = per_vertex ? options.vertex_values : options.triangle_values;
-  const std::vector<double> t = options.normalize ? normalize_quantiles(field, options.quantile_tail)
-                                                  : std::vector<double>(field.begin(), field.end());
+  const std::span<const double> field =
+      per_vertex ? options.vertex_values : options.triangle_values;
+  const std::vector<double> t = options.normalize
+                                    ? normalize_quantiles(field, options.quantile_tail)
+                                    : std::vector<double>(field.begin(), field.end());
 
   Image image(camera.width, camera.height, options.background);
   tbb::parallel_for(0, camera.height, [&](int row) {
     for (int column = 0; column < camera.width; ++column) {
       const Vec3 direction = normalized(pixel_direction(camera, column, row));
-      const Hit hit = trace(scene.scene(), camera.eye, direction);
-      if (hit.triangle == RTC_INVALID_GEOMETRY_ID) continue;
+      const SurfaceHit hit = closest_hit(scene, camera.eye, direction);
+      if (!hit.hit()) continue;
       Rgb8 base = options.surface;
       if (per_vertex) {
         const Triangle& tri = mesh.triangles[hit.triangle];
-        const double value = (1 - hit.u - hit.v) * t[tri[0]] + hit.u * t[tri[1]] + hit.v * t[tri[2]];
+        const double value =
+            (1 - hit.u - hit.v) * t[tri[0]] + hit.u * t[tri[1]] + hit.v * t[tri[2]];
         base = map_color(options.color_map, value);
       } else if (!t.empty()) {
         base = map_color(options.color_map, t[hit.triangle]);
@@ -66,7 +42,8 @@ Image render_view(const Mesh& mesh, const EmbreeScene& scene, const Camera& came
       const double lambert = std::abs(dot(triangle_normal(mesh, hit.triangle), direction));
       const double light = options.shade ? 0.25 + 0.75 * lambert : 1.0;
       Rgb8 color;
-      for (int c = 0; c < 3; ++c) color[c] = static_cast<std::uint8_t>(std::lround(base[c] * light));
+      for (int c = 0; c < 3; ++c)
+        color[c] = static_cast<std::uint8_t>(std::lround(base[c] * light));
       image.set(column, row, color);
     }
   });

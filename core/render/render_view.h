@@ -13,11 +13,13 @@ namespace vp {
 
 struct RenderOptions {
   std::span<const double> triangle_values;  ///< #F values, or empty
-  std::span<const double> vertex_values;    ///< #V values (interpolated), or empty; wins over triangles
+  std::span<const double>
+      vertex_values;  ///< #V values (interpolated), or empty; wins over triangles
   ColorMap color_map = ColorMap::rainbow;
-  bool normalize = true;  ///< rescale the field to [0,1] by its quantiles (else values are used as t)
+  bool normalize =
+      true;  ///< rescale the field to [0,1] by its quantiles (else values are used as t)
   double quantile_tail = 0.01;  ///< with normalize: the field's 1% and 99% quantiles map to 0 and 1
-  bool shade = true;      ///< multiply by a headlight Lambert term
+  bool shade = true;            ///< multiply by a headlight Lambert term
   Rgb8 surface = {200, 200, 205};
   Rgb8 background = {255, 255, 255};
 };

@@ -20,7 +20,8 @@ struct SphereView {
 };
 
 /// The value at unit direction d, interpolated in the icosphere face around the nearest viewpoint.
-double interpolate(const ViewpointSphere& sphere, const std::vector<std::vector<std::uint32_t>>& faces_of,
+double interpolate(const ViewpointSphere& sphere,
+                   const std::vector<std::vector<std::uint32_t>>& faces_of,
                    std::span<const double> t, const Vec3& d) {
   std::uint32_t nearest = 0;
   double best = -2;
@@ -64,7 +65,8 @@ Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> v
     for (const std::uint32_t v : sphere.faces[f]) faces_of[v].push_back(f);
   }
 
-  const SphereView views[2] = {{{1, 0, 0}, {0, 0, 1}, {0, -1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}};
+  const SphereView views[2] = {{{1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
+                               {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}};
   Image image(2 * size, size);
   const double radius = 0.47 * size;
   const double centre = 0.5 * size;
@@ -81,7 +83,8 @@ Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> v
         const Rgb8 base = map_color(ColorMap::rainbow, interpolate(sphere, faces_of, t, d));
         const double light = 0.45 + 0.55 * z;
         Rgb8 color;
-        for (int c = 0; c < 3; ++c) color[c] = static_cast<std::uint8_t>(std::lround(base[c] * light));
+        for (int c = 0; c < 3; ++c)
+          color[c] = static_cast<std::uint8_t>(std::lround(base[c] * light));
         image.set(half * size + column, row, color);
       }
     });
@@ -94,8 +97,10 @@ Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> v
       const double px = half * size + centre + radius * dot(p, view.right);
       const double py = centre - radius * dot(p, view.up);
       for (int row = static_cast<int>(py - dot_radius - 2); row <= py + dot_radius + 2; ++row) {
-        for (int column = static_cast<int>(px - dot_radius - 2); column <= px + dot_radius + 2; ++column) {
-          if (row < 0 || row >= size || column < half * size || column >= (half + 1) * size) continue;
+        for (int column = static_cast<int>(px - dot_radius - 2); column <= px + dot_radius + 2;
+             ++column) {
+          if (row < 0 || row >= size || column < half * size || column >= (half + 1) * size)
+            continue;
           const double distance = std::hypot(column + 0.5 - px, row + 0.5 - py);
           if (distance <= dot_radius) {
             image.set(column, row, {0, 0, 0});

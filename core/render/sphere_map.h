@@ -1,7 +1,8 @@
 #pragma once
 // A measure on the viewpoint sphere as a picture: two orthographic views of the sphere, from -Y and
-// from +Y (Z up), as the thesis's figures show them, coloured red for the best and blue for the worst
-// values in the measure's sense, interpolated over the icosphere faces, with marked viewpoints.
+// from +Y (Z up), as the thesis's figures show them, coloured red for the best and blue for the
+// worst values in the measure's sense, interpolated over the icosphere faces, with marked
+// viewpoints.
 #include <cstdint>
 #include <span>
 
@@ -12,7 +13,8 @@ namespace vp {
 
 enum class MeasureSense { lower_is_better, higher_is_better };
 
-/// #N `values` on `sphere`, `size` pixels per view (the image is 2*size x size); `marked` ids get dots.
+/// #N `values` on `sphere`, `size` pixels per view (the image is 2*size x size); `marked` ids get
+/// dots.
 Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> values,
                         MeasureSense sense, std::span<const std::uint32_t> marked = {},
                         int size = 320);

@@ -74,27 +74,29 @@ std::vector<double> shared_viewpoint_sums(const ViewpointChannel& channel,
   const ProjectedAreas& rows = channel.conditional;
   tbb::enumerable_thread_specific<Workspace> workspaces(
       [&] { return Workspace(channel.triangle_count(), pairs.pair_count()); });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, channel.viewpoint_count()), [&](const auto& range) {
-    Workspace& work = workspaces.local();
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
-      const double p_v = channel.p_v[v];
-      const auto triangles = rows.row_triangles(v);
-      const auto probabilities = rows.row_areas(v);
-      if (p_v <= 0 || triangles.empty()) continue;
-      for (std::size_t k = 0; k < triangles.size(); ++k) work.row[triangles[k]] = probabilities[k];
-      for (std::size_t k = 0; k < triangles.size(); ++k) {
-        const std::uint32_t o = triangles[k];
-        const double x = probabilities[k];
-        for (std::uint64_t e = pairs.offsets[o]; e < pairs.offsets[o + 1]; ++e) {
-          const double y = work.row[pairs.partners[e]];
-          if (y <= 0) continue;
-          const double s = x + y;
-          work.pair_sums[e] += p_v * (x * std::log2(x / s) + y * std::log2(y / s));
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, channel.viewpoint_count()), [&](const auto& range) {
+        Workspace& work = workspaces.local();
+        for (std::size_t v = range.begin(); v != range.end(); ++v) {
+          const double p_v = channel.p_v[v];
+          const auto triangles = rows.row_triangles(v);
+          const auto probabilities = rows.row_areas(v);
+          if (p_v <= 0 || triangles.empty()) continue;
+          for (std::size_t k = 0; k < triangles.size(); ++k)
+            work.row[triangles[k]] = probabilities[k];
+          for (std::size_t k = 0; k < triangles.size(); ++k) {
+            const std::uint32_t o = triangles[k];
+            const double x = probabilities[k];
+            for (std::uint64_t e = pairs.offsets[o]; e < pairs.offsets[o + 1]; ++e) {
+              const double y = work.row[pairs.partners[e]];
+              if (y <= 0) continue;
+              const double s = x + y;
+              work.pair_sums[e] += p_v * (x * std::log2(x / s) + y * std::log2(y / s));
+            }
+          }
+          for (const std::uint32_t o : triangles) work.row[o] = 0.0f;
         }
-      }
-      for (const std::uint32_t o : triangles) work.row[o] = 0.0f;
-    }
-  });
+      });
   std::vector<double> sums(pairs.pair_count(), 0.0);
   workspaces.combine_each([&](const Workspace& work) {
     for (std::size_t e = 0; e < sums.size(); ++e) sums[e] += work.pair_sums[e];
@@ -121,8 +123,8 @@ std::vector<double> mesh_saliency(const ViewpointChannel& channel,
         dissimilarity[e] = 0;
         continue;
       }
-      const double d = entropy_term(p_i / merged) + entropy_term(p_j / merged) +
-                       dissimilarity[e] / merged;
+      const double d =
+          entropy_term(p_i / merged) + entropy_term(p_j / merged) + dissimilarity[e] / merged;
       dissimilarity[e] = std::max(d, 0.0);  // JS >= 0; clamp rounding only
     }
   });

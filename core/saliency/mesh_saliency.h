@@ -18,7 +18,8 @@ double polygonal_dissimilarity(const ViewpointChannel& channel, std::uint32_t oi
 
 /// The same dissimilarity as the Jensen-Shannon divergence of p(V|oi) and p(V|oj) with weights
 /// p(oi)/p(ô) and p(oj)/p(ô), eq. (5.5).
-double polygonal_dissimilarity_js(const ViewpointChannel& channel, std::uint32_t oi, std::uint32_t oj);
+double polygonal_dissimilarity_js(const ViewpointChannel& channel, std::uint32_t oi,
+                                  std::uint32_t oj);
 
 /// Mesh saliency S(o,V) of every triangle (#F values >= 0), eq. (5.6): the mean polygonal
 /// dissimilarity between o and its neighbours. `neighbours` holds #F lists of triangle ids (from

@@ -23,7 +23,8 @@ MergeWeights merge_weights(const ViewpointChannel& channel, std::uint32_t oi, st
 
 }  // namespace
 
-double polygonal_dissimilarity(const ViewpointChannel& channel, std::uint32_t oi, std::uint32_t oj) {
+double polygonal_dissimilarity(const ViewpointChannel& channel, std::uint32_t oi,
+                               std::uint32_t oj) {
   const MergeWeights w = merge_weights(channel, oi, oj);
   if (w.wi == 0 || w.wj == 0) return 0;  // an unseen polygon adds nothing to the merge
   const std::vector<double> vi = viewpoint_given_polygon(channel, oi);

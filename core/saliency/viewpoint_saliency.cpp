@@ -1,4 +1,5 @@
-// Viewpoint saliency (thesis 5.3, eq. 5.7): polygon saliency carried to the viewpoints through p(v|o).
+// Viewpoint saliency (thesis 5.3, eq. 5.7): polygon saliency carried to the viewpoints through
+// p(v|o).
 #include <tbb/parallel_for.h>
 
 #include "common/error.h"

@@ -83,9 +83,9 @@ class TargetMerge {
 };
 
 template <class Merge>
-BestViewSelection greedy_selection(const ViewpointChannel& channel, const BestViewSettings& settings,
-                                   Merge& merge, const std::vector<double>& single_view,
-                                   double total) {
+BestViewSelection greedy_selection(const ViewpointChannel& channel,
+                                   const BestViewSettings& settings, Merge& merge,
+                                   const std::vector<double>& single_view, double total) {
   const std::size_t count = channel.viewpoint_count();
   BestViewSelection selection;
   selection.total = total;
@@ -121,7 +121,8 @@ BestViewSelection select_best_views(const ViewpointChannel& channel,
                           channel_totals(channel).I_VO);
 }
 
-BestViewSelection select_best_views(const ViewpointChannel& channel, const BestViewSettings& settings,
+BestViewSelection select_best_views(const ViewpointChannel& channel,
+                                    const BestViewSettings& settings,
                                     std::span<const double> target) {
   VP_CHECK(target.size() == channel.triangle_count());
   // Single-view EVMI I'(v,O) is the divergence of a merge of v alone; I'(V,O) their p(v) average.

@@ -30,12 +30,14 @@ struct BestViewSelection {
 
 /// Greedy N best views (4.1): each step adds the viewpoint that minimizes I(v^,O). Viewpoints with
 /// p(v) = 0 are never selected.
-BestViewSelection select_best_views(const ViewpointChannel& channel, const BestViewSettings& settings);
+BestViewSelection select_best_views(const ViewpointChannel& channel,
+                                    const BestViewSettings& settings);
 
 /// The same selection against a target distribution p'(O) in place of p(O): with the
 /// importance-weighted target of (5.9) this is the saliency-driven selection of 5.4, minimizing the
 /// EVMI I'(v^,O) of (5.8). Polygons with p'(o) = 0 are left out. `target` #F values summing to 1.
-BestViewSelection select_best_views(const ViewpointChannel& channel, const BestViewSettings& settings,
+BestViewSelection select_best_views(const ViewpointChannel& channel,
+                                    const BestViewSettings& settings,
                                     std::span<const double> target);
 
 }  // namespace vp

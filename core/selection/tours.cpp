@@ -13,7 +13,8 @@ namespace vp {
 namespace {
 
 /// VMI-ratio of the merge of path[0..k] for every k.
-std::vector<double> merged_ratios(const ViewpointChannel& channel, std::span<const std::uint32_t> path) {
+std::vector<double> merged_ratios(const ViewpointChannel& channel,
+                                  std::span<const std::uint32_t> path) {
   const double total = channel_totals(channel).I_VO;
   MergedViewpoint merged = empty_merge(channel.triangle_count());
   std::vector<double> ratios;
@@ -59,10 +60,11 @@ Tour guided_tour(const ViewpointChannel& channel, const ViewpointSphere& sphere,
     std::erase_if(remaining, [&](std::uint32_t v) { return visited[v] != 0; });
     if (remaining.empty()) break;
     // Next target: the remaining best view nearest to the last one reached (3.9).
-    const auto target_it = std::min_element(remaining.begin(), remaining.end(), [&](auto a, auto b) {
-      return viewpoint_dissimilarity_js(channel, last_reached, a) <
-             viewpoint_dissimilarity_js(channel, last_reached, b);
-    });
+    const auto target_it =
+        std::min_element(remaining.begin(), remaining.end(), [&](auto a, auto b) {
+          return viewpoint_dissimilarity_js(channel, last_reached, a) <
+                 viewpoint_dissimilarity_js(channel, last_reached, b);
+        });
     const std::uint32_t target = *target_it;
     remaining.erase(target_it);
 

@@ -30,8 +30,8 @@ struct ExploratoryTourSettings {
 };
 
 /// Exploratory tour (4.2.2): starts at the best view (minimum I(v,O)) and moves to the unvisited
-/// neighbour whose merge with all visited viewpoints has the least I(v^,O), i.e. the most novel one,
-/// until the VMI-ratio falls below the threshold or every neighbour has been visited.
+/// neighbour whose merge with all visited viewpoints has the least I(v^,O), i.e. the most novel
+/// one, until the VMI-ratio falls below the threshold or every neighbour has been visited.
 Tour exploratory_tour(const ViewpointChannel& channel, const ViewpointSphere& sphere,
                       const ExploratoryTourSettings& settings);
 

@@ -56,7 +56,9 @@ struct Fixture {
     append_mesh(shape, torus);
     write_obj(shape, mesh);
   }
-  std::string with(const std::string& command) const { return command + " " + mesh.string() + small; }
+  std::string with(const std::string& command) const {
+    return command + " " + mesh.string() + small;
+  }
 };
 
 const Fixture& fixture() {
@@ -141,8 +143,8 @@ TEST(CliAo, EveryMethodGivesTriangleAndVertexValuesAndAPly) {
   const auto& f = fixture();
   for (const std::string method : {"it", "classic", "obscurance"}) {
     const auto ply = f.dir / ("ao_" + method + ".ply");
-    const auto doc = json_of(f.with("ao") + " --method " + method + " --rays 16 --json --out " +
-                             ply.string());
+    const auto doc =
+        json_of(f.with("ao") + " --method " + method + " --rays 16 --json --out " + ply.string());
     ASSERT_EQ(doc["triangle_ao"].size(), f.shape.triangles.size()) << method;
     ASSERT_EQ(doc["vertex_ao"].size(), f.shape.vertices.size()) << method;
     for (const auto& a : doc["vertex_ao"]) {
@@ -167,14 +169,20 @@ TEST(CliAo, ColourFromAnEnvironmentImage) {
   ASSERT_EQ(doc["vertex_color_ao"].size(), f.shape.vertices.size());
   EXPECT_EQ(doc["vertex_color_ao"][0].size(), 3u);
   const auto garbage = f.dir / "garbage.png";
-  { std::FILE* out = std::fopen(garbage.c_str(), "wb"); std::fputs("not a png", out); std::fclose(out); }
+  {
+    std::FILE* out = std::fopen(garbage.c_str(), "wb");
+    std::fputs("not a png", out);
+    std::fclose(out);
+  }
   EXPECT_EQ(viewpoint(f.with("ao") + " --environment " + garbage.string()).status, 1);
 }
 
 TEST(CliPictures, RenderAndSphereWritePngsOfTheRequestedSize) {
   const auto& f = fixture();
   const auto view = f.dir / "view.png";
-  ASSERT_EQ(viewpoint(f.with("render") + " --viewpoint 5 --size 120x90 --out " + view.string()).status, 0);
+  ASSERT_EQ(
+      viewpoint(f.with("render") + " --viewpoint 5 --size 120x90 --out " + view.string()).status,
+      0);
   Image image = read_png(view);
   EXPECT_EQ(image.width, 120);
   EXPECT_EQ(image.height, 90);
@@ -192,9 +200,10 @@ TEST(CliPictures, RenderAndSphereWritePngsOfTheRequestedSize) {
 
   const auto map = f.dir / "map.png";
   for (const std::string measure : {"vmi", "ve", "vkl", "hm", "saliency", "unstability"}) {
-    ASSERT_EQ(viewpoint(f.with("sphere") + " --measure " + measure + " --size 64 --out " + map.string())
-                  .status,
-              0)
+    ASSERT_EQ(
+        viewpoint(f.with("sphere") + " --measure " + measure + " --size 64 --out " + map.string())
+            .status,
+        0)
         << measure;
     image = read_png(map);
     EXPECT_EQ(image.width, 128);

@@ -72,7 +72,8 @@ TEST(Obscurances, FollowTheDistanceFalloff) {
 TEST(HemisphereOcclusion, SamplingIsDeterministic) {
   const Mesh mesh = make_icosphere(1);
   const RayCaster half = [](const Vec3&, const Vec3& d) { return d.x > 0 ? 1.0 : escape; };
-  EXPECT_EQ(hemisphere_ambient_occlusion(mesh, half, {}), hemisphere_ambient_occlusion(mesh, half, {}));
+  EXPECT_EQ(hemisphere_ambient_occlusion(mesh, half, {}),
+            hemisphere_ambient_occlusion(mesh, half, {}));
 }
 
 TEST(HemisphereOcclusion, CupCavityIsMoreOccludedThanItsOutside) {

@@ -65,9 +65,11 @@ TEST(ColorAmbientOcclusion, BlackEnvironmentGivesTheGreyOcclusion) {
   const ViewpointChannel channel =
       make_channel(test::random_projected_areas(20, 40, 0.4, 6), InputDistribution::area);
   const std::vector<double> grey = information_ambient_occlusion(channel);
-  const std::vector<Rgb> black = color_ambient_occlusion(channel, std::vector<Rgb>(20, Rgb{0, 0, 0}));
+  const std::vector<Rgb> black =
+      color_ambient_occlusion(channel, std::vector<Rgb>(20, Rgb{0, 0, 0}));
   // Uniform grey light c: I_a = (1 - c) I(o,V) <= I(o,V), so each channel is at least as open.
-  const std::vector<Rgb> lit = color_ambient_occlusion(channel, std::vector<Rgb>(20, Rgb{0.2, 0.5, 0.8}));
+  const std::vector<Rgb> lit =
+      color_ambient_occlusion(channel, std::vector<Rgb>(20, Rgb{0.2, 0.5, 0.8}));
   for (std::size_t o = 0; o < grey.size(); ++o) {
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(black[o][a], grey[o], 1e-9);
     if (channel.p_o[o] <= 0) continue;

@@ -111,7 +111,7 @@ TEST(SphereMap, TwoViewsColouredWithMarks) {
   EXPECT_EQ(decoded.width, 200);
   EXPECT_EQ(decoded.height, 100);
   EXPECT_EQ(decoded.at(0, 0), (Rgb8{255, 255, 255}));
-  EXPECT_EQ(decoded.at(50, 50), (Rgb8{0, 0, 0}));  // the mark at -Y, centre of the first view
+  EXPECT_EQ(decoded.at(50, 50), (Rgb8{0, 0, 0}));   // the mark at -Y, centre of the first view
   EXPECT_NE(decoded.at(150, 50), (Rgb8{0, 0, 0}));  // not visible from +Y
   // Higher is better: red near the top (+Z), blue near the bottom.
   const Rgb8 top = decoded.at(50, 10);

@@ -13,7 +13,8 @@
 namespace vp {
 namespace {
 
-ViewpointChannel random_channel(std::uint32_t seed, InputDistribution input = InputDistribution::area) {
+ViewpointChannel random_channel(std::uint32_t seed,
+                                InputDistribution input = InputDistribution::area) {
   return make_channel(test::random_projected_areas(20, 40, 0.4, seed), input);
 }
 
@@ -52,7 +53,8 @@ TEST(PolygonalDissimilarity, IsSymmetricAndZeroForProportionalColumns) {
   areas.triangle_count = 3;
   areas.view_solid_angle = 1;
   areas.row_offsets = {0};
-  const float rows[4][3] = {{0.2f, 0.1f, 0.3f}, {0.4f, 0.2f, 0.0f}, {0.0f, 0.0f, 0.5f}, {0.6f, 0.3f, 0.1f}};
+  const float rows[4][3] = {
+      {0.2f, 0.1f, 0.3f}, {0.4f, 0.2f, 0.0f}, {0.0f, 0.0f, 0.5f}, {0.6f, 0.3f, 0.1f}};
   for (const auto& row : rows) {
     for (std::uint32_t o = 0; o < 3; ++o) {
       if (row[o] > 0) {
@@ -65,7 +67,8 @@ TEST(PolygonalDissimilarity, IsSymmetricAndZeroForProportionalColumns) {
   const ViewpointChannel channel = make_channel(areas, InputDistribution::uniform);
   EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 1), 0.0, 1e-7);
   EXPECT_GT(polygonal_dissimilarity_js(channel, 0, 2), 0.01);
-  EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 2), polygonal_dissimilarity_js(channel, 2, 0), 1e-12);
+  EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 2), polygonal_dissimilarity_js(channel, 2, 0),
+              1e-12);
 }
 
 TEST(ReversedChannel, PolygonalInformationAveragesToChannelInformation) {
@@ -83,7 +86,8 @@ TEST(MeshSaliency, IsTheMeanDissimilarityToTheNeighbours) {
   ASSERT_EQ(saliency.size(), channel.triangle_count());
   for (std::uint32_t o = 0; o < saliency.size(); ++o) {
     double expected = 0;
-    for (const std::uint32_t n : neighbours[o]) expected += polygonal_dissimilarity_js(channel, o, n);
+    for (const std::uint32_t n : neighbours[o])
+      expected += polygonal_dissimilarity_js(channel, o, n);
     expected /= static_cast<double>(neighbours[o].size());
     EXPECT_NEAR(saliency[o], expected, 1e-9) << o;
     EXPECT_GE(saliency[o], 0.0);
@@ -104,7 +108,8 @@ TEST(MeshSaliency, TriangleWithoutNeighboursHasZeroSaliency) {
 TEST(ViewpointSaliency, PreservesTotalSaliencyOfSeenPolygons) {
   // sum_v p(v|o) = 1 for every seen polygon, so sum_v S(v) = sum_o S(o) over seen polygons (5.7).
   const ViewpointChannel channel = random_channel(9);
-  const std::vector<double> polygon = mesh_saliency(channel, ring_neighbours(channel.triangle_count()));
+  const std::vector<double> polygon =
+      mesh_saliency(channel, ring_neighbours(channel.triangle_count()));
   const std::vector<double> per_viewpoint = viewpoint_saliency(channel, polygon);
   ASSERT_EQ(per_viewpoint.size(), channel.viewpoint_count());
   double seen_total = 0;
@@ -141,8 +146,9 @@ TEST(ExtendedViewpointMutualInformation, LeavesZeroImportancePolygonsOut) {
     EXPECT_TRUE(std::isfinite(evmi[v]));
     EXPECT_NEAR(evmi[v], evmi_scaled[v], 1e-9);
   }
-  EXPECT_THROW(extended_target_distribution(channel, std::vector<double>(channel.triangle_count(), 0.0)),
-               Error);
+  EXPECT_THROW(
+      extended_target_distribution(channel, std::vector<double>(channel.triangle_count(), 0.0)),
+      Error);
 }
 
 }  // namespace

@@ -70,7 +70,8 @@ TEST(ExploratoryTour, EachStepIsTheMostNovelNeighbour) {
     merge_into(merged, channel, tour.path[k]);
     const double chosen = merged_mutual_information_with(merged, channel, tour.path[k + 1]);
     for (const std::uint32_t n : analysis.sphere.neighbours[tour.path[k]]) {
-      if (std::find(tour.path.begin(), tour.path.begin() + k + 1, n) != tour.path.begin() + k + 1) continue;
+      if (std::find(tour.path.begin(), tour.path.begin() + k + 1, n) != tour.path.begin() + k + 1)
+        continue;
       EXPECT_LE(chosen, merged_mutual_information_with(merged, channel, n) + 1e-12);
     }
   }

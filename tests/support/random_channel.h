@@ -19,7 +19,8 @@ inline ProjectedAreas random_projected_areas(std::size_t viewpoints, std::size_t
   areas.view_solid_angle = 1.0;
   areas.row_offsets.push_back(0);
   for (std::size_t v = 0; v < viewpoints; ++v) {
-    const std::size_t forced = static_cast<std::size_t>(unit(random) * static_cast<double>(triangles));
+    const std::size_t forced =
+        static_cast<std::size_t>(unit(random) * static_cast<double>(triangles));
     for (std::size_t o = 0; o < triangles; ++o) {
       if (o != forced && unit(random) >= density) continue;
       areas.triangles.push_back(static_cast<std::uint32_t>(o));
