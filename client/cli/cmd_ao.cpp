@@ -49,6 +49,7 @@ int run(const std::vector<std::string>& raw) {
   }
   HemisphereSettings hemisphere;
   hemisphere.rays_per_triangle = static_cast<int>(args.integer_or("rays", 64, 1, 1 << 16));
+  // dmax is in the units of the normalized mesh (bounding sphere of radius 1).
   const double dmax = args.number_or("dmax", 0.5, 1e-6, 1e6);
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const Mesh& normalized = mesh.normalized;

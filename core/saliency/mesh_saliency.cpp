@@ -40,6 +40,7 @@ PolygonPairs make_pairs(std::size_t triangle_count,
   std::vector<std::vector<std::uint32_t>> rows(triangle_count);
   for (std::uint32_t o = 0; o < neighbours.size(); ++o) {
     for (const std::uint32_t n : neighbours[o]) {
+      VP_CHECK(n < triangle_count);
       if (n == o) continue;
       rows[std::min(o, n)].push_back(std::max(o, n));
     }

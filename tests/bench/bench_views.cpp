@@ -154,6 +154,7 @@ void million_triangles(const std::string& name, const Mesh& mesh) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   std::size_t ao_viewpoints = 162;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--ao-viewpoints") == 0) ao_viewpoints = std::stoul(argv[i + 1]);

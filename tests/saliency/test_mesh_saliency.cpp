@@ -1,14 +1,17 @@
 // Properties of the polygon side of the channel (thesis ch. 5) on hand-made projected areas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "channel/reversed_channel.h"
 #include "channel/viewpoint_measures.h"
 #include "common/error.h"
+#include "mesh/adjacency.h"
 #include "saliency/mesh_saliency.h"
 #include "support/random_channel.h"
+#include "support/small_channel.h"
 
 namespace vp {
 namespace {
@@ -149,6 +152,40 @@ TEST(ExtendedViewpointMutualInformation, LeavesZeroImportancePolygonsOut) {
   EXPECT_THROW(
       extended_target_distribution(channel, std::vector<double>(channel.triangle_count(), 0.0)),
       Error);
+}
+
+TEST(MeshSaliency, CreasesOfABoxAreMoreSalientThanItsFaces) {
+  // Neighbours across a cube edge see different halves of the sphere; neighbours inside a face
+  // see nearly the same viewpoints (5.6: the centre of a smooth region has low saliency).
+  const Mesh box = make_box(1, 1, 1, 6);
+  const ChannelAnalysis analysis = test::small_analysis(normalize_to_unit_sphere(box));
+  const std::vector<double> saliency =
+      mesh_saliency(analysis.channel, edge_adjacent_triangles(box));
+  double crease = 0, flat = 0;
+  std::size_t creases = 0, flats = 0;
+  const auto extremes = [](const Vec3& p) {  // coordinates at +-1: 1 on a face, 2 on a cube edge
+    return (std::abs(std::abs(p.x) - 1) < 1e-9) + (std::abs(std::abs(p.y) - 1) < 1e-9) +
+           (std::abs(std::abs(p.z) - 1) < 1e-9);
+  };
+  for (std::size_t t = 0; t < box.triangles.size(); ++t) {
+    EXPECT_GE(saliency[t], 0.0);
+    int on_cube_edge = 0;
+    for (const std::uint32_t v : box.triangles[t]) on_cube_edge += extremes(box.vertices[v]) >= 2;
+    // Distance of the centroid to its face's border: the smallest 1 - |c| besides the face's own.
+    const Vec3 c = triangle_centroid(box, t);
+    double gaps[3] = {1 - std::abs(c.x), 1 - std::abs(c.y), 1 - std::abs(c.z)};
+    std::sort(gaps, gaps + 3);
+    if (on_cube_edge == 2) {
+      crease += saliency[t];
+      ++creases;
+    } else if (gaps[1] > 0.5) {
+      flat += saliency[t];
+      ++flats;
+    }
+  }
+  ASSERT_GT(creases, 0u);
+  ASSERT_GT(flats, 0u);
+  EXPECT_GT(crease / creases, 5 * flat / flats);
 }
 
 }  // namespace
