@@ -2,7 +2,8 @@
 // thesis's settings, mesh saliency, information-theoretic AO of both estimators against a
 // 2560x1920 image reference, and per-vertex AO on a ~1M-triangle mesh (time, peak memory).
 //
-// usage: bench_views [--ao-viewpoints N]   (the AO comparison uses 162 viewpoints unless told)
+// usage: bench_views [--ao-viewpoints N] [--only views|ao|million]
+// (the AO comparison uses 162 viewpoints unless told; --only runs one part)
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -121,34 +122,33 @@ void ao_estimators(const std::string& name, const Mesh& mesh, std::size_t viewpo
 void million_triangles(const std::string& name, const Mesh& mesh) {
   std::printf("%s: %zu triangles, %zu vertices\n", name.c_str(), mesh.triangles.size(),
               mesh.vertices.size());
-  for (const Estimator estimator : {Estimator::image, Estimator::object}) {
-    bench::reset_peak_memory();
-    double start = bench::now_seconds();
-    const ChannelAnalysis analysis = analyze_channel(mesh, settings_of(642, estimator, 640, 480));
-    const double channel_seconds = bench::now_seconds() - start;
-    start = bench::now_seconds();
-    const std::vector<double> vertex_ao =
-        area_weighted_vertex_values(mesh, information_ambient_occlusion(analysis.channel));
-    const double ao_seconds = bench::now_seconds() - start;
-    start = bench::now_seconds();
-    const std::vector<double> saliency =
-        mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
-    const double saliency_seconds = bench::now_seconds() - start;
-    std::printf(
-        "  %s estimator, 642 viewpoints: channel %.1f s, per-vertex IT AO %.2f s, "
-        "saliency %.2f s, peak memory %.0f MiB (%zu nonzeros)\n",
-        estimator == Estimator::image ? "image 640x480" : "object 16 samples", channel_seconds,
-        ao_seconds, saliency_seconds, bench::peak_memory_mib(),
-        analysis.channel.conditional.triangles.size());
-    (void)vertex_ao;
-  }
+  // The image estimator: the object estimator casts #F x samples rays per viewpoint, too many here.
+  bench::reset_peak_memory();
+  double start = bench::now_seconds();
+  const ChannelAnalysis analysis =
+      analyze_channel(mesh, settings_of(642, Estimator::image, 640, 480));
+  const double channel_seconds = bench::now_seconds() - start;
+  start = bench::now_seconds();
+  const std::vector<double> vertex_ao =
+      area_weighted_vertex_values(mesh, information_ambient_occlusion(analysis.channel));
+  const double ao_seconds = bench::now_seconds() - start;
+  start = bench::now_seconds();
+  const std::vector<double> saliency =
+      mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
+  const double saliency_seconds = bench::now_seconds() - start;
+  std::printf(
+      "  image 640x480, 642 viewpoints: channel %.1f s, per-vertex IT AO %.2f s (%zu values), "
+      "mesh saliency %.2f s, peak memory %.0f MiB (%zu nonzeros)\n",
+      channel_seconds, ao_seconds, vertex_ao.size(), saliency_seconds, bench::peak_memory_mib(),
+      analysis.channel.conditional.triangles.size());
   const EmbreeScene scene(mesh);
   HemisphereSettings hemisphere;
   hemisphere.rays_per_triangle = 16;
-  const double start = bench::now_seconds();
+  start = bench::now_seconds();
   const std::vector<double> classic = area_weighted_vertex_values(
       mesh, hemisphere_ambient_occlusion(mesh, embree_ray_caster(scene), hemisphere));
-  std::printf("  classic AO, 16 rays/triangle: %.2f s\n", bench::now_seconds() - start);
+  std::printf("  classic AO, 16 rays/triangle: %.2f s (%zu values)\n", bench::now_seconds() - start,
+              classic.size());
 }
 
 }  // namespace
@@ -156,20 +156,26 @@ void million_triangles(const std::string& name, const Mesh& mesh) {
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   std::size_t ao_viewpoints = 162;
+  std::string only;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--ao-viewpoints") == 0) ao_viewpoints = std::stoul(argv[i + 1]);
+    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
   }
+  const auto part = [&](const char* name) { return only.empty() || only == name; };
   const auto armadillo = bench::shared_data("classic/armadillo.off");
   const auto dragon = bench::shared_data("classic/ChineseDragon-10kv.off");
   if (!armadillo || !dragon) {
     std::printf("skipped: ../shared/data/classic (armadillo.off, ChineseDragon-10kv.off) absent\n");
   } else {
     const Mesh armadillo_mesh = normalize_to_unit_sphere(load_mesh_file(*armadillo).mesh);
-    best_views_and_saliency("armadillo", armadillo_mesh);
-    best_views_and_saliency("chinese dragon",
-                            normalize_to_unit_sphere(load_mesh_file(*dragon).mesh));
-    ao_estimators("armadillo", armadillo_mesh, ao_viewpoints);
+    if (part("views")) {
+      best_views_and_saliency("armadillo", armadillo_mesh);
+      best_views_and_saliency("chinese dragon",
+                              normalize_to_unit_sphere(load_mesh_file(*dragon).mesh));
+    }
+    if (part("ao")) ao_estimators("armadillo", armadillo_mesh, ao_viewpoints);
   }
+  if (!part("million")) return 0;
   if (const auto igea = bench::shared_data("classic/igea.ply")) {
     million_triangles("igea subdivided",
                       normalize_to_unit_sphere(subdivide_midpoint(load_mesh_file(*igea).mesh)));
