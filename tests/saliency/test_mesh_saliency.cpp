@@ -1,19 +1,23 @@
 // Properties of the polygon side of the channel (thesis ch. 5) on hand-made projected areas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "channel/reversed_channel.h"
 #include "channel/viewpoint_measures.h"
 #include "common/error.h"
+#include "mesh/adjacency.h"
 #include "saliency/mesh_saliency.h"
 #include "support/random_channel.h"
+#include "support/small_channel.h"
 
 namespace vp {
 namespace {
 
-ViewpointChannel random_channel(std::uint32_t seed, InputDistribution input = InputDistribution::area) {
+ViewpointChannel random_channel(std::uint32_t seed,
+                                InputDistribution input = InputDistribution::area) {
   return make_channel(test::random_projected_areas(20, 40, 0.4, seed), input);
 }
 
@@ -52,7 +56,8 @@ TEST(PolygonalDissimilarity, IsSymmetricAndZeroForProportionalColumns) {
   areas.triangle_count = 3;
   areas.view_solid_angle = 1;
   areas.row_offsets = {0};
-  const float rows[4][3] = {{0.2f, 0.1f, 0.3f}, {0.4f, 0.2f, 0.0f}, {0.0f, 0.0f, 0.5f}, {0.6f, 0.3f, 0.1f}};
+  const float rows[4][3] = {
+      {0.2f, 0.1f, 0.3f}, {0.4f, 0.2f, 0.0f}, {0.0f, 0.0f, 0.5f}, {0.6f, 0.3f, 0.1f}};
   for (const auto& row : rows) {
     for (std::uint32_t o = 0; o < 3; ++o) {
       if (row[o] > 0) {
@@ -65,7 +70,8 @@ TEST(PolygonalDissimilarity, IsSymmetricAndZeroForProportionalColumns) {
   const ViewpointChannel channel = make_channel(areas, InputDistribution::uniform);
   EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 1), 0.0, 1e-7);
   EXPECT_GT(polygonal_dissimilarity_js(channel, 0, 2), 0.01);
-  EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 2), polygonal_dissimilarity_js(channel, 2, 0), 1e-12);
+  EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 2), polygonal_dissimilarity_js(channel, 2, 0),
+              1e-12);
 }
 
 TEST(ReversedChannel, PolygonalInformationAveragesToChannelInformation) {
@@ -83,7 +89,8 @@ TEST(MeshSaliency, IsTheMeanDissimilarityToTheNeighbours) {
   ASSERT_EQ(saliency.size(), channel.triangle_count());
   for (std::uint32_t o = 0; o < saliency.size(); ++o) {
     double expected = 0;
-    for (const std::uint32_t n : neighbours[o]) expected += polygonal_dissimilarity_js(channel, o, n);
+    for (const std::uint32_t n : neighbours[o])
+      expected += polygonal_dissimilarity_js(channel, o, n);
     expected /= static_cast<double>(neighbours[o].size());
     EXPECT_NEAR(saliency[o], expected, 1e-9) << o;
     EXPECT_GE(saliency[o], 0.0);
@@ -104,7 +111,8 @@ TEST(MeshSaliency, TriangleWithoutNeighboursHasZeroSaliency) {
 TEST(ViewpointSaliency, PreservesTotalSaliencyOfSeenPolygons) {
   // sum_v p(v|o) = 1 for every seen polygon, so sum_v S(v) = sum_o S(o) over seen polygons (5.7).
   const ViewpointChannel channel = random_channel(9);
-  const std::vector<double> polygon = mesh_saliency(channel, ring_neighbours(channel.triangle_count()));
+  const std::vector<double> polygon =
+      mesh_saliency(channel, ring_neighbours(channel.triangle_count()));
   const std::vector<double> per_viewpoint = viewpoint_saliency(channel, polygon);
   ASSERT_EQ(per_viewpoint.size(), channel.viewpoint_count());
   double seen_total = 0;
@@ -141,8 +149,43 @@ TEST(ExtendedViewpointMutualInformation, LeavesZeroImportancePolygonsOut) {
     EXPECT_TRUE(std::isfinite(evmi[v]));
     EXPECT_NEAR(evmi[v], evmi_scaled[v], 1e-9);
   }
-  EXPECT_THROW(extended_target_distribution(channel, std::vector<double>(channel.triangle_count(), 0.0)),
-               Error);
+  EXPECT_THROW(
+      extended_target_distribution(channel, std::vector<double>(channel.triangle_count(), 0.0)),
+      Error);
+}
+
+TEST(MeshSaliency, CreasesOfABoxAreMoreSalientThanItsFaces) {
+  // Neighbours across a cube edge see different halves of the sphere; neighbours inside a face
+  // see nearly the same viewpoints (5.6: the centre of a smooth region has low saliency).
+  const Mesh box = make_box(1, 1, 1, 6);
+  const ChannelAnalysis analysis = test::small_analysis(normalize_to_unit_sphere(box));
+  const std::vector<double> saliency =
+      mesh_saliency(analysis.channel, edge_adjacent_triangles(box));
+  double crease = 0, flat = 0;
+  std::size_t creases = 0, flats = 0;
+  const auto extremes = [](const Vec3& p) {  // coordinates at +-1: 1 on a face, 2 on a cube edge
+    return (std::abs(std::abs(p.x) - 1) < 1e-9) + (std::abs(std::abs(p.y) - 1) < 1e-9) +
+           (std::abs(std::abs(p.z) - 1) < 1e-9);
+  };
+  for (std::size_t t = 0; t < box.triangles.size(); ++t) {
+    EXPECT_GE(saliency[t], 0.0);
+    int on_cube_edge = 0;
+    for (const std::uint32_t v : box.triangles[t]) on_cube_edge += extremes(box.vertices[v]) >= 2;
+    // Distance of the centroid to its face's border: the smallest 1 - |c| besides the face's own.
+    const Vec3 c = triangle_centroid(box, t);
+    double gaps[3] = {1 - std::abs(c.x), 1 - std::abs(c.y), 1 - std::abs(c.z)};
+    std::sort(gaps, gaps + 3);
+    if (on_cube_edge == 2) {
+      crease += saliency[t];
+      ++creases;
+    } else if (gaps[1] > 0.5) {
+      flat += saliency[t];
+      ++flats;
+    }
+  }
+  ASSERT_GT(creases, 0u);
+  ASSERT_GT(flats, 0u);
+  EXPECT_GT(crease / creases, 5 * flat / flats);
 }
 
 }  // namespace
