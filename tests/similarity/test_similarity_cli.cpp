@@ -3,11 +3,7 @@
 // itself, and bad input exits 1.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,29 +11,11 @@
 
 #include "mesh/write_mesh.h"
 #include "similarity/shape_families.h"
+#include "support/run_viewpoint.h"
 #include "support/test_paths.h"
 
 namespace vp {
 namespace {
-
-struct CommandRun {
-  int status = -1;
-  std::string out;
-};
-
-CommandRun viewpoint(const std::string& arguments) {
-  const std::string command =
-      (test::binary_dir() / "bin" / "viewpoint").string() + " " + arguments + " 2>/dev/null";
-  CommandRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-    run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
 
 const std::string small = " --viewpoints 162 --resolution 160x120 ";
 
@@ -63,8 +41,9 @@ std::string SimilarityCli::files_;
 
 TEST_F(SimilarityCli, EvalScoresFamiliesAndTheCacheGivesTheSameScores) {
   const std::string cache = (*dir_ / "cache.bin").string();
-  const CommandRun first = viewpoint("eval " + (*dir_ / "families").string() + small + "--cache " +
-                                     cache + " --plot " + (*dir_ / "pr.png").string() + " --json");
+  const test::CommandResult first =
+      test::run_viewpoint("eval " + (*dir_ / "families").string() + small + "--cache " + cache +
+                          " --plot " + (*dir_ / "pr.png").string() + " --json");
   ASSERT_EQ(first.status, 0) << first.out;
   const auto j = nlohmann::json::parse(first.out);
   EXPECT_EQ(j["models"], 16);
@@ -82,8 +61,8 @@ TEST_F(SimilarityCli, EvalScoresFamiliesAndTheCacheGivesTheSameScores) {
   EXPECT_TRUE(std::filesystem::file_size(*dir_ / "pr.png") > 100);
   ASSERT_TRUE(std::filesystem::exists(cache));
 
-  const CommandRun second =
-      viewpoint("eval " + (*dir_ / "families").string() + small + "--cache " + cache + " --json");
+  const test::CommandResult second = test::run_viewpoint("eval " + (*dir_ / "families").string() +
+                                                         small + "--cache " + cache + " --json");
   ASSERT_EQ(second.status, 0);
   EXPECT_EQ(nlohmann::json::parse(second.out)["scores"], j["scores"]);
 }
@@ -95,7 +74,7 @@ TEST_F(SimilarityCli, MapWritesEveryFormatWithTheFirstFourOfEachFamilyInIt) {
   for (const char* ext : {"html", "svg", "png", "json", "csv"}) {
     outs += " --out " + (d / (std::string("report.") + ext)).string();
   }
-  const CommandRun run = viewpoint("map" + files_ + small + outs + " --json");
+  const test::CommandResult run = test::run_viewpoint("map" + files_ + small + outs + " --json");
   ASSERT_EQ(run.status, 0) << run.out;
   const auto j = nlohmann::json::parse(run.out);
   ASSERT_EQ(j["names"].size(), 16u);
@@ -127,7 +106,8 @@ TEST_F(SimilarityCli, MapWritesEveryFormatWithTheFirstFourOfEachFamilyInIt) {
 
 TEST_F(SimilarityCli, CompareIsZeroOnItselfAndRejectsBadInput) {
   const auto chair = (*dir_ / "families" / "chair" / "chair_1.obj").string();
-  const CommandRun same = viewpoint("compare " + chair + " " + chair + small + "--json");
+  const test::CommandResult same =
+      test::run_viewpoint("compare " + chair + " " + chair + small + "--json");
   ASSERT_EQ(same.status, 0);
   const auto j = nlohmann::json::parse(same.out);
   EXPECT_EQ(j["d"], 0.0);
@@ -136,9 +116,9 @@ TEST_F(SimilarityCli, CompareIsZeroOnItselfAndRejectsBadInput) {
 
   const auto garbage = *dir_ / "garbage.obj";
   std::ofstream(garbage) << "this is not a mesh\n";
-  EXPECT_EQ(viewpoint("compare " + chair + " " + garbage.string() + small).status, 1);
-  EXPECT_EQ(viewpoint("compare " + chair + small).status, 2);
-  EXPECT_EQ(viewpoint("compare " + chair + " " + chair + " --search sideways").status, 2);
+  EXPECT_EQ(test::run_viewpoint("compare " + chair + " " + garbage.string() + small).status, 1);
+  EXPECT_EQ(test::run_viewpoint("compare " + chair + small).status, 2);
+  EXPECT_EQ(test::run_viewpoint("compare " + chair + " " + chair + " --search sideways").status, 2);
 }
 
 }  // namespace
