@@ -1,5 +1,6 @@
 vp_test(test_similarity_registration
   SOURCES test_registration.cpp test_sphere_interpolation.cpp test_spherical_harmonics.cpp
+          test_dissimilarity.cpp
   LIBS vp_similarity LABELS unit)
 vp_test(test_similarity_descriptor
   SOURCES test_descriptor.cpp test_retrieval_metrics.cpp test_compute_descriptor.cpp
