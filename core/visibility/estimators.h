@@ -2,6 +2,7 @@
 // The two estimators of a(o,v), one viewpoint at a time, each filling a dense per-thread
 // accumulator.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -26,9 +27,12 @@ struct RowAccumulator {
 void accumulate_image_row(RTCScene scene, const Camera& camera,
                           const std::vector<float>& pixel_omega, RowAccumulator& row);
 
+/// Triangle ids in Z-order of their centroids: occlusion rays cast in this order are coherent.
+std::vector<std::uint32_t> spatial_order(const Mesh& mesh);
+
 /// Object estimator: exact solid angle of each triangle at `eye` times the fraction of its `grid`^2
-/// stratified sample points that are not occluded from `eye`.
-void accumulate_object_row(RTCScene scene, const Mesh& mesh, const Vec3& eye, int grid,
-                           RowAccumulator& row);
+/// stratified sample points that are not occluded from `eye`, triangles visited in `order`.
+void accumulate_object_row(RTCScene scene, const Mesh& mesh, std::span<const std::uint32_t> order,
+                           const Vec3& eye, int grid, RowAccumulator& row);
 
 }  // namespace vp

@@ -61,6 +61,8 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
   const std::vector<float> pixel_omega =
       settings.estimator == Estimator::image ? pixel_solid_angles(reference) : std::vector<float>{};
   const int grid = std::max(1, static_cast<int>(std::lround(std::sqrt(settings.object_samples))));
+  const std::vector<std::uint32_t> order =
+      settings.estimator == Estimator::object ? spatial_order(mesh) : std::vector<std::uint32_t>{};
 
   tbb::enumerable_thread_specific<RowAccumulator> accumulators(
       [&] { return RowAccumulator(mesh.triangles.size()); });
@@ -76,7 +78,7 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
                 make_viewpoint_camera(sphere.positions[v], settings.width, settings.height);
             accumulate_image_row(scene.scene(), camera, pixel_omega, acc);
           } else {
-            accumulate_object_row(scene.scene(), mesh, sphere.positions[v], grid, acc);
+            accumulate_object_row(scene.scene(), mesh, order, sphere.positions[v], grid, acc);
           }
           rows[v] = take_row(acc);
           const std::size_t finished = ++done;
