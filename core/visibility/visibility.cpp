@@ -23,14 +23,20 @@ struct SparseRow {
 
 // Moves the accumulator's nonzero entries, in triangle order, into a sparse row and clears it.
 SparseRow take_row(RowAccumulator& acc) {
-  SparseRow row;
   float* area = acc.area.data();
   const auto n = static_cast<std::uint32_t>(acc.area.size());
-  for (std::uint32_t t = 0; t < n; ++t) {
+  std::size_t count = 0;
+  for (std::uint32_t t = 0; t < n; ++t) count += area[t] > 0.0f;
+  SparseRow row;  // sized exactly: growing it would copy (page faults showed in profiles)
+  row.triangles.resize(count);
+  row.areas.resize(count);
+  std::size_t k = 0;
+  for (std::uint32_t t = 0; t < n && k < count; ++t) {
     if (area[t] > 0.0f) {
-      row.triangles.push_back(t);
-      row.areas.push_back(area[t]);
+      row.triangles[k] = t;
+      row.areas[k] = area[t];
       area[t] = 0.0f;
+      ++k;
     }
   }
   return row;

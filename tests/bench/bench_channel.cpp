@@ -23,11 +23,12 @@ namespace {
 
 using namespace vp;
 
-// The same primary rays as the image estimator, counting hits only.
+// The same primary rays as the image estimator, counting hits only (scene build included, as in the
+// channel's time).
 double bare_embree_seconds(const Mesh& mesh, const ViewpointSphere& sphere, int width, int height) {
+  const double start = bench::now_seconds();
   const EmbreeScene scene(mesh);
   tbb::enumerable_thread_specific<unsigned long long> hits(0ull);
-  const double start = bench::now_seconds();
   tbb::parallel_for(std::size_t{0}, sphere.size(), [&](std::size_t v) {
     set_flush_denormals();
     const Camera camera = make_viewpoint_camera(sphere.positions[v], width, height);
