@@ -1,0 +1,74 @@
+#pragma once
+// The ingestion pipeline: from the bytes of a mesh file to everything the store keeps about a model
+// (mesh statistics, channel totals, descriptors, best views, thumbnail, per-vertex saliency and AO).
+// Pure computation: no storage, no JSON, no logging; throws vp::Error on bad input.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "channel/channel.h"
+#include "channel/viewpoint_measures.h"
+#include "mesh/bounding_sphere.h"
+#include "mesh/load_mesh.h"
+#include "visibility/visibility.h"
+
+namespace vp {
+
+struct IngestSettings {
+  LoadOptions load;                       ///< triangle limit
+  int viewpoint_level = 3;                ///< icosphere level: 642 viewpoints (0..4 give 12..2562)
+  VisibilitySettings visibility;          ///< estimator and image size (640x480)
+  InputDistribution input = InputDistribution::area;
+  int best_view_count = 6;                ///< at most this many best views
+  double best_view_ratio = 0.1;           ///< stop when I(v^,O)/I(V,O) falls below
+  int thumbnail_size = 256;               ///< thumbnail width = height, pixels
+  int feature_bands = 8;                  ///< spherical-harmonic bands 0..feature_bands-1 per sphere
+  bool descriptors_only = false;          ///< skip best views, thumbnail and per-vertex values (queries)
+};
+
+struct MeshSummary {
+  std::string format;
+  std::size_t triangles = 0;
+  std::size_t vertices = 0;
+  std::size_t input_triangles = 0;
+  std::size_t degenerate_dropped = 0;
+  double area = 0;                        ///< surface area of the normalized mesh
+  BoundingSphere original_sphere;         ///< smallest enclosing sphere before normalization
+};
+
+struct BestView {
+  std::uint32_t viewpoint = 0;
+  Vec3 position;
+  double vmi_merged = 0;                  ///< I(v^,O) of the views selected so far, eq. (3.4) on (3.6)
+  double ratio = 0;                       ///< I(v^,O) / I(V,O)
+};
+
+struct ModelAnalysis {
+  MeshSummary mesh;
+  int viewpoints = 0;
+  int width = 0;
+  int height = 0;
+  ChannelTotals totals;
+  std::vector<double> vmi_sphere;         ///< #N I(v,O), eq. (3.4)
+  std::vector<double> saliency_sphere;    ///< #N viewpoint saliency S(v,O), eq. (5.7)
+  std::vector<double> features;           ///< rotation-invariant features of both spheres
+  std::vector<BestView> best_views;
+  std::vector<std::uint8_t> thumbnail_png;
+  std::vector<double> vertex_saliency;    ///< #V mesh saliency at the vertices (area-weighted)
+  std::vector<double> vertex_ao;          ///< #V information-theoretic AO at the vertices
+};
+
+/// Called on the calling thread between stages with the fraction done (0..1); it may throw to abandon
+/// the analysis (e.g. at shutdown).
+using IngestProgress = std::function<void(double)>;
+
+/// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension or
+/// empty to sniff).
+ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
+                          const IngestSettings& settings, const IngestProgress& progress = {});
+
+}  // namespace vp

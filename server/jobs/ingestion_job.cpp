@@ -1,0 +1,72 @@
+#include "jobs/ingestion_job.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+#include "pipeline/ingest.h"
+
+namespace vp::server {
+namespace {
+
+/// Thrown through the pipeline's progress callback to abandon a job at shutdown.
+struct Abandoned {};
+
+}  // namespace
+
+void run_ingestion_job(std::int64_t job_id, Services& services, const std::function<bool()>& stopping) {
+  const auto job = services.store.find_job(job_id);
+  if (!job || job->state == JobState::done || job->state == JobState::failed) return;
+  const auto started = std::chrono::steady_clock::now();
+  const auto upload = services.store.job_upload(job_id);
+  if (!upload) {
+    services.store.fail_job(job_id, "upload missing");
+    return;
+  }
+  services.store.mark_job_running(job_id);
+  try {
+    // The same content may have been stored meanwhile (a deleted-and-reuploaded race): nothing to do.
+    if (services.store.find_model(job->model_id)) {
+      services.store.mark_job_done(job_id);
+      return;
+    }
+    const ModelAnalysis analysis =
+        ingest_mesh(*upload, job->format_hint, services.settings.ingest, [&](double fraction) {
+          if (stopping()) throw Abandoned{};
+          services.store.set_job_progress(job_id, 0.95 * fraction);
+        });
+    if (stopping()) throw Abandoned{};
+    const ModelRecord record =
+        model_record(job->model_id, job->name, job->content_hash,
+                     static_cast<std::int64_t>(upload->size()), analysis);
+    services.store.complete_job(job_id, record, *upload, analysis);
+    services.index.insert(record.id, analysis.features);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    services.metrics.count_ingestion(true, seconds);
+    spdlog::info("job {} done: model {} '{}' ({} triangles) in {:.2f} s", job_id, record.id,
+                 record.name, record.triangles, seconds);
+  } catch (const Abandoned&) {
+    spdlog::info("job {} abandoned at shutdown; it resumes at the next start", job_id);
+  } catch (const Error& e) {
+    services.store.fail_job(job_id, e.what());
+    services.metrics.count_ingestion(false, 0);
+    if (e.code() == ErrorCode::internal) {
+      spdlog::error("job {} failed: {}", job_id, e.what());
+    } else {
+      spdlog::info("job {} rejected: {}", job_id, e.what());
+    }
+  } catch (const std::exception& e) {
+    services.store.fail_job(job_id, std::string("internal error: ") + e.what());
+    services.metrics.count_ingestion(false, 0);
+    spdlog::error("job {} failed: {}", job_id, e.what());
+  }
+}
+
+std::size_t resume_unfinished_jobs(Services& services) {
+  const auto ids = services.store.requeue_unfinished_jobs();
+  for (const auto id : ids) services.workers->submit_unbounded(id);
+  return ids.size();
+}
+
+}  // namespace vp::server

@@ -1,0 +1,245 @@
+// Models and jobs: upload (202 + job), list, get, delete, and each stored artifact.
+#include <algorithm>
+#include <charconv>
+#include <cctype>
+#include <spdlog/spdlog.h>
+
+#include "mesh/load_mesh.h"
+#include "routes/handlers.h"
+#include "routes/model_json.h"
+#include "routes/multipart.h"
+#include "routes/responses.h"
+#include "sphere/viewpoint_sphere.h"
+#include "store/content_hash.h"
+
+namespace vp::server {
+namespace {
+
+constexpr std::size_t kMaxNameBytes = 200;
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+/// The extension of a file name if it names a mesh format we read, else "".
+std::string format_from_name(const std::string& name) {
+  const auto dot = name.rfind('.');
+  if (dot == std::string::npos) return "";
+  const std::string extension = lowercase(name.substr(dot + 1));
+  static const char* formats[] = {"obj", "off", "ply", "stl", "gltf", "glb"};
+  for (const char* format : formats) {
+    if (extension == format) return extension;
+  }
+  return "";
+}
+
+/// Valid UTF-8 without control characters: names end up in JSON, logs and file names.
+bool is_clean_text(const std::string& text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (length == 0 || i + length > text.size()) return false;
+    if (length == 1 && (c < 0x20 || c == 0x7f)) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return false;
+    }
+    if (length == 2 && c < 0xc2) return false;  // overlong
+    i += length;
+  }
+  return true;
+}
+
+std::string checked_name(const std::string& name) {
+  if (name.size() > kMaxNameBytes) {
+    throw HttpError(400, "invalid_argument", "name longer than 200 bytes");
+  }
+  if (!is_clean_text(name)) {
+    throw HttpError(400, "invalid_argument", "name must be UTF-8 text without control characters");
+  }
+  return name;
+}
+
+/// The model id of a path parameter; anything that cannot be an id is simply not found.
+std::string model_id(const RouteCall& call) {
+  const std::string& id = call.parameters.at(0);
+  if (!is_model_id(id)) throw HttpError(404, "not_found", "no model " + id);
+  return id;
+}
+
+ModelRecord existing_model(const RouteCall& call, Services& services) {
+  const std::string id = model_id(call);
+  auto model = services.store.find_model(id);
+  if (!model) throw HttpError(404, "not_found", "no model " + id);
+  return *model;
+}
+
+std::string as_string(const std::vector<std::byte>& bytes) {
+  return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+Response vertex_values_response(const RouteCall& call, Services& services, const char* kind) {
+  const ModelRecord model = existing_model(call, services);
+  const auto values = services.store.vertex_values(model.id, kind);
+  if (!values) throw HttpError(404, "not_found", std::string("no ") + kind + " for " + model.id);
+  return json_response(200, {{"id", model.id},
+                             {"kind", kind},
+                             {"vertices", values->size()},
+                             {"values", *values}});
+}
+
+}  // namespace
+
+Response upload_model(const RouteCall& call, Services& services) {
+  const Request& request = call.request;
+  const std::string content_type = lowercase(request.header("content-type").value_or(""));
+  std::string body;
+  std::string name;
+  if (const auto boundary = multipart_boundary(request.header("content-type").value_or(""))) {
+    UploadedFile file = extract_multipart_file(request.body, *boundary);
+    body = std::move(file.content);
+    name = file.filename;
+  } else if (content_type.starts_with("application/json") ||
+             content_type.starts_with("application/x-www-form-urlencoded") ||
+             content_type.starts_with("text/html")) {
+    throw HttpError(415, "unsupported_format",
+                    "send the mesh file as the raw body or as multipart/form-data");
+  } else {
+    body = request.body;
+  }
+  if (const auto it = call.target.query.find("name"); it != call.target.query.end()) {
+    name = it->second;
+  }
+  name = checked_name(name);
+  if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
+  const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
+  std::string format = lowercase(call.target.query.count("format") ? call.target.query.at("format")
+                                                                     : format_from_name(name));
+  if (format.empty()) format = sniff_mesh_format(bytes);
+  if (format.empty() || format_from_name("x." + format).empty()) {
+    throw HttpError(415, "unsupported_format",
+                    "not a mesh format we read (obj, off, ply, stl, gltf, glb)");
+  }
+  const std::string hash = content_hash(bytes);
+  const std::string id = model_id_for_hash(hash);
+  if (name.empty()) name = "model-" + id;
+
+  // The same content twice: the stored model, or the job already working on it.
+  if (services.store.find_model(id)) {
+    const auto job = services.store.last_done_job_for_model(id);
+    nlohmann::json answer = {{"id", id}, {"existing", true}};
+    answer["job"] = job ? nlohmann::json(job->id) : nlohmann::json(nullptr);
+    return json_response(200, answer);
+  }
+  if (const auto job = services.store.active_job_for_hash(hash)) {
+    return json_response(202, {{"id", id}, {"job", job->id}, {"existing", true}});
+  }
+  if (!services.workers) throw HttpError(503, "unavailable", "ingestion is not running");
+  if (services.workers->queued() >= services.workers->capacity()) {
+    throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
+  }
+  const JobRecord job = services.store.create_job(id, name, hash, format, bytes);
+  if (!services.workers->submit(job.id)) {
+    services.store.fail_job(job.id, "ingestion queue is full");
+    throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
+  }
+  Response response = json_response(202, {{"id", id}, {"job", job.id}});
+  response.headers.emplace_back("Location", "/api/jobs/" + std::to_string(job.id));
+  return response;
+}
+
+Response list_models(const RouteCall&, Services& services) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const ModelRecord& model : services.store.list_models()) models.push_back(model_json(model));
+  return json_response(200, models);
+}
+
+Response get_model(const RouteCall& call, Services& services) {
+  return json_response(200, model_json(existing_model(call, services)));
+}
+
+Response delete_model(const RouteCall& call, Services& services) {
+  const std::string id = model_id(call);
+  if (!services.store.delete_model(id)) throw HttpError(404, "not_found", "no model " + id);
+  services.index.remove(id);
+  return json_response(200, {{"id", id}, {"deleted", true}});
+}
+
+Response get_descriptor(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  const auto descriptor = services.store.descriptor(model.id);
+  if (!descriptor) throw HttpError(404, "not_found", "no descriptor for " + model.id);
+  const ViewpointSphere sphere =
+      make_viewpoint_sphere(level_for_viewpoint_count(descriptor->vmi_sphere.size()));
+  nlohmann::json positions = nlohmann::json::array();
+  for (const Vec3& p : sphere.positions) positions.push_back({p.x, p.y, p.z});
+  return json_response(200, {{"id", model.id},
+                             {"viewpoints", descriptor->vmi_sphere.size()},
+                             {"positions", positions},
+                             {"vmi", descriptor->vmi_sphere},
+                             {"saliency", descriptor->saliency_sphere},
+                             {"features", descriptor->features}});
+}
+
+Response get_views(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  nlohmann::json views = nlohmann::json::array();
+  for (const BestView& view : services.store.best_views(model.id)) {
+    views.push_back({{"viewpoint", view.viewpoint},
+                     {"position", {view.position.x, view.position.y, view.position.z}},
+                     {"vmi_merged", view.vmi_merged},
+                     {"ratio", view.ratio}});
+  }
+  return json_response(200, {{"id", model.id}, {"I_VO", model.totals.I_VO}, {"views", views}});
+}
+
+Response get_thumbnail(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  const auto png = services.store.thumbnail(model.id);
+  if (!png) throw HttpError(404, "not_found", "no thumbnail for " + model.id);
+  Response response = binary_response("image/png", as_string(*png));
+  response.headers.emplace_back("Cache-Control", "max-age=86400");
+  return response;
+}
+
+Response get_saliency(const RouteCall& call, Services& services) {
+  return vertex_values_response(call, services, "saliency");
+}
+
+Response get_ao(const RouteCall& call, Services& services) {
+  return vertex_values_response(call, services, "ao");
+}
+
+Response get_mesh(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  const auto file = services.store.original_file(model.id);
+  if (!file) throw HttpError(404, "not_found", "no file for " + model.id);
+  static const std::pair<const char*, const char*> types[] = {
+      {"obj", "model/obj"},           {"stl", "model/stl"},
+      {"gltf", "model/gltf+json"},    {"glb", "model/gltf-binary"},
+      {"ply", "application/octet-stream"}, {"off", "application/octet-stream"}};
+  std::string type = "application/octet-stream";
+  for (const auto& [format, mime] : types) {
+    if (model.format == format) type = mime;
+  }
+  Response response = binary_response(type, as_string(*file));
+  response.headers.emplace_back("Content-Disposition",
+                                "attachment; filename=\"" + model.id + "." + model.format + "\"");
+  return response;
+}
+
+Response get_job(const RouteCall& call, Services& services) {
+  const std::string& text = call.parameters.at(0);
+  std::int64_t id = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
+  if (ec != std::errc() || end != text.data() + text.size() || id <= 0) {
+    throw HttpError(404, "not_found", "no job " + text);
+  }
+  const auto job = services.store.find_job(id);
+  if (!job) throw HttpError(404, "not_found", "no job " + text);
+  return json_response(200, job_json(*job));
+}
+
+}  // namespace vp::server

@@ -1,0 +1,24 @@
+#pragma once
+// What handlers work with: the settings, the store, the index, the worker pool, the search and the
+// metrics. Built once by main (or by a test on a :memory: database).
+#include <functional>
+
+#include "index/feature_index.h"
+#include "jobs/worker_pool.h"
+#include "ops/metrics.h"
+#include "query/similarity_search.h"
+#include "settings.h"
+#include "store/store.h"
+
+namespace vp::server {
+
+struct Services {
+  const ServiceSettings& settings;
+  Store& store;
+  FeatureIndex& index;
+  SimilaritySearch& search;
+  Metrics& metrics;
+  WorkerPool* workers = nullptr;  ///< null in handler tests that do not ingest
+};
+
+}  // namespace vp::server

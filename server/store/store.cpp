@@ -1,0 +1,361 @@
+#include "store/store.h"
+
+#include "common/error.h"
+#include "store/migrations.h"
+
+namespace vp::server {
+namespace {
+
+constexpr const char* kModelColumns =
+    "id, name, content_hash, format, created_at, file_size, triangles, vertices, area, "
+    "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, width, "
+    "height, h_o, h_o_given_v, i_vo";
+
+ModelRecord read_model(const Statement& s) {
+  ModelRecord m;
+  m.id = s.column_text(0);
+  m.name = s.column_text(1);
+  m.content_hash = s.column_text(2);
+  m.format = s.column_text(3);
+  m.created_at = s.column_text(4);
+  m.file_size = s.column_int(5);
+  m.triangles = s.column_int(6);
+  m.vertices = s.column_int(7);
+  m.area = s.column_double(8);
+  m.input_triangles = s.column_int(9);
+  m.degenerate_dropped = s.column_int(10);
+  m.center = {s.column_double(11), s.column_double(12), s.column_double(13)};
+  m.radius = s.column_double(14);
+  m.viewpoints = static_cast<int>(s.column_int(15));
+  m.width = static_cast<int>(s.column_int(16));
+  m.height = static_cast<int>(s.column_int(17));
+  m.totals = {s.column_double(18), s.column_double(19), s.column_double(20)};
+  return m;
+}
+
+JobState parse_state(const std::string& text) {
+  if (text == "pending") return JobState::pending;
+  if (text == "running") return JobState::running;
+  if (text == "done") return JobState::done;
+  if (text == "failed") return JobState::failed;
+  throw Error(ErrorCode::internal, "unknown job state in database: " + text);
+}
+
+constexpr const char* kJobColumns =
+    "id, model_id, name, content_hash, format_hint, state, progress, error";
+
+JobRecord read_job(const Statement& s) {
+  JobRecord j;
+  j.id = s.column_int(0);
+  j.model_id = s.column_text(1);
+  j.name = s.column_text(2);
+  j.content_hash = s.column_text(3);
+  j.format_hint = s.column_text(4);
+  j.state = parse_state(s.column_text(5));
+  j.progress = s.column_double(6);
+  if (!s.column_is_null(7)) j.error = s.column_text(7);
+  return j;
+}
+
+std::span<const std::byte> as_bytes(const std::vector<std::uint8_t>& v) {
+  return std::as_bytes(std::span(v));
+}
+
+}  // namespace
+
+const char* to_string(JobState state) {
+  switch (state) {
+    case JobState::pending: return "pending";
+    case JobState::running: return "running";
+    case JobState::done: return "done";
+    case JobState::failed: return "failed";
+  }
+  return "failed";
+}
+
+Store::Store(const std::string& path) : db_(path) { apply_migrations(db_); }
+
+std::optional<ModelRecord> Store::find_model(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kModelColumns + " FROM models WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return read_model(s);
+}
+
+std::vector<ModelRecord> Store::list_models() {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kModelColumns +
+                       " FROM models ORDER BY created_at, id");
+  std::vector<ModelRecord> models;
+  while (s.step()) models.push_back(read_model(s));
+  return models;
+}
+
+std::size_t Store::model_count() {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT count(*) FROM models");
+  s.step();
+  return static_cast<std::size_t>(s.column_int(0));
+}
+
+bool Store::delete_model(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  auto s = db_.prepare("DELETE FROM models WHERE id = ?");
+  s.bind(1, id).run();
+  const bool deleted = db_.changes() > 0;
+  transaction.commit();
+  return deleted;
+}
+
+std::optional<StoredDescriptor> Store::descriptor(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "SELECT vmi_sphere, saliency_sphere, features FROM descriptors WHERE model_id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return StoredDescriptor{blob_to_doubles(s.column_blob(0)), blob_to_doubles(s.column_blob(1)),
+                          blob_to_doubles(s.column_blob(2))};
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> Store::all_features() {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT model_id, features FROM descriptors ORDER BY model_id");
+  std::vector<std::pair<std::string, std::vector<double>>> rows;
+  while (s.step()) rows.emplace_back(s.column_text(0), blob_to_doubles(s.column_blob(1)));
+  return rows;
+}
+
+std::vector<BestView> Store::best_views(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "SELECT viewpoint_id, x, y, z, vmi_merged, ratio FROM best_views WHERE model_id = ? "
+      "ORDER BY rank");
+  s.bind(1, id);
+  std::vector<BestView> views;
+  while (s.step()) {
+    views.push_back({static_cast<std::uint32_t>(s.column_int(0)),
+                     {s.column_double(1), s.column_double(2), s.column_double(3)},
+                     s.column_double(4),
+                     s.column_double(5)});
+  }
+  return views;
+}
+
+std::optional<std::vector<std::byte>> Store::thumbnail(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT png FROM thumbnails WHERE model_id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return s.column_blob(0);
+}
+
+std::optional<std::vector<std::byte>> Store::original_file(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT bytes FROM model_files WHERE model_id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return s.column_blob(0);
+}
+
+std::optional<std::vector<double>> Store::vertex_values(const std::string& id,
+                                                        const std::string& kind) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT vals FROM vertex_values WHERE model_id = ? AND kind = ?");
+  s.bind(1, id).bind(2, kind);
+  if (!s.step()) return std::nullopt;
+  return blob_to_doubles(s.column_blob(0));
+}
+
+JobRecord Store::create_job(const std::string& model_id, const std::string& name,
+                            const std::string& content_hash, const std::string& format_hint,
+                            std::span<const std::byte> upload) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, upload) "
+      "VALUES (?, ?, ?, ?, 'pending', ?)");
+  s.bind(1, model_id).bind(2, name).bind(3, content_hash).bind(4, format_hint).bind_blob(5, upload);
+  s.run();
+  JobRecord job;
+  job.id = db_.last_insert_rowid();
+  job.model_id = model_id;
+  job.name = name;
+  job.content_hash = content_hash;
+  job.format_hint = format_hint;
+  return job;
+}
+
+std::optional<JobRecord> Store::find_job(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
+std::optional<JobRecord> Store::active_job_for_hash(const std::string& hash) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
+                       " FROM jobs WHERE content_hash = ? AND state IN ('pending', 'running') "
+                       "ORDER BY id LIMIT 1");
+  s.bind(1, hash);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
+std::optional<JobRecord> Store::last_done_job_for_model(const std::string& model_id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
+                       " FROM jobs WHERE model_id = ? AND state = 'done' ORDER BY id DESC LIMIT 1");
+  s.bind(1, model_id);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
+std::vector<std::int64_t> Store::requeue_unfinished_jobs() {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  db_.execute("UPDATE jobs SET state = 'pending', progress = 0 WHERE state = 'running'");
+  auto s = db_.prepare("SELECT id FROM jobs WHERE state = 'pending' ORDER BY id");
+  std::vector<std::int64_t> ids;
+  while (s.step()) ids.push_back(s.column_int(0));
+  transaction.commit();
+  return ids;
+}
+
+std::optional<std::vector<std::byte>> Store::job_upload(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT upload FROM jobs WHERE id = ? AND upload IS NOT NULL");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return s.column_blob(0);
+}
+
+void Store::mark_job_running(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "UPDATE jobs SET state = 'running', progress = 0, "
+      "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?");
+  s.bind(1, id).run();
+}
+
+void Store::set_job_progress(std::int64_t id, double progress) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "UPDATE jobs SET progress = ?, updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') "
+      "WHERE id = ? AND state = 'running'");
+  s.bind(1, progress).bind(2, id).run();
+}
+
+void Store::fail_job(std::int64_t id, const std::string& message) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "UPDATE jobs SET state = 'failed', error = ?, upload = NULL, "
+      "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?");
+  s.bind(1, message).bind(2, id).run();
+}
+
+void Store::mark_job_done(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "UPDATE jobs SET state = 'done', progress = 1, upload = NULL, "
+      "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?");
+  s.bind(1, id).run();
+}
+
+void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<const std::byte> file,
+                         const ModelAnalysis& analysis) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  {
+    auto s = db_.prepare(std::string("INSERT INTO models (") + kModelColumns +
+                         ") VALUES (?, ?, ?, ?, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'), ?, ?, ?, ?, "
+                         "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    s.bind(1, m.id).bind(2, m.name).bind(3, m.content_hash).bind(4, m.format);
+    s.bind(5, m.file_size).bind(6, m.triangles).bind(7, m.vertices).bind(8, m.area);
+    s.bind(9, m.input_triangles).bind(10, m.degenerate_dropped);
+    s.bind(11, m.center.x).bind(12, m.center.y).bind(13, m.center.z).bind(14, m.radius);
+    s.bind(15, std::int64_t{m.viewpoints}).bind(16, std::int64_t{m.width});
+    s.bind(17, std::int64_t{m.height});
+    s.bind(18, m.totals.H_O).bind(19, m.totals.H_O_given_V).bind(20, m.totals.I_VO);
+    s.run();
+  }
+  db_.prepare("INSERT INTO model_files (model_id, bytes) VALUES (?, ?)")
+      .bind(1, m.id)
+      .bind_blob(2, file)
+      .run();
+  db_.prepare(
+         "INSERT INTO descriptors (model_id, vmi_sphere, saliency_sphere, features) "
+         "VALUES (?, ?, ?, ?)")
+      .bind(1, m.id)
+      .bind_blob(2, doubles_to_blob(analysis.vmi_sphere))
+      .bind_blob(3, doubles_to_blob(analysis.saliency_sphere))
+      .bind_blob(4, doubles_to_blob(analysis.features))
+      .run();
+  {
+    auto s = db_.prepare(
+        "INSERT INTO best_views (model_id, rank, viewpoint_id, x, y, z, vmi_merged, ratio) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    for (std::size_t rank = 0; rank < analysis.best_views.size(); ++rank) {
+      const BestView& view = analysis.best_views[rank];
+      s.reset();
+      s.bind(1, m.id).bind(2, static_cast<std::int64_t>(rank));
+      s.bind(3, static_cast<std::int64_t>(view.viewpoint));
+      s.bind(4, view.position.x).bind(5, view.position.y).bind(6, view.position.z);
+      s.bind(7, view.vmi_merged).bind(8, view.ratio);
+      s.run();
+    }
+  }
+  db_.prepare("INSERT INTO thumbnails (model_id, png) VALUES (?, ?)")
+      .bind(1, m.id)
+      .bind_blob(2, as_bytes(analysis.thumbnail_png))
+      .run();
+  {
+    auto s = db_.prepare("INSERT INTO vertex_values (model_id, kind, vals) VALUES (?, ?, ?)");
+    s.bind(1, m.id).bind(2, std::string_view("saliency"));
+    s.bind_blob(3, doubles_to_blob(analysis.vertex_saliency)).run();
+    s.reset();
+    s.bind(1, m.id).bind(2, std::string_view("ao"));
+    s.bind_blob(3, doubles_to_blob(analysis.vertex_ao)).run();
+  }
+  db_.prepare(
+         "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "
+         "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
+      .bind(1, job_id)
+      .run();
+  transaction.commit();
+}
+
+std::map<std::string, std::int64_t> Store::job_counts() {
+  std::lock_guard lock(mutex_);
+  std::map<std::string, std::int64_t> counts{{"pending", 0}, {"running", 0}, {"done", 0},
+                                             {"failed", 0}};
+  auto s = db_.prepare("SELECT state, count(*) FROM jobs GROUP BY state");
+  while (s.step()) counts[s.column_text(0)] = s.column_int(1);
+  return counts;
+}
+
+ModelRecord model_record(const std::string& id, const std::string& name, const std::string& hash,
+                         std::int64_t file_size, const ModelAnalysis& a) {
+  ModelRecord m;
+  m.id = id;
+  m.name = name;
+  m.content_hash = hash;
+  m.format = a.mesh.format;
+  m.file_size = file_size;
+  m.triangles = static_cast<std::int64_t>(a.mesh.triangles);
+  m.vertices = static_cast<std::int64_t>(a.mesh.vertices);
+  m.area = a.mesh.area;
+  m.input_triangles = static_cast<std::int64_t>(a.mesh.input_triangles);
+  m.degenerate_dropped = static_cast<std::int64_t>(a.mesh.degenerate_dropped);
+  m.center = a.mesh.original_sphere.center;
+  m.radius = a.mesh.original_sphere.radius;
+  m.viewpoints = a.viewpoints;
+  m.width = a.width;
+  m.height = a.height;
+  m.totals = a.totals;
+  return m;
+}
+
+}  // namespace vp::server

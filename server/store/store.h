@@ -1,0 +1,109 @@
+#pragma once
+// The server's storage: models with all their descriptors, and ingestion jobs, in one SQLite file.
+// Thread-safe: one connection, each operation under a lock (SQLite serializes writers anyway, and
+// every operation here is short; the heavy work happens before the write).
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline/ingest.h"
+#include "store/database.h"
+
+namespace vp::server {
+
+struct ModelRecord {
+  std::string id;
+  std::string name;
+  std::string content_hash;
+  std::string format;
+  std::string created_at;
+  std::int64_t file_size = 0;
+  std::int64_t triangles = 0;
+  std::int64_t vertices = 0;
+  double area = 0;
+  std::int64_t input_triangles = 0;
+  std::int64_t degenerate_dropped = 0;
+  Vec3 center;
+  double radius = 0;
+  int viewpoints = 0;
+  int width = 0;
+  int height = 0;
+  ChannelTotals totals;
+};
+
+struct StoredDescriptor {
+  std::vector<double> vmi_sphere;
+  std::vector<double> saliency_sphere;
+  std::vector<double> features;
+};
+
+enum class JobState { pending, running, done, failed };
+const char* to_string(JobState state);
+
+struct JobRecord {
+  std::int64_t id = 0;
+  std::string model_id;
+  std::string name;
+  std::string content_hash;
+  std::string format_hint;
+  JobState state = JobState::pending;
+  double progress = 0;
+  std::optional<std::string> error;
+};
+
+class Store {
+ public:
+  /// Opens the database (a path or ":memory:") and applies the migrations.
+  explicit Store(const std::string& path);
+
+  // Models.
+  std::optional<ModelRecord> find_model(const std::string& id);
+  std::vector<ModelRecord> list_models();
+  std::size_t model_count();
+  /// Deletes a model and all its rows; false if there was none.
+  bool delete_model(const std::string& id);
+  std::optional<StoredDescriptor> descriptor(const std::string& id);
+  /// Every model's id and features (for rebuilding the index).
+  std::vector<std::pair<std::string, std::vector<double>>> all_features();
+  std::vector<BestView> best_views(const std::string& id);
+  std::optional<std::vector<std::byte>> thumbnail(const std::string& id);
+  std::optional<std::vector<std::byte>> original_file(const std::string& id);
+  /// kind: "saliency" or "ao".
+  std::optional<std::vector<double>> vertex_values(const std::string& id, const std::string& kind);
+
+  // Jobs.
+  /// A new pending job holding the upload.
+  JobRecord create_job(const std::string& model_id, const std::string& name,
+                       const std::string& content_hash, const std::string& format_hint,
+                       std::span<const std::byte> upload);
+  std::optional<JobRecord> find_job(std::int64_t id);
+  /// The pending or running job for this content, if any.
+  std::optional<JobRecord> active_job_for_hash(const std::string& hash);
+  /// The most recent finished job that produced this model.
+  std::optional<JobRecord> last_done_job_for_model(const std::string& model_id);
+  /// After a restart: running jobs become pending again; returns every pending job id, oldest first.
+  std::vector<std::int64_t> requeue_unfinished_jobs();
+  std::optional<std::vector<std::byte>> job_upload(std::int64_t id);
+  void mark_job_running(std::int64_t id);
+  void set_job_progress(std::int64_t id, double progress);
+  void fail_job(std::int64_t id, const std::string& message);
+  /// Marks a job done whose model is already stored (the same content arrived twice).
+  void mark_job_done(std::int64_t id);
+  /// Writes the model and all its rows and marks the job done, in one transaction.
+  void complete_job(std::int64_t job_id, const ModelRecord& model, std::span<const std::byte> file,
+                    const ModelAnalysis& analysis);
+  std::map<std::string, std::int64_t> job_counts();
+
+ private:
+  std::mutex mutex_;
+  Database db_;
+};
+
+/// The stored record of an analysis (id, name, hash and file size from the upload).
+ModelRecord model_record(const std::string& id, const std::string& name, const std::string& hash,
+                         std::int64_t file_size, const ModelAnalysis& analysis);
+
+}  // namespace vp::server
