@@ -90,7 +90,8 @@ std::vector<Option> options() {
        [](S& s, V v) {
          const auto count = integer("--viewpoints", v, 12, 2562);
          try {
-           s.service.ingest.viewpoint_level = level_for_viewpoint_count(static_cast<std::size_t>(count));
+           level_for_viewpoint_count(static_cast<std::size_t>(count));
+           s.service.ingest.channel.viewpoints = static_cast<std::size_t>(count);
          } catch (const Error&) {
            bad("--viewpoints", v, "not 12, 42, 162, 642 or 2562");
          }
@@ -99,8 +100,8 @@ std::vector<Option> options() {
        [](S& s, V v) {
          const auto x = v.find('x');
          if (x == std::string::npos) bad("--resolution", v, "expected WxH");
-         s.service.ingest.visibility.width = static_cast<int>(integer("--resolution", v.substr(0, x), 8, 8192));
-         s.service.ingest.visibility.height = static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
+         s.service.ingest.channel.visibility.width = static_cast<int>(integer("--resolution", v.substr(0, x), 8, 8192));
+         s.service.ingest.channel.visibility.height = static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
        }},
       {"--thumbnail-size", nullptr, true, "thumbnail side in pixels (default 256)",
        [](S& s, V v) { s.service.ingest.thumbnail_size = static_cast<int>(integer("--thumbnail-size", v, 16, 2048)); }},

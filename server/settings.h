@@ -19,7 +19,7 @@ struct ServiceSettings {
   std::size_t queue_capacity = 64;         ///< uploads waiting beyond this: 503 + Retry-After
   std::size_t prefilter_candidates = 50;   ///< K nearest by features, then registered exactly
   std::size_t max_results = 1000;          ///< most results a query may ask for (?k=)
-  std::size_t max_report_models = 200;     ///< most models in one dissimilarity report
+  std::size_t max_report_models = 64;      ///< most models in one dissimilarity report
   double alpha = 0.5;                      ///< weight of D_VMI in D, eq. (7.3)
   IngestSettings ingest;
 };

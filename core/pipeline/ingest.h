@@ -11,22 +11,25 @@
 #include <vector>
 
 #include "channel/channel.h"
+#include "channel/channel_analysis.h"
 #include "channel/viewpoint_measures.h"
 #include "mesh/bounding_sphere.h"
 #include "mesh/load_mesh.h"
+#include "similarity/dissimilarity.h"
+#include "sphere/viewpoint_sphere.h"
 #include "visibility/visibility.h"
 
 namespace vp {
 
 struct IngestSettings {
   LoadOptions load;                       ///< triangle limit
-  int viewpoint_level = 3;                ///< icosphere level: 642 viewpoints (0..4 give 12..2562)
-  VisibilitySettings visibility;          ///< estimator and image size (640x480)
-  InputDistribution input = InputDistribution::area;
+  ChannelSettings channel;                ///< viewpoints (642), visibility estimator, image, p(V)
   int best_view_count = 6;                ///< at most this many best views
   double best_view_ratio = 0.1;           ///< stop when I(v^,O)/I(V,O) falls below
   int thumbnail_size = 256;               ///< thumbnail width = height, pixels
   int feature_bands = 8;                  ///< spherical-harmonic bands 0..feature_bands-1 per sphere
+  /// How each sphere is scaled before its band energies are taken (as registration compares them).
+  ScaleNormalization feature_normalization = ScaleNormalization::sphere_zscore;
   bool descriptors_only = false;          ///< skip best views, thumbnail and per-vertex values (queries)
 };
 
@@ -55,7 +58,7 @@ struct ModelAnalysis {
   ChannelTotals totals;
   std::vector<double> vmi_sphere;         ///< #N I(v,O), eq. (3.4)
   std::vector<double> saliency_sphere;    ///< #N viewpoint saliency S(v,O), eq. (5.7)
-  std::vector<double> features;           ///< rotation-invariant features of both spheres
+  std::vector<double> features;           ///< band energies of the VMI sphere, then the saliency sphere
   std::vector<BestView> best_views;
   std::vector<std::uint8_t> thumbnail_png;
   std::vector<double> vertex_saliency;    ///< #V mesh saliency at the vertices (area-weighted)
@@ -65,6 +68,13 @@ struct ModelAnalysis {
 /// Called on the calling thread between stages with the fraction done (0..1); it may throw to abandon
 /// the analysis (e.g. at shutdown).
 using IngestProgress = std::function<void(double)>;
+
+/// Rotation-invariant prefilter features: the spherical-harmonic band energies of each sphere
+/// (normalized as registration compares them), VMI sphere first. Their distance is a lower bound of
+/// the registered distance of each sphere (see similarity/spherical_harmonics.h).
+std::vector<double> prefilter_features(const ViewpointSphere& sphere, std::span<const double> vmi,
+                                       std::span<const double> saliency, int bands,
+                                       ScaleNormalization normalization);
 
 /// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension or
 /// empty to sniff).

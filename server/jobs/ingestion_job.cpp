@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "common/error.h"
 #include "pipeline/ingest.h"
 
 namespace vp::server {

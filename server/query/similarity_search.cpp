@@ -13,12 +13,12 @@ std::vector<float> to_floats(std::span<const double> values) {
 
 }  // namespace
 
-SimilaritySearch::SimilaritySearch(const DescriptorSettings& descriptor_settings,
+SimilaritySearch::SimilaritySearch(const ChannelSettings& descriptor_settings,
                                    const SimilaritySettings& similarity_settings,
                                    std::size_t prefilter_candidates, Store& store,
                                    FeatureIndex& index)
     : descriptor_settings_(descriptor_settings),
-      comparer_(descriptor_settings.sphere_level, similarity_settings),
+      comparer_(level_for_viewpoint_count(descriptor_settings.viewpoints), similarity_settings),
       prefilter_candidates_(prefilter_candidates),
       store_(store),
       index_(index) {}

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "index/feature_index.h"
+#include "channel/channel_analysis.h"
 #include "similarity/dissimilarity.h"
 #include "store/store.h"
 
@@ -29,7 +30,7 @@ struct QueryDescriptor {
 
 class SimilaritySearch {
  public:
-  SimilaritySearch(const DescriptorSettings& descriptor_settings,
+  SimilaritySearch(const ChannelSettings& descriptor_settings,
                    const SimilaritySettings& similarity_settings, std::size_t prefilter_candidates,
                    Store& store, FeatureIndex& index);
 
@@ -46,7 +47,7 @@ class SimilaritySearch {
   std::size_t prefilter_candidates() const { return prefilter_candidates_; }
 
  private:
-  DescriptorSettings descriptor_settings_;
+  ChannelSettings descriptor_settings_;
   Comparer comparer_;
   std::size_t prefilter_candidates_;
   Store& store_;

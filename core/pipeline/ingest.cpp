@@ -1,0 +1,118 @@
+#include "pipeline/ingest.h"
+
+#include "channel/channel_analysis.h"
+#include "common/error.h"
+#include "mesh/adjacency.h"
+#include "occlusion/information_ambient_occlusion.h"
+#include "render/png.h"
+#include "render/render_view.h"
+#include "saliency/mesh_saliency.h"
+#include "selection/best_views.h"
+#include "similarity/spherical_harmonics.h"
+#include "visibility/camera.h"
+#include "visibility/embree_scene.h"
+
+namespace vp {
+namespace {
+
+std::vector<float> to_floats(std::span<const double> values) {
+  return std::vector<float>(values.begin(), values.end());
+}
+
+void report(const IngestProgress& progress, double fraction) {
+  if (progress) progress(fraction);
+}
+
+MeshSummary summarize(const LoadedMesh& loaded, const Mesh& normalized,
+                      const BoundingSphere& original) {
+  MeshSummary summary;
+  summary.format = loaded.format;
+  summary.triangles = normalized.triangles.size();
+  summary.vertices = normalized.vertices.size();
+  summary.input_triangles = loaded.input_triangles;
+  summary.degenerate_dropped = loaded.degenerate_dropped;
+  summary.area = surface_area(normalized);
+  summary.original_sphere = original;
+  return summary;
+}
+
+std::vector<BestView> best_views_of(const ChannelAnalysis& analysis, const IngestSettings& settings) {
+  BestViewSettings selection;
+  selection.max_views = static_cast<std::size_t>(settings.best_view_count);
+  selection.ratio_threshold = settings.best_view_ratio;
+  std::vector<BestView> views;
+  for (const SelectedView& view : select_best_views(analysis.channel, selection).views) {
+    views.push_back(
+        {view.id, analysis.sphere.positions[view.id], view.vmi_merged, view.ratio});
+  }
+  return views;
+}
+
+std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int size) {
+  const EmbreeScene scene(mesh);
+  const Camera camera = make_viewpoint_camera(eye, size, size);
+  return encode_png(render_view(mesh, scene, camera));
+}
+
+}  // namespace
+
+std::vector<double> prefilter_features(const ViewpointSphere& sphere, std::span<const double> vmi,
+                                       std::span<const double> saliency, int bands,
+                                       ScaleNormalization normalization) {
+  VP_CHECK(bands >= 1 && vmi.size() == sphere.size() && saliency.size() == sphere.size());
+  const SphericalHarmonicBasis basis(sphere, bands - 1);
+  std::vector<double> features;
+  for (const auto values : {vmi, saliency}) {
+    const auto energies = basis.band_energies(normalized_sphere(to_floats(values), normalization));
+    features.insert(features.end(), energies.begin(), energies.end());
+  }
+  return features;
+}
+
+ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
+                          const IngestSettings& settings, const IngestProgress& progress) {
+  // Load and normalize (smallest enclosing sphere to the unit sphere).
+  const LoadedMesh loaded = load_mesh_memory(bytes, format_hint, settings.load);
+  BoundingSphere original;
+  const Mesh mesh = normalize_to_unit_sphere(loaded.mesh, &original);
+  report(progress, 0.05);
+
+  // Visibility and the viewpoint channel.
+  const ChannelAnalysis analysis = analyze_channel(mesh, settings.channel);
+  report(progress, 0.55);
+
+  ModelAnalysis result;
+  result.mesh = summarize(loaded, mesh, original);
+  result.viewpoints = static_cast<int>(analysis.sphere.size());
+  result.width = settings.channel.visibility.width;
+  result.height = settings.channel.visibility.height;
+  result.totals = channel_totals(analysis.channel);
+  result.vmi_sphere = all_viewpoint_mutual_information(analysis.channel);
+  report(progress, 0.6);
+
+  // Polygon side: mesh saliency over edge-adjacent triangles (5.6), viewpoint saliency (5.7).
+  const std::vector<double> polygon_saliency =
+      mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
+  result.saliency_sphere = viewpoint_saliency(analysis.channel, polygon_saliency);
+  result.features =
+      prefilter_features(analysis.sphere, result.vmi_sphere, result.saliency_sphere,
+                         settings.feature_bands, settings.feature_normalization);
+  report(progress, 0.75);
+  if (settings.descriptors_only) return result;
+
+  // What the web client shows: best views, a thumbnail from the best one, per-vertex fields.
+  result.best_views = best_views_of(analysis, settings);
+  report(progress, 0.8);
+  if (!result.best_views.empty()) {
+    result.thumbnail_png =
+        thumbnail_of(mesh, result.best_views.front().position, settings.thumbnail_size);
+  }
+  report(progress, 0.9);
+  result.vertex_saliency = area_weighted_vertex_values(mesh, polygon_saliency);
+  result.vertex_ao =
+      area_weighted_vertex_values(mesh, information_ambient_occlusion(analysis.channel));
+  report(progress, 1.0);
+  return result;
+}
+
+}  // namespace vp

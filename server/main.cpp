@@ -1,0 +1,89 @@
+// viewpoint-server: the retrieval server. Opens the store (applying migrations), rebuilds the index,
+// resumes unfinished jobs, serves HTTP until SIGINT/SIGTERM, then stops cleanly: no new requests,
+// running handlers finish, workers finish or abandon their job (it resumes at the next start).
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "common/error.h"
+
+#include "http/http_server.h"
+#include "jobs/ingestion_job.h"
+#include "ops/access_log.h"
+#include "routes/router.h"
+#include "services.h"
+#include "settings.h"
+
+namespace {
+
+using namespace vp::server;
+
+int serve(const ServerSettings& settings) {
+  Store store(settings.service.database);
+  FeatureIndex index;
+  index.rebuild(store.all_features());
+  Metrics metrics;
+  vp::SimilaritySettings similarity;
+  similarity.alpha = settings.service.alpha;
+  similarity.normalization = settings.service.ingest.feature_normalization;
+  SimilaritySearch search(settings.service.ingest.channel, similarity,
+                          settings.service.prefilter_candidates, store, index);
+  Services services{settings.service, store, index, search, metrics, nullptr};
+  WorkerPool workers(settings.service.workers, settings.service.queue_capacity,
+                     [&services](std::int64_t job) {
+                       run_ingestion_job(job, services,
+                                         [&services] { return services.workers->stopping(); });
+                     });
+  services.workers = &workers;
+  const std::size_t resumed = resume_unfinished_jobs(services);
+
+  HttpServer http(
+      settings.http, [&services](const Request& request) { return handle_request(request, services); },
+      [&metrics](const Request& request, const Response& response,
+                 std::chrono::duration<double> elapsed) {
+        metrics.observe_request(response.route, response.status, elapsed.count());
+        log_access(request, response, elapsed);
+      });
+  http.start();
+  spdlog::info("viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed)",
+               settings.http.host, http.port(), settings.service.database, index.size(), resumed);
+  // Scripts and tests read the bound port from this line (with --listen HOST:0).
+  std::cout << "listening on " << settings.http.host << ":" << http.port() << std::endl;
+  http.run_until_signal();
+  spdlog::info("stopping: waiting for workers");
+  workers.stop();
+  spdlog::info("stopped");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  for (const auto& arg : args) {
+    if (arg == "--help" || arg == "-h") {
+      std::cout << settings_usage();
+      return 0;
+    }
+  }
+  ServerSettings settings;
+  try {
+    settings = parse_settings(args);
+  } catch (const vp::Error& e) {
+    std::cerr << "viewpoint-server: " << e.what() << "\n" << settings_usage();
+    return 2;
+  }
+  auto logger = spdlog::stderr_color_mt("viewpoint");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(spdlog::level::from_str(settings.log_level));
+  try {
+    return serve(settings);
+  } catch (const vp::Error& e) {
+    spdlog::critical("{}", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 1;
+  }
+}
