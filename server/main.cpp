@@ -27,7 +27,8 @@ int serve(const ServerSettings& settings) {
   vp::SimilaritySettings similarity;
   similarity.alpha = settings.service.alpha;
   similarity.normalization = settings.service.ingest.feature_normalization;
-  SimilaritySearch search(settings.service.ingest.channel, similarity,
+  SimilaritySearch search(
+      vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints), similarity,
                           settings.service.prefilter_candidates, store, index);
   Services services{settings.service, store, index, search, metrics, nullptr};
   WorkerPool workers(settings.service.workers, settings.service.queue_capacity,

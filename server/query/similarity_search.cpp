@@ -13,12 +13,11 @@ std::vector<float> to_floats(std::span<const double> values) {
 
 }  // namespace
 
-SimilaritySearch::SimilaritySearch(const ChannelSettings& descriptor_settings,
+SimilaritySearch::SimilaritySearch(int sphere_level,
                                    const SimilaritySettings& similarity_settings,
                                    std::size_t prefilter_candidates, Store& store,
                                    FeatureIndex& index)
-    : descriptor_settings_(descriptor_settings),
-      comparer_(level_for_viewpoint_count(descriptor_settings.viewpoints), similarity_settings),
+    : comparer_(sphere_level, similarity_settings),
       prefilter_candidates_(prefilter_candidates),
       store_(store),
       index_(index) {}
@@ -27,7 +26,6 @@ QueryDescriptor SimilaritySearch::from_spheres(std::span<const double> vmi,
                                                std::span<const double> saliency,
                                                std::vector<double> features) const {
   QueryDescriptor query;
-  query.descriptor.settings = descriptor_settings_;
   query.descriptor.vmi = to_floats(vmi);
   query.descriptor.saliency = to_floats(saliency);
   query.features = std::move(features);

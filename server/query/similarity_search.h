@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "index/feature_index.h"
-#include "channel/channel_analysis.h"
 #include "similarity/dissimilarity.h"
 #include "store/store.h"
 
@@ -30,7 +29,7 @@ struct QueryDescriptor {
 
 class SimilaritySearch {
  public:
-  SimilaritySearch(const ChannelSettings& descriptor_settings,
+  SimilaritySearch(int sphere_level,
                    const SimilaritySettings& similarity_settings, std::size_t prefilter_candidates,
                    Store& store, FeatureIndex& index);
 
@@ -47,7 +46,6 @@ class SimilaritySearch {
   std::size_t prefilter_candidates() const { return prefilter_candidates_; }
 
  private:
-  ChannelSettings descriptor_settings_;
   Comparer comparer_;
   std::size_t prefilter_candidates_;
   Store& store_;

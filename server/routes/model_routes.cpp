@@ -94,19 +94,15 @@ Response vertex_values_response(const RouteCall& call, Services& services, const
 
 Response upload_model(const RouteCall& call, Services& services) {
   const Request& request = call.request;
-  const std::string content_type = lowercase(request.header("content-type").value_or(""));
   std::string body;
   std::string name;
   if (const auto boundary = multipart_boundary(request.header("content-type").value_or(""))) {
     UploadedFile file = extract_multipart_file(request.body, *boundary);
     body = std::move(file.content);
     name = file.filename;
-  } else if (content_type.starts_with("application/json") ||
-             content_type.starts_with("application/x-www-form-urlencoded") ||
-             content_type.starts_with("text/html")) {
-    throw HttpError(415, "unsupported_format",
-                    "send the mesh file as the raw body or as multipart/form-data");
   } else {
+    // Any other Content-Type is the raw file (curl --data-binary sends form-urlencoded, glTF is
+    // JSON): the format comes from the name, ?format= or the bytes themselves.
     body = request.body;
   }
   if (const auto it = call.target.query.find("name"); it != call.target.query.end()) {

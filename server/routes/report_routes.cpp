@@ -1,4 +1,5 @@
 // Dissimilarity reports over stored models: every pair registered once (thesis 7.3), as JSON or CSV.
+#include <algorithm>
 #include <sstream>
 
 #include "routes/handlers.h"
@@ -14,7 +15,9 @@ std::vector<std::string> split_ids(const std::string& text) {
   while (begin <= text.size()) {
     const auto comma = text.find(',', begin);
     const auto end = comma == std::string::npos ? text.size() : comma;
-    if (end > begin) ids.push_back(text.substr(begin, end - begin));
+    const std::string id = text.substr(begin, end - begin);
+    // A repeated id would only repeat a row and a column.
+    if (!id.empty() && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
