@@ -38,3 +38,6 @@ target_link_libraries(vp_server
 
 add_executable(viewpoint-server main.cpp)
 target_link_libraries(viewpoint-server PRIVATE vp_server vp_warnings)
+
+add_executable(viewpoint-samples tools/write_samples.cpp)
+target_link_libraries(viewpoint-samples PRIVATE vp_mesh vp_warnings)

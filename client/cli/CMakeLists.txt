@@ -12,3 +12,10 @@ foreach(stage selection saliency occlusion render similarity report pipeline)
     target_link_libraries(viewpoint PRIVATE vp_${stage})
   endif()
 endforeach()
+
+# The remote side (upload, query, report) talks to viewpoint-server over HTTP.
+find_package(Boost 1.74 REQUIRED)
+add_library(vp_http_client STATIC http_client.cpp remote.cpp)
+target_include_directories(vp_http_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vp_http_client PUBLIC vp_cli_support vp_common Boost::headers Threads::Threads PRIVATE vp_warnings)
+target_link_libraries(viewpoint PRIVATE vp_http_client)

@@ -3,10 +3,16 @@
 namespace vp::cli {
 
 extern const Command analyze_command;
+extern const Command upload_command;
+extern const Command query_command;
+extern const Command report_command;
 
 std::span<const Command> all_commands() {
   static const Command commands[] = {
       analyze_command,
+      upload_command,
+      query_command,
+      report_command,
   };
   return commands;
 }

@@ -1,0 +1,557 @@
+openapi: 3.0.3
+info:
+  title: Viewpoint retrieval server
+  version: 0.1.0
+  description: >-
+    Shape retrieval by the viewpoint channel. Uploads are analyzed by a worker pool; stored models are
+    compared by spherical registration of their VMI and saliency spheres, with a FLANN prefilter over
+    rotation-invariant features. Errors are {"error":{"code","message"}}. With an API key configured,
+    writes (upload, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads). The web
+    client is served at "/" (files of client/web; /vendor/three/... from node_modules/three).
+servers:
+  - url: http://127.0.0.1:8080
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+  parameters:
+    ModelId:
+      name: id
+      in: path
+      required: true
+      description: 16 lowercase hex digits (the start of the SHA-1 of the uploaded file)
+      schema:
+        type: string
+        pattern: "^[0-9a-f]{16}$"
+    K:
+      name: k
+      in: query
+      required: false
+      description: number of results
+      schema:
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 10
+    Exhaustive:
+      name: exhaustive
+      in: query
+      required: false
+      description: register against every stored model instead of the prefilter's candidates
+      schema:
+        type: boolean
+        default: false
+  responses:
+    Error:
+      description: an error
+      content:
+        application/json:
+          schema:
+            $ref: "#/components/schemas/Error"
+  schemas:
+    Error:
+      type: object
+      required: [error]
+      properties:
+        error:
+          type: object
+          required: [code, message]
+          properties:
+            code:
+              type: string
+              description: bad_input, invalid_argument, unsupported_format, too_large, not_found, conflict, unauthorized, unavailable, method_not_allowed, bad_request, internal
+            message:
+              type: string
+    Accepted:
+      type: object
+      required: [id, job]
+      properties:
+        id:
+          type: string
+        job:
+          type: integer
+          nullable: true
+        existing:
+          type: boolean
+          description: true when the same content was already stored or is being ingested
+    Job:
+      type: object
+      required: [id, state, progress, error]
+      properties:
+        id:
+          type: integer
+        model:
+          type: string
+        name:
+          type: string
+        state:
+          type: string
+          enum: [pending, running, done, failed]
+        progress:
+          type: number
+          minimum: 0
+          maximum: 1
+        error:
+          type: string
+          nullable: true
+    Model:
+      type: object
+      required: [id, name, format, mesh, channel, settings]
+      properties:
+        id:
+          type: string
+        name:
+          type: string
+        format:
+          type: string
+          enum: [obj, off, ply, stl, gltf, glb]
+        created_at:
+          type: string
+        file_size:
+          type: integer
+        content_hash:
+          type: string
+        mesh:
+          type: object
+          properties:
+            triangles:
+              type: integer
+            vertices:
+              type: integer
+            area:
+              type: number
+            input_triangles:
+              type: integer
+            degenerate_dropped:
+              type: integer
+        bounding_sphere:
+          type: object
+          properties:
+            center:
+              type: array
+              items:
+                type: number
+            radius:
+              type: number
+        settings:
+          type: object
+          properties:
+            viewpoints:
+              type: integer
+            width:
+              type: integer
+            height:
+              type: integer
+        channel:
+          type: object
+          properties:
+            H_O:
+              type: number
+            H_O_given_V:
+              type: number
+            I_VO:
+              type: number
+        links:
+          type: object
+          additionalProperties:
+            type: string
+    Match:
+      type: object
+      required: [id, name, d, d_vmi, d_saliency]
+      properties:
+        id:
+          type: string
+        name:
+          type: string
+        d:
+          type: number
+          description: combined dissimilarity, eq. (7.3)
+        d_vmi:
+          type: number
+          description: registered L2 distance of the VMI spheres, eq. (7.1)
+        d_saliency:
+          type: number
+          description: registered L2 distance of the saliency spheres, eq. (7.2)
+    Matches:
+      type: array
+      items:
+        $ref: "#/components/schemas/Match"
+    VertexValues:
+      type: object
+      properties:
+        id:
+          type: string
+        kind:
+          type: string
+          enum: [saliency, ao]
+        vertices:
+          type: integer
+        values:
+          type: array
+          items:
+            type: number
+paths:
+  /healthz:
+    get:
+      summary: liveness (the database answers)
+      responses:
+        "200":
+          description: ok
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  status:
+                    type: string
+                  models:
+                    type: integer
+                  index_size:
+                    type: integer
+                  queue:
+                    type: integer
+  /metrics:
+    get:
+      summary: Prometheus text (requests by route and status, latency histogram, jobs by state, models, index size)
+      responses:
+        "200":
+          description: metrics
+          content:
+            text/plain:
+              schema:
+                type: string
+  /api/models:
+    post:
+      summary: upload a mesh (raw body or multipart/form-data); analysis runs on the worker pool
+      security:
+        - bearer: []
+      parameters:
+        - name: name
+          in: query
+          required: false
+          schema:
+            type: string
+            maxLength: 200
+        - name: format
+          in: query
+          required: false
+          description: obj, off, ply, stl, gltf or glb (else from the name's extension, else sniffed)
+          schema:
+            type: string
+      requestBody:
+        required: true
+        content:
+          application/octet-stream:
+            schema:
+              type: string
+              format: binary
+          multipart/form-data:
+            schema:
+              type: object
+              properties:
+                file:
+                  type: string
+                  format: binary
+      responses:
+        "202":
+          description: accepted; poll the job
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Accepted"
+        "200":
+          description: the same content is already stored
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Accepted"
+        "400":
+          $ref: "#/components/responses/Error"
+        "401":
+          $ref: "#/components/responses/Error"
+        "413":
+          $ref: "#/components/responses/Error"
+        "415":
+          $ref: "#/components/responses/Error"
+        "503":
+          $ref: "#/components/responses/Error"
+    get:
+      summary: every stored model
+      responses:
+        "200":
+          description: models, oldest first
+          content:
+            application/json:
+              schema:
+                type: array
+                items:
+                  $ref: "#/components/schemas/Model"
+  /api/models/{id}:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: one model
+      responses:
+        "200":
+          description: the model
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Model"
+        "404":
+          $ref: "#/components/responses/Error"
+    delete:
+      summary: delete a model and all its rows
+      security:
+        - bearer: []
+      responses:
+        "200":
+          description: deleted
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  id:
+                    type: string
+                  deleted:
+                    type: boolean
+        "401":
+          $ref: "#/components/responses/Error"
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/descriptor:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: VMI sphere, saliency sphere (one value per viewpoint), viewpoint positions, prefilter features
+      responses:
+        "200":
+          description: descriptor
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  id:
+                    type: string
+                  viewpoints:
+                    type: integer
+                  positions:
+                    type: array
+                    items:
+                      type: array
+                      items:
+                        type: number
+                  vmi:
+                    type: array
+                    items:
+                      type: number
+                  saliency:
+                    type: array
+                    items:
+                      type: number
+                  features:
+                    type: array
+                    items:
+                      type: number
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/views:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: best views (greedy VMI merging, thesis 4.1)
+      responses:
+        "200":
+          description: views in selection order
+          content:
+            application/json:
+              schema:
+                type: object
+                properties:
+                  id:
+                    type: string
+                  I_VO:
+                    type: number
+                  views:
+                    type: array
+                    items:
+                      type: object
+                      properties:
+                        viewpoint:
+                          type: integer
+                        position:
+                          type: array
+                          items:
+                            type: number
+                        vmi_merged:
+                          type: number
+                        ratio:
+                          type: number
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/thumbnail.png:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: picture of the model from its best view
+      responses:
+        "200":
+          description: PNG
+          content:
+            image/png:
+              schema:
+                type: string
+                format: binary
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/saliency:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: mesh saliency (5.6) at the vertices of the normalized mesh
+      responses:
+        "200":
+          description: values
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/VertexValues"
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/ao:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: information-theoretic ambient occlusion (6.1) at the vertices
+      responses:
+        "200":
+          description: values
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/VertexValues"
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/mesh:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: the original uploaded file
+      responses:
+        "200":
+          description: the file as uploaded
+          content:
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/similar:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+      - $ref: "#/components/parameters/K"
+      - $ref: "#/components/parameters/Exhaustive"
+    get:
+      summary: the most similar stored models (the model itself first, at d = 0)
+      responses:
+        "200":
+          description: ranked by d
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Matches"
+        "400":
+          $ref: "#/components/responses/Error"
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/jobs/{id}:
+    parameters:
+      - name: id
+        in: path
+        required: true
+        schema:
+          type: integer
+    get:
+      summary: state of an ingestion job
+      responses:
+        "200":
+          description: the job
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Job"
+        "404":
+          $ref: "#/components/responses/Error"
+  /api/query:
+    parameters:
+      - $ref: "#/components/parameters/K"
+      - $ref: "#/components/parameters/Exhaustive"
+    post:
+      summary: the stored models most similar to an uploaded mesh (nothing is stored)
+      requestBody:
+        required: true
+        content:
+          application/octet-stream:
+            schema:
+              type: string
+              format: binary
+      responses:
+        "200":
+          description: ranked by d
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Matches"
+        "400":
+          $ref: "#/components/responses/Error"
+        "413":
+          $ref: "#/components/responses/Error"
+        "415":
+          $ref: "#/components/responses/Error"
+  /api/reports/dissimilarity:
+    get:
+      summary: pairwise dissimilarities of stored models (thesis 7.3)
+      parameters:
+        - name: ids
+          in: query
+          required: true
+          description: comma-separated model ids (at least two), or "all"
+          schema:
+            type: string
+        - name: format
+          in: query
+          required: false
+          schema:
+            type: string
+            enum: [json, csv, svg, png, html]
+            default: json
+      responses:
+        "200":
+          description: the report
+          content:
+            application/json:
+              schema:
+                type: object
+            text/csv:
+              schema:
+                type: string
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: string
+                format: binary
+            text/html:
+              schema:
+                type: string
+        "400":
+          $ref: "#/components/responses/Error"
+        "404":
+          $ref: "#/components/responses/Error"
+        "409":
+          $ref: "#/components/responses/Error"

@@ -1,0 +1,19 @@
+# viewpoint-server: handler, store and index tests without sockets (unit), and the server over real
+# HTTP on loopback (integration).
+if(NOT TARGET vp_server)
+  return()
+endif()
+add_library(vp_server_test_support STATIC server_fixture.cpp server_process.cpp yaml_subset.cpp)
+target_include_directories(vp_server_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_test_support
+                      GTest::gtest PRIVATE vp_warnings)
+
+vp_test(test_server_store SOURCES test_store.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_index SOURCES test_feature_index.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_routes SOURCES test_routes.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_parsing SOURCES test_request_parsing.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_http SOURCES test_http_integration.cpp LIBS vp_server_test_support
+        LABELS integration TIMEOUT 900)
+add_dependencies(test_server_http viewpoint-server viewpoint)
+vp_test(test_dockerfile SOURCES test_dockerfile.cpp LABELS unit)

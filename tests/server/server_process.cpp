@@ -1,0 +1,91 @@
+#include "server_process.h"
+
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "support/test_paths.h"
+
+namespace vp::server::test {
+
+std::vector<std::string> small_server_args(const std::string& database) {
+  return {"--db", database, "--viewpoints", "162", "--resolution", "160x120", "--thumbnail-size",
+          "64", "--log-level", "warn"};
+}
+
+ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) {
+  const std::string binary = (vp::test::binary_dir() / "bin" / "viewpoint-server").string();
+  args.insert(args.begin(), {"--listen", "127.0.0.1:0"});
+  int out[2];
+  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
+  pid_ = fork();
+  if (pid_ < 0) throw std::runtime_error("fork failed");
+  if (pid_ == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    const int err = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (err >= 0) dup2(err, STDERR_FILENO);
+    close(out[0]);
+    std::vector<char*> argv{const_cast<char*>(binary.c_str())};
+    for (auto& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  close(out[1]);
+  // The first stdout line is "listening on 127.0.0.1:PORT".
+  std::string line;
+  char c;
+  while (read(out[0], &c, 1) == 1 && c != '\n') line.push_back(c);
+  close(out[0]);
+  const auto colon = line.rfind(':');
+  if (!line.starts_with("listening on") || colon == std::string::npos) {
+    kill();
+    throw std::runtime_error("server did not start: '" + line + "' (see " + log + ")");
+  }
+  port_ = static_cast<unsigned short>(std::stoi(line.substr(colon + 1)));
+}
+
+ServerProcess::~ServerProcess() {
+  if (pid_ > 0) kill();
+}
+
+int ServerProcess::stop() {
+  if (pid_ <= 0) return -1;
+  ::kill(pid_, SIGTERM);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void ServerProcess::kill() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
+vp::cli::HttpReply ServerProcess::get(const std::string& target) const {
+  return vp::cli::http_request(address(), vp::cli::make_call("GET", target));
+}
+
+vp::cli::HttpReply ServerProcess::post(const std::string& target, const std::string& body,
+                                       const std::string& api_key) const {
+  auto call = vp::cli::make_call("POST", target, body, "application/octet-stream");
+  call.api_key = api_key;
+  return vp::cli::http_request(address(), call);
+}
+
+vp::cli::HttpReply ServerProcess::del(const std::string& target, const std::string& api_key) const {
+  auto call = vp::cli::make_call("DELETE", target);
+  call.api_key = api_key;
+  return vp::cli::http_request(address(), call);
+}
+
+}  // namespace vp::server::test

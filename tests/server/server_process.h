@@ -1,0 +1,41 @@
+#pragma once
+// A viewpoint-server child process on an ephemeral loopback port, for integration tests over real
+// HTTP: started with --listen 127.0.0.1:0, its port read from the line it prints.
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+#include "http_client.h"
+
+namespace vp::server::test {
+
+class ServerProcess {
+ public:
+  /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to `log`.
+  ServerProcess(std::vector<std::string> args, std::string log);
+  ~ServerProcess();
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+
+  vp::cli::ServerAddress address() const { return {"127.0.0.1", std::to_string(port_)}; }
+  unsigned short port() const { return port_; }
+  /// SIGTERM and wait; returns the exit status (-1 if it did not exit normally).
+  int stop();
+  /// SIGKILL and wait (a crash).
+  void kill();
+
+  vp::cli::HttpReply get(const std::string& target) const;
+  vp::cli::HttpReply post(const std::string& target, const std::string& body,
+                          const std::string& api_key = "") const;
+  vp::cli::HttpReply del(const std::string& target, const std::string& api_key = "") const;
+
+ private:
+  pid_t pid_ = -1;
+  unsigned short port_ = 0;
+};
+
+/// Settings that keep ingestion fast in tests.
+std::vector<std::string> small_server_args(const std::string& database);
+
+}  // namespace vp::server::test

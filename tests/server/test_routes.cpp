@@ -1,0 +1,277 @@
+// Handlers through the router, without sockets, on :memory: databases with real (small) ingestion.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "mesh/procedural.h"
+#include "server_fixture.h"
+
+namespace vp::server::test {
+namespace {
+
+using nlohmann::json;
+
+Mesh rotated_about_z(Mesh mesh, double radians) {
+  for (Vec3& v : mesh.vertices) {
+    v = {std::cos(radians) * v.x - std::sin(radians) * v.y,
+         std::sin(radians) * v.x + std::cos(radians) * v.y, v.z};
+  }
+  return mesh;
+}
+
+json body(const Response& response) { return json::parse(response.body); }
+
+std::string error_code(const Response& response) {
+  return body(response)["error"]["code"].get<std::string>();
+}
+
+bool has_header(const Response& response, const std::string& name) {
+  for (const auto& [key, value] : response.headers) {
+    if (key == name) return true;
+  }
+  return false;
+}
+
+TEST(Routes, UploadIngestQueryDelete) {
+  ServerFixture server;
+  const std::string torus = obj_text(make_torus(1.0, 0.35, 24, 12));
+  const std::string id = server.ingest(torus, "torus.obj");
+
+  const json model = body(server.request("GET", "/api/models/" + id));
+  EXPECT_EQ(model["name"], "torus.obj");
+  EXPECT_EQ(model["format"], "obj");
+  EXPECT_EQ(model["mesh"]["triangles"], 24 * 12 * 2);
+  EXPECT_EQ(model["settings"]["viewpoints"], 162);
+  EXPECT_GT(model["channel"]["I_VO"].get<double>(), 0);
+
+  // The model is its own nearest neighbour, at distance 0.
+  const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=5"));
+  ASSERT_EQ(similar.size(), 1u);
+  EXPECT_EQ(similar[0]["id"], id);
+  EXPECT_EQ(similar[0]["d"], 0.0);
+  EXPECT_EQ(similar[0]["name"], "torus.obj");
+
+  // Every artifact is there and consistent with the mesh.
+  const json descriptor = body(server.request("GET", "/api/models/" + id + "/descriptor"));
+  EXPECT_EQ(descriptor["vmi"].size(), 162u);
+  EXPECT_EQ(descriptor["saliency"].size(), 162u);
+  EXPECT_EQ(descriptor["positions"].size(), 162u);
+  EXPECT_FALSE(descriptor["features"].empty());
+  const json views = body(server.request("GET", "/api/models/" + id + "/views"));
+  ASSERT_FALSE(views["views"].empty());
+  for (std::size_t i = 1; i < views["views"].size(); ++i) {  // merging only lowers I(v^,O)
+    EXPECT_LE(views["views"][i]["vmi_merged"].get<double>(),
+              views["views"][i - 1]["vmi_merged"].get<double>() + 1e-12);
+  }
+  const Response thumbnail = server.request("GET", "/api/models/" + id + "/thumbnail.png");
+  EXPECT_EQ(thumbnail.content_type, "image/png");
+  EXPECT_EQ(thumbnail.body.substr(1, 3), "PNG");
+  const json saliency = body(server.request("GET", "/api/models/" + id + "/saliency"));
+  EXPECT_EQ(saliency["values"].size(), model["mesh"]["vertices"].get<std::size_t>());
+  const json ao = body(server.request("GET", "/api/models/" + id + "/ao"));
+  for (const auto& value : ao["values"]) {
+    EXPECT_GE(value.get<double>(), 0.0);
+    EXPECT_LE(value.get<double>(), 1.0);
+  }
+  EXPECT_EQ(server.request("GET", "/api/models/" + id + "/mesh").body, torus);
+  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 1u);
+
+  EXPECT_EQ(server.request("DELETE", "/api/models/" + id).status, 200);
+  EXPECT_EQ(server.request("GET", "/api/models/" + id).status, 404);
+  EXPECT_EQ(server.request("DELETE", "/api/models/" + id).status, 404);
+  EXPECT_EQ(server.index().size(), 0u);
+  EXPECT_TRUE(body(server.request("GET", "/api/models")).empty());
+}
+
+TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
+  ServerFixture server;
+  const Mesh torus = make_torus(1.0, 0.35, 24, 12);
+  const std::string a = server.ingest(obj_text(torus), "torus");
+  const std::string b = server.ingest(obj_text(rotated_about_z(torus, 0.7)), "torus-rotated");
+  const std::string c = server.ingest(obj_text(make_cylinder(0.5, 2.0, 24)), "cylinder");
+  const std::string d = server.ingest(obj_text(make_box(1.0, 0.5, 0.25, 2)), "box");
+  const json ranked = body(server.request("GET", "/api/models/" + a + "/similar?k=4"));
+  ASSERT_EQ(ranked.size(), 4u);
+  EXPECT_EQ(ranked[0]["id"], a);
+  EXPECT_EQ(ranked[1]["id"], b);  // a rotated copy is nearer than any other shape
+  for (std::size_t i = 1; i < ranked.size(); ++i) {
+    EXPECT_LE(ranked[i - 1]["d"].get<double>(), ranked[i]["d"].get<double>());
+  }
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + a + "/similar?k=4&exhaustive=true")),
+            ranked);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + a + "/similar?k=2")).size(), 2u);
+  // A query by mesh finds the stored copy first, at distance 0.
+  const json query = body(server.request("POST", "/api/query?k=2", obj_text(torus)));
+  EXPECT_EQ(query[0]["id"], a);
+  EXPECT_NEAR(query[0]["d"].get<double>(), 0.0, 1e-9);
+
+  // Reports: symmetric, zero diagonal, the rotated copy nearest to the torus.
+  const json report = body(server.request(
+      "GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "," + c + "," + d));
+  ASSERT_EQ(report["models"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(report["d"][i][i].get<double>(), 0.0);
+    for (std::size_t j = 0; j < 4; ++j) EXPECT_EQ(report["d"][i][j], report["d"][j][i]);
+  }
+  EXPECT_LT(report["d"][0][1].get<double>(), report["d"][0][2].get<double>());
+  const Response csv =
+      server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=csv");
+  EXPECT_EQ(csv.content_type, "text/csv; charset=utf-8");
+  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 3);  // header + 2 ordered pairs
+  EXPECT_EQ(body(server.request("GET", "/api/reports/dissimilarity?ids=all"))["models"].size(), 4u);
+}
+
+TEST(Routes, SameContentTwiceReturnsTheExistingModel) {
+  ServerFixture server;
+  const std::string cube = obj_text(make_cube());
+  const std::string id = server.ingest(cube, "first");
+  const Response again = server.request("POST", "/api/models?name=second", cube);
+  EXPECT_EQ(again.status, 200);
+  EXPECT_EQ(body(again)["id"], id);
+  EXPECT_EQ(body(again)["existing"], true);
+  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 1u);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["name"], "first");
+}
+
+TEST(Routes, MultipartUploadTakesNameAndFormatFromTheFilePart) {
+  ServerFixture server;
+  const std::string boundary = "----viewpoint42";
+  const std::string multipart = "--" + boundary +
+                                "\r\nContent-Disposition: form-data; name=\"note\"\r\n\r\nhello\r\n"
+                                "--" + boundary +
+                                "\r\nContent-Disposition: form-data; name=\"file\"; "
+                                "filename=\"my cube.obj\"\r\nContent-Type: model/obj\r\n\r\n" +
+                                obj_text(make_cube()) + "\r\n--" + boundary + "--\r\n";
+  const Response accepted =
+      server.request("POST", "/api/models", multipart,
+                     {{"content-type", "multipart/form-data; boundary=" + boundary}});
+  ASSERT_EQ(accepted.status, 202) << accepted.body;
+  server.workers().wait_idle();
+  const json model = body(server.request("GET", "/api/models/" + body(accepted)["id"].get<std::string>()));
+  EXPECT_EQ(model["name"], "my cube.obj");
+  EXPECT_EQ(model["mesh"]["triangles"], 12);
+  const Response broken = server.request("POST", "/api/models", "--" + boundary + "\r\nnothing",
+                                         {{"content-type", "multipart/form-data; boundary=" + boundary}});
+  EXPECT_EQ(broken.status, 400);
+}
+
+TEST(Routes, BadUploadsAreRefusedOrFailTheirJob) {
+  ServiceSettings settings = small_settings();
+  settings.ingest.load.max_triangles = 100;
+  ServerFixture server(settings);
+  EXPECT_EQ(server.request("POST", "/api/models", "").status, 400);
+  const Response garbage = server.request("POST", "/api/models", std::string("\x01\x02garbage", 9));
+  EXPECT_EQ(garbage.status, 415);
+  EXPECT_EQ(error_code(garbage), "unsupported_format");
+  EXPECT_EQ(server.request("POST", "/api/models?format=doc", "v 0 0 0\n").status, 415);
+  EXPECT_EQ(server.request("POST", "/api/models?name=a%01b", obj_text(make_cube())).status, 400);
+  EXPECT_EQ(server.request("POST", "/api/models?name=" + std::string(201, 'x'), "v 0 0 0").status, 400);
+
+  // Accepted but not a valid mesh, or over the triangle limit: the job fails with the reason.
+  for (const std::string& text :
+       {std::string("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), obj_text(make_icosphere(2))}) {
+    const Response accepted = server.request("POST", "/api/models?name=bad.obj", text);
+    ASSERT_EQ(accepted.status, 202) << accepted.body;
+    server.workers().wait_idle();
+    const json job = body(server.request("GET", "/api/jobs/" + std::to_string(body(accepted)["job"].get<long>())));
+    EXPECT_EQ(job["state"], "failed");
+    EXPECT_TRUE(job["error"].is_string());
+  }
+  EXPECT_TRUE(body(server.request("GET", "/api/models")).empty());
+  // A query over the limit answers 413 at once.
+  const Response large = server.request("POST", "/api/query", obj_text(make_icosphere(2)));
+  EXPECT_EQ(large.status, 413);
+  EXPECT_EQ(error_code(large), "too_large");
+}
+
+TEST(Routes, ErrorPathsAnswerJsonErrors) {
+  ServerFixture server;
+  const std::string id = server.ingest(obj_text(make_cube()), "cube");
+  const std::pair<std::string, int> cases[] = {
+      {"/api/models/0000000000000000", 404},
+      {"/api/models/not-an-id", 404},
+      {"/api/models/" + id + "/nothing", 404},
+      {"/api/jobs/999", 404},
+      {"/api/jobs/-1", 404},
+      {"/api/jobs/abc", 404},
+      {"/api/nothing", 404},
+      {"/api/models/" + id + "/similar?k=0", 400},
+      {"/api/models/" + id + "/similar?k=abc", 400},
+      {"/api/models/" + id + "/similar?k=100000", 400},
+      {"/api/models/" + id + "/similar?exhaustive=maybe", 400},
+      {"/api/models/%zz", 400},
+      {"/api/models/a%00b", 400},
+      {"/api/reports/dissimilarity?ids=" + id, 400},
+      {"/api/reports/dissimilarity?ids=" + id + ",0000000000000000", 404},
+      {"/api/reports/dissimilarity?ids=" + id + "," + id + "x&format=pdf", 400},
+  };
+  for (const auto& [target, status] : cases) {
+    const Response response = server.request("GET", target);
+    EXPECT_EQ(response.status, status) << target;
+    EXPECT_TRUE(body(response)["error"]["message"].is_string()) << target;
+  }
+  const Response wrong_method = server.request("PUT", "/api/models/" + id);
+  EXPECT_EQ(wrong_method.status, 405);
+  EXPECT_TRUE(has_header(wrong_method, "Allow"));
+  EXPECT_EQ(server.request("POST", "/api/query", "").status, 400);
+  EXPECT_EQ(server.request("POST", "/api/query", "\x7f garbage").status, 415);
+}
+
+TEST(Routes, ApiKeyGuardsWritesAndOptionallyReads) {
+  ServiceSettings settings = small_settings();
+  settings.api_key = "s3cret";
+  ServerFixture server(settings);
+  const std::string cube = obj_text(make_cube());
+  const Response anonymous = server.request("POST", "/api/models", cube);
+  EXPECT_EQ(anonymous.status, 401);
+  EXPECT_TRUE(has_header(anonymous, "WWW-Authenticate"));
+  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "Bearer wrong"}}).status, 401);
+  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret2"}}).status, 401);
+  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "s3cret"}}).status, 401);
+  const Response keyed = server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret"}});
+  EXPECT_EQ(keyed.status, 202);
+  server.workers().wait_idle();
+  const std::string id = body(keyed)["id"];
+  EXPECT_EQ(server.request("GET", "/api/models/" + id).status, 200);  // reads stay open
+  EXPECT_EQ(server.request("DELETE", "/api/models/" + id).status, 401);
+  server.settings().protect_reads = true;
+  EXPECT_EQ(server.request("GET", "/api/models/" + id).status, 401);
+  EXPECT_EQ(server.request("GET", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}}).status, 200);
+  EXPECT_EQ(server.request("GET", "/healthz").status, 200);  // operations stay open
+  EXPECT_EQ(server.request("DELETE", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}}).status, 200);
+}
+
+TEST(Routes, FullQueueAnswers503WithRetryAfter) {
+  ServiceSettings settings = small_settings();
+  settings.queue_capacity = 0;
+  ServerFixture server(settings);
+  const Response full = server.request("POST", "/api/models", obj_text(make_cube()));
+  EXPECT_EQ(full.status, 503);
+  EXPECT_EQ(error_code(full), "unavailable");
+  EXPECT_TRUE(has_header(full, "Retry-After"));
+  EXPECT_TRUE(body(server.request("GET", "/api/models")).empty());
+}
+
+TEST(Routes, HealthAndMetrics) {
+  ServerFixture server;
+  server.ingest(obj_text(make_cube()), "cube");
+  server.request("GET", "/api/models/0000000000000000");
+  const json health = body(server.request("GET", "/healthz"));
+  EXPECT_EQ(health["status"], "ok");
+  EXPECT_EQ(health["models"], 1);
+  const Response metrics = server.request("GET", "/metrics");
+  EXPECT_TRUE(metrics.content_type.starts_with("text/plain"));
+  EXPECT_NE(metrics.body.find("viewpoint_jobs{state=\"done\"} 1"), std::string::npos);
+  EXPECT_NE(metrics.body.find("viewpoint_models 1"), std::string::npos);
+  EXPECT_NE(metrics.body.find("viewpoint_index_size 1"), std::string::npos);
+  EXPECT_NE(metrics.body.find("viewpoint_ingestions_total{outcome=\"done\"} 1"), std::string::npos);
+}
+
+TEST(Routes, RouteNamesAreThePatterns) {
+  ServerFixture server;
+  EXPECT_EQ(server.request("GET", "/api/models/0000000000000000/similar").route,
+            "/api/models/{id}/similar");
+  EXPECT_EQ(server.request("GET", "/api/jobs/5").route, "/api/jobs/{id}");
+}
+
+}  // namespace
+}  // namespace vp::server::test

@@ -1,0 +1,200 @@
+// The store: migrations, transactions, a model written whole or not at all, jobs as rows.
+#include <gtest/gtest.h>
+
+#include "store/content_hash.h"
+#include "store/migrations.h"
+#include "store/store.h"
+#include "support/test_paths.h"
+
+namespace vp::server {
+namespace {
+
+ModelAnalysis small_analysis(std::size_t viewpoints) {
+  ModelAnalysis a;
+  a.mesh.format = "obj";
+  a.mesh.triangles = 12;
+  a.mesh.vertices = 8;
+  a.viewpoints = static_cast<int>(viewpoints);
+  for (std::size_t v = 0; v < viewpoints; ++v) {
+    a.vmi_sphere.push_back(0.01 * static_cast<double>(v));
+    a.saliency_sphere.push_back(1.0 + static_cast<double>(v));
+  }
+  a.features = {1, 2, 3, 4};
+  a.best_views = {{3, {0, 0, 3}, 0.5, 0.25}, {7, {3, 0, 0}, 0.1, 0.05}};
+  a.thumbnail_png = {0x89, 'P', 'N', 'G'};
+  a.vertex_saliency = std::vector<double>(8, 0.5);
+  a.vertex_ao = std::vector<double>(8, 0.25);
+  return a;
+}
+
+TEST(Migrations, ApplyOnceAndRecordTheVersion) {
+  Database db(":memory:");
+  EXPECT_EQ(schema_version(db), 0);
+  const int version = apply_migrations(db);
+  EXPECT_EQ(version, embedded_migrations().back().version);
+  EXPECT_EQ(apply_migrations(db), version);  // idempotent
+  db.prepare("SELECT count(*) FROM models").step();
+}
+
+TEST(Migrations, RefuseADatabaseNewerThanTheServer) {
+  Database db(":memory:");
+  db.execute("PRAGMA user_version = 999");
+  EXPECT_THROW(apply_migrations(db), Error);
+}
+
+TEST(Migrations, AFailingMigrationLeavesNoTrace) {
+  Database db(":memory:");
+  const Migration broken[] = {{1, "001_a.sql", "CREATE TABLE a (x INTEGER);"},
+                              {2, "002_b.sql", "CREATE TABLE b (x INTEGER); SELECT nonsense FROM;"}};
+  EXPECT_THROW(apply_migrations(db, broken), Error);
+  EXPECT_EQ(schema_version(db), 1);
+  EXPECT_THROW(db.prepare("SELECT * FROM b"), Error);  // rolled back with its migration
+}
+
+TEST(Transaction, RollsBackUnlessCommitted) {
+  Database db(":memory:");
+  db.execute("CREATE TABLE t (x INTEGER)");
+  {
+    Transaction transaction(db);
+    db.execute("INSERT INTO t VALUES (1)");
+  }
+  auto count = db.prepare("SELECT count(*) FROM t");
+  count.step();
+  EXPECT_EQ(count.column_int(0), 0);
+  {
+    Transaction transaction(db);
+    db.execute("INSERT INTO t VALUES (1)");
+    transaction.commit();
+  }
+  auto after = db.prepare("SELECT count(*) FROM t");
+  after.step();
+  EXPECT_EQ(after.column_int(0), 1);
+}
+
+TEST(Blobs, DoublesRoundTripExactly) {
+  const std::vector<double> values{0.0, -1.5, 1e-300, 3.141592653589793, 1e300};
+  EXPECT_EQ(blob_to_doubles(doubles_to_blob(values)), values);
+  EXPECT_TRUE(blob_to_doubles(doubles_to_blob({})).empty());
+  const std::vector<std::byte> odd(7);
+  EXPECT_THROW(blob_to_doubles(odd), Error);
+}
+
+TEST(ContentHash, KnownDigestAndIds) {
+  // SHA-1("abc") from FIPS 180-2.
+  const std::string abc = "abc";
+  EXPECT_EQ(content_hash(std::as_bytes(std::span(abc.data(), abc.size()))),
+            "a9993e364706816aba3e25717850c26c9cd0d89d");
+  EXPECT_EQ(model_id_for_hash("a9993e364706816aba3e25717850c26c9cd0d89d"), "a9993e364706816a");
+  EXPECT_TRUE(is_model_id("a9993e364706816a"));
+  EXPECT_FALSE(is_model_id("A9993E364706816A"));
+  EXPECT_FALSE(is_model_id("../../etc/passwd"));
+  EXPECT_FALSE(is_model_id(""));
+}
+
+TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(100, std::byte{7});
+  const JobRecord job = store.create_job("0123456789abcdef", "cube", "hash", "obj", file);
+  EXPECT_EQ(store.find_job(job.id)->state, JobState::pending);
+  const ModelAnalysis analysis = small_analysis(12);
+  store.mark_job_running(job.id);
+  store.complete_job(job.id, model_record("0123456789abcdef", "cube", "hash", 100, analysis), file,
+                     analysis);
+  const auto model = store.find_model("0123456789abcdef");
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->name, "cube");
+  EXPECT_EQ(model->triangles, 12);
+  EXPECT_EQ(store.descriptor(model->id)->vmi_sphere, analysis.vmi_sphere);
+  EXPECT_EQ(store.descriptor(model->id)->saliency_sphere, analysis.saliency_sphere);
+  EXPECT_EQ(store.best_views(model->id).size(), 2u);
+  EXPECT_EQ(store.best_views(model->id)[1].viewpoint, 7u);
+  EXPECT_EQ(store.thumbnail(model->id)->size(), 4u);
+  EXPECT_EQ(*store.original_file(model->id), file);
+  EXPECT_EQ(*store.vertex_values(model->id, "ao"), analysis.vertex_ao);
+  const auto done = store.find_job(job.id);
+  EXPECT_EQ(done->state, JobState::done);
+  EXPECT_EQ(done->progress, 1.0);
+  EXPECT_FALSE(store.job_upload(job.id));  // the upload is dropped once stored
+}
+
+TEST(Store, AFailedWriteLeavesNoPartialModel) {
+  const auto path = (vp::test::temporary_directory("store") / "partial.db").string();
+  Store store(path);
+  {
+    // A second connection plants a failure in the last insert of complete_job.
+    Database other(path);
+    other.execute(
+        "CREATE TRIGGER fail_ao BEFORE INSERT ON vertex_values WHEN NEW.kind = 'ao' "
+        "BEGIN SELECT RAISE(ABORT, 'disk on fire'); END;");
+  }
+  const std::vector<std::byte> file(10);
+  const ModelAnalysis analysis = small_analysis(12);
+  const JobRecord job = store.create_job("fedcba9876543210", "b", "hash", "obj", file);
+  store.mark_job_running(job.id);
+  EXPECT_THROW(store.complete_job(job.id, model_record("fedcba9876543210", "b", "hash", 10, analysis),
+                                  file, analysis),
+               Error);
+  EXPECT_FALSE(store.find_model("fedcba9876543210"));
+  EXPECT_FALSE(store.descriptor("fedcba9876543210"));
+  EXPECT_FALSE(store.thumbnail("fedcba9876543210"));
+  EXPECT_FALSE(store.vertex_values("fedcba9876543210", "saliency"));
+  EXPECT_TRUE(store.best_views("fedcba9876543210").empty());
+  EXPECT_EQ(store.find_job(job.id)->state, JobState::running);  // resumes at the next start
+  EXPECT_TRUE(store.job_upload(job.id));
+  EXPECT_EQ(store.model_count(), 0u);
+}
+
+TEST(Store, DeleteRemovesEveryRow) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(10);
+  const ModelAnalysis analysis = small_analysis(12);
+  const JobRecord job = store.create_job("0123456789abcdef", "a", "hash", "obj", file);
+  store.complete_job(job.id, model_record("0123456789abcdef", "a", "hash", 10, analysis), file,
+                     analysis);
+  EXPECT_TRUE(store.delete_model("0123456789abcdef"));
+  EXPECT_FALSE(store.delete_model("0123456789abcdef"));
+  EXPECT_FALSE(store.descriptor("0123456789abcdef"));
+  EXPECT_FALSE(store.thumbnail("0123456789abcdef"));
+  EXPECT_FALSE(store.original_file("0123456789abcdef"));
+  EXPECT_FALSE(store.vertex_values("0123456789abcdef", "saliency"));
+  EXPECT_TRUE(store.best_views("0123456789abcdef").empty());
+  EXPECT_TRUE(store.all_features().empty());
+}
+
+TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {
+  const auto path = (vp::test::temporary_directory("store") / "jobs.db").string();
+  std::int64_t running = 0, pending = 0, failed = 0;
+  {
+    Store store(path);
+    const std::vector<std::byte> file(10);
+    running = store.create_job("0000000000000001", "r", "h1", "obj", file).id;
+    pending = store.create_job("0000000000000002", "p", "h2", "obj", file).id;
+    failed = store.create_job("0000000000000003", "f", "h3", "obj", file).id;
+    store.mark_job_running(running);
+    store.fail_job(failed, "bad mesh");
+  }
+  Store reopened(path);
+  const auto ids = reopened.requeue_unfinished_jobs();
+  EXPECT_EQ(ids, (std::vector<std::int64_t>{running, pending}));
+  EXPECT_EQ(reopened.find_job(running)->state, JobState::pending);
+  EXPECT_EQ(reopened.find_job(failed)->state, JobState::failed);
+  EXPECT_EQ(*reopened.find_job(failed)->error, "bad mesh");
+  EXPECT_TRUE(reopened.job_upload(pending));
+  EXPECT_FALSE(reopened.job_upload(failed));
+  const auto counts = reopened.job_counts();
+  EXPECT_EQ(counts.at("pending"), 2);
+  EXPECT_EQ(counts.at("failed"), 1);
+  EXPECT_EQ(counts.at("running"), 0);
+}
+
+TEST(Store, ActiveJobForHashFindsOnlyUnfinishedOnes) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(10);
+  const auto job = store.create_job("0000000000000001", "r", "h1", "obj", file);
+  EXPECT_EQ(store.active_job_for_hash("h1")->id, job.id);
+  store.fail_job(job.id, "no");
+  EXPECT_FALSE(store.active_job_for_hash("h1"));
+}
+
+}  // namespace
+}  // namespace vp::server
