@@ -12,4 +12,12 @@ for exe in "$build"/bin/bench_*; do
   echo "=== $name"
   "$exe" || { echo "$name failed" >&2; status=1; }
 done
+# Scripted benchmarks: bounded runs against a live server (e.g. wrk).
+for script in "$(dirname "$0")"/bench_*.sh; do
+  [ -x "$script" ] || continue
+  name=$(basename "$script" .sh)
+  [ -n "$only" ] && [ "$name" != "$only" ] && continue
+  echo "=== $name"
+  "$script" "$build" || { echo "$name failed" >&2; status=1; }
+done
 exit $status

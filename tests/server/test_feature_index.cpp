@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/error.h"
 #include "index/feature_index.h"
 
 namespace vp::server {

@@ -1,6 +1,7 @@
 // The store: migrations, transactions, a model written whole or not at all, jobs as rows.
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "store/content_hash.h"
 #include "store/migrations.h"
 #include "store/store.h"
