@@ -32,7 +32,7 @@ target_include_directories(vp_server SYSTEM PRIVATE ${VP_FLANN_INCLUDE})
 target_compile_definitions(vp_server PUBLIC BOOST_ASIO_NO_DEPRECATED
   PRIVATE VP_DEFAULT_WEB_ROOT="${PROJECT_SOURCE_DIR}/client/web")
 target_link_libraries(vp_server
-  PUBLIC vp_pipeline vp_similarity Boost::headers SQLite::SQLite3 nlohmann_json::nlohmann_json
+  PUBLIC vp_pipeline vp_similarity vp_report Boost::headers SQLite::SQLite3 nlohmann_json::nlohmann_json
          spdlog::spdlog Threads::Threads TBB::tbb
   PRIVATE vp_warnings ${VP_LZ4_LIBRARY})
 

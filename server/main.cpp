@@ -1,6 +1,7 @@
-// viewpoint-server: the retrieval server. Opens the store (applying migrations), rebuilds the index,
-// resumes unfinished jobs, serves HTTP until SIGINT/SIGTERM, then stops cleanly: no new requests,
-// running handlers finish, workers finish or abandon their job (it resumes at the next start).
+// viewpoint-server: the retrieval server. Opens the store (applying migrations), rebuilds the
+// index, resumes unfinished jobs, serves HTTP until SIGINT/SIGTERM, then stops cleanly: no new
+// requests, running handlers finish, workers finish or abandon their job (it resumes at the next
+// start).
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -24,31 +25,29 @@ int serve(const ServerSettings& settings) {
   FeatureIndex index;
   index.rebuild(store.all_features());
   Metrics metrics;
-  vp::SimilaritySettings similarity;
-  similarity.alpha = settings.service.alpha;
-  similarity.normalization = settings.service.ingest.feature_normalization;
-  SimilaritySearch search(
-      vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints), similarity,
-                          settings.service.prefilter_candidates, store, index);
+  SimilaritySearch search(vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints),
+                          settings.service.ingest.similarity, settings.service.prefilter_candidates,
+                          store, index);
   Services services{settings.service, store, index, search, metrics, nullptr};
-  WorkerPool workers(settings.service.workers, settings.service.queue_capacity,
-                     [&services](std::int64_t job) {
-                       run_ingestion_job(job, services,
-                                         [&services] { return services.workers->stopping(); });
-                     });
+  WorkerPool workers(
+      settings.service.workers, settings.service.queue_capacity, [&services](std::int64_t job) {
+        run_ingestion_job(job, services, [&services] { return services.workers->stopping(); });
+      });
   services.workers = &workers;
   const std::size_t resumed = resume_unfinished_jobs(services);
 
   HttpServer http(
-      settings.http, [&services](const Request& request) { return handle_request(request, services); },
+      settings.http,
+      [&services](const Request& request) { return handle_request(request, services); },
       [&metrics](const Request& request, const Response& response,
                  std::chrono::duration<double> elapsed) {
         metrics.observe_request(response.route, response.status, elapsed.count());
         log_access(request, response, elapsed);
       });
   http.start();
-  spdlog::info("viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed)",
-               settings.http.host, http.port(), settings.service.database, index.size(), resumed);
+  spdlog::info(
+      "viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed)",
+      settings.http.host, http.port(), settings.service.database, index.size(), resumed);
   // Scripts and tests read the bound port from this line (with --listen HOST:0).
   std::cout << "listening on " << settings.http.host << ":" << http.port() << std::endl;
   http.run_until_signal();

@@ -39,7 +39,7 @@ double number(const std::string& flag, const std::string& value, double min, dou
 
 struct Option {
   const char* flag;
-  const char* env;      // nullptr: flag only
+  const char* env;  // nullptr: flag only
   bool takes_value;
   const char* help;
   std::function<void(ServerSettings&, const std::string&)> apply;
@@ -49,43 +49,75 @@ std::vector<Option> options() {
   using S = ServerSettings;
   using V = const std::string&;
   return {
-      {"--listen", "VIEWPOINT_LISTEN", true, "HOST:PORT to listen on (default 127.0.0.1:8080; port 0: any)",
+      {"--listen", "VIEWPOINT_LISTEN", true,
+       "HOST:PORT to listen on (default 127.0.0.1:8080; port 0: any)",
        [](S& s, V v) {
          const auto colon = v.rfind(':');
          if (colon == std::string::npos || colon == 0) bad("--listen", v, "expected HOST:PORT");
          s.http.host = v.substr(0, colon);
-         s.http.port = static_cast<unsigned short>(integer("--listen", v.substr(colon + 1), 0, 65535));
+         s.http.port =
+             static_cast<unsigned short>(integer("--listen", v.substr(colon + 1), 0, 65535));
        }},
       {"--db", "VIEWPOINT_DB", true, "SQLite database file (default ./var/viewpoint.db)",
        [](S& s, V v) {
          if (v.empty()) bad("--db", v, "empty path");
          s.service.database = v;
        }},
-      {"--web-root", "VIEWPOINT_WEB_ROOT", true, "folder of the web client", [](S& s, V v) { s.service.web_root = v; }},
-      {"--api-key", "VIEWPOINT_API_KEY", true, "key that writes need as 'Authorization: Bearer KEY'",
+      {"--web-root", "VIEWPOINT_WEB_ROOT", true, "folder of the web client",
+       [](S& s, V v) { s.service.web_root = v; }},
+      {"--api-key", "VIEWPOINT_API_KEY", true,
+       "key that writes need as 'Authorization: Bearer KEY'",
        [](S& s, V v) { s.service.api_key = v; }},
       {"--protect-reads", nullptr, false, "with an API key, reads need it too",
        [](S& s, V) { s.service.protect_reads = true; }},
       {"--io-threads", "VIEWPOINT_IO_THREADS", true, "I/O threads (default 2)",
-       [](S& s, V v) { s.http.io_threads = static_cast<std::size_t>(integer("--io-threads", v, 1, 64)); }},
+       [](S& s, V v) {
+         s.http.io_threads = static_cast<std::size_t>(integer("--io-threads", v, 1, 64));
+       }},
       {"--handler-threads", nullptr, true, "request handler threads (default 4)",
-       [](S& s, V v) { s.http.handler_threads = static_cast<std::size_t>(integer("--handler-threads", v, 1, 256)); }},
+       [](S& s, V v) {
+         s.http.handler_threads = static_cast<std::size_t>(integer("--handler-threads", v, 1, 256));
+       }},
       {"--workers", "VIEWPOINT_WORKERS", true, "ingestion workers (default 1)",
-       [](S& s, V v) { s.service.workers = static_cast<std::size_t>(integer("--workers", v, 1, 64)); }},
+       [](S& s, V v) {
+         s.service.workers = static_cast<std::size_t>(integer("--workers", v, 1, 64));
+       }},
       {"--queue-capacity", nullptr, true, "uploads that may wait for a worker (default 64)",
-       [](S& s, V v) { s.service.queue_capacity = static_cast<std::size_t>(integer("--queue-capacity", v, 0, 100000)); }},
-      {"--max-body-bytes", "VIEWPOINT_MAX_BODY_BYTES", true, "largest request body (default 268435456)",
-       [](S& s, V v) { s.http.max_body_bytes = static_cast<std::uint64_t>(integer("--max-body-bytes", v, 1, 1ll << 40)); }},
+       [](S& s, V v) {
+         s.service.queue_capacity =
+             static_cast<std::size_t>(integer("--queue-capacity", v, 0, 100000));
+       }},
+      {"--max-body-bytes", "VIEWPOINT_MAX_BODY_BYTES", true,
+       "largest request body (default 268435456)",
+       [](S& s, V v) {
+         s.http.max_body_bytes =
+             static_cast<std::uint64_t>(integer("--max-body-bytes", v, 1, 1ll << 40));
+       }},
       {"--max-header-bytes", nullptr, true, "largest request header (default 16384)",
-       [](S& s, V v) { s.http.max_header_bytes = static_cast<std::uint32_t>(integer("--max-header-bytes", v, 1024, 1 << 24)); }},
+       [](S& s, V v) {
+         s.http.max_header_bytes =
+             static_cast<std::uint32_t>(integer("--max-header-bytes", v, 1024, 1 << 24));
+       }},
       {"--max-connections", nullptr, true, "open connections (default 512)",
-       [](S& s, V v) { s.http.max_connections = static_cast<std::size_t>(integer("--max-connections", v, 1, 1 << 20)); }},
+       [](S& s, V v) {
+         s.http.max_connections =
+             static_cast<std::size_t>(integer("--max-connections", v, 1, 1 << 20));
+       }},
       {"--request-timeout", nullptr, true, "seconds to receive or send one request (default 60)",
-       [](S& s, V v) { s.http.request_timeout = std::chrono::seconds(integer("--request-timeout", v, 1, 86400)); }},
-      {"--idle-timeout", nullptr, true, "seconds an idle keep-alive connection stays open (default 30)",
-       [](S& s, V v) { s.http.idle_timeout = std::chrono::seconds(integer("--idle-timeout", v, 1, 86400)); }},
-      {"--max-triangles", "VIEWPOINT_MAX_TRIANGLES", true, "largest mesh accepted (default 5000000)",
-       [](S& s, V v) { s.service.ingest.load.max_triangles = static_cast<std::size_t>(integer("--max-triangles", v, 1, 1ll << 32)); }},
+       [](S& s, V v) {
+         s.http.request_timeout = std::chrono::seconds(integer("--request-timeout", v, 1, 86400));
+       }},
+      {"--idle-timeout", nullptr, true,
+       "seconds an idle keep-alive connection stays open (default 30)",
+       [](S& s, V v) {
+         s.http.idle_timeout = std::chrono::seconds(integer("--idle-timeout", v, 1, 86400));
+       }},
+      {"--max-triangles", "VIEWPOINT_MAX_TRIANGLES", true,
+       "largest mesh accepted (default 5000000)",
+       [](S& s, V v) {
+         s.service.ingest.load.max_triangles =
+             static_cast<std::size_t>(integer("--max-triangles", v, 1, 1ll << 32));
+       }},
       {"--viewpoints", nullptr, true, "viewpoints per model: 12, 42, 162, 642 (default) or 2562",
        [](S& s, V v) {
          const auto count = integer("--viewpoints", v, 12, 2562);
@@ -100,15 +132,24 @@ std::vector<Option> options() {
        [](S& s, V v) {
          const auto x = v.find('x');
          if (x == std::string::npos) bad("--resolution", v, "expected WxH");
-         s.service.ingest.channel.visibility.width = static_cast<int>(integer("--resolution", v.substr(0, x), 8, 8192));
-         s.service.ingest.channel.visibility.height = static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
+         s.service.ingest.channel.visibility.width =
+             static_cast<int>(integer("--resolution", v.substr(0, x), 8, 8192));
+         s.service.ingest.channel.visibility.height =
+             static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
        }},
       {"--thumbnail-size", nullptr, true, "thumbnail side in pixels (default 256)",
-       [](S& s, V v) { s.service.ingest.thumbnail_size = static_cast<int>(integer("--thumbnail-size", v, 16, 2048)); }},
-      {"--prefilter", nullptr, true, "candidates taken from the index before registration (default 50)",
-       [](S& s, V v) { s.service.prefilter_candidates = static_cast<std::size_t>(integer("--prefilter", v, 1, 100000)); }},
+       [](S& s, V v) {
+         s.service.ingest.thumbnail_size =
+             static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
+       }},
+      {"--prefilter", nullptr, true,
+       "candidates taken from the index before registration (default 50)",
+       [](S& s, V v) {
+         s.service.prefilter_candidates =
+             static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
+       }},
       {"--alpha", nullptr, true, "weight of D_VMI in the combined D (default 0.5)",
-       [](S& s, V v) { s.service.alpha = number("--alpha", v, 0, 1); }},
+       [](S& s, V v) { s.service.ingest.similarity.alpha = number("--alpha", v, 0, 1); }},
       {"--log-level", "VIEWPOINT_LOG_LEVEL", true, "trace, debug, info (default), warn, error, off",
        [](S& s, V v) {
          static const char* levels[] = {"trace", "debug", "info", "warn", "error", "off"};

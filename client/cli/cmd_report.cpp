@@ -20,8 +20,9 @@ int run(const std::vector<std::string>& raw) {
     const auto extension = std::filesystem::path(out).extension().string();
     format = extension.size() > 1 ? extension.substr(1) : "json";
   }
-  const std::string target = "/api/reports/dissimilarity?ids=" +
-                             url_encode(args.value_or("ids", "all")) + "&format=" + url_encode(format);
+  const std::string target =
+      "/api/reports/dissimilarity?ids=" + url_encode(args.value_or("ids", "all")) +
+      "&format=" + url_encode(format);
   const HttpReply reply = remote_call(remote, make_call("GET", target));
   if (out.empty()) {
     std::cout << reply.body;
@@ -39,7 +40,8 @@ int run(const std::vector<std::string>& raw) {
 }  // namespace
 
 extern const Command report_command{
-    "report", "report --server URL [--ids ID,ID,...|all] [--format json|csv|svg|png|html] [--out FILE]",
+    "report",
+    "report --server URL [--ids ID,ID,...|all] [--format json|csv|svg|png|html] [--out FILE]",
     "fetch a dissimilarity report of stored models from a running server", run};
 
 }  // namespace vp::cli

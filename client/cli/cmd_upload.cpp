@@ -29,7 +29,8 @@ std::string read_file(const std::string& path) {
 nlohmann::json wait_for_job(const Remote& remote, long long job, const std::string& label) {
   const bool terminal = isatty(STDERR_FILENO) != 0;
   for (;;) {
-    const auto state = reply_json(remote_call(remote, make_call("GET", "/api/jobs/" + std::to_string(job))));
+    const auto state =
+        reply_json(remote_call(remote, make_call("GET", "/api/jobs/" + std::to_string(job))));
     const std::string name = state.value("state", "");
     if (terminal) {
       std::fprintf(stderr, "\r%s: %s %3.0f%%", label.c_str(), name.c_str(),
@@ -54,8 +55,7 @@ int run(const std::vector<std::string>& raw) {
   nlohmann::json results = nlohmann::json::array();
   int status = 0;
   for (const std::string& path : args.positional()) {
-    const std::string name =
-        args.value_or("name", std::filesystem::path(path).filename().string());
+    const std::string name = args.value_or("name", std::filesystem::path(path).filename().string());
     const HttpCall call = make_call("POST", "/api/models?name=" + url_encode(name), read_file(path),
                                     "application/octet-stream");
     const auto accepted = reply_json(remote_call(remote, call));

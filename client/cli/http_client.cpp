@@ -24,16 +24,17 @@ ServerAddress parse_server_url(const std::string& url) {
   if (const auto slash = rest.find('/'); slash != std::string::npos) rest = rest.substr(0, slash);
   ServerAddress address;
   const auto colon = rest.rfind(':');
-  if (rest.empty() || colon == 0) throw Error(ErrorCode::invalid_argument, "bad server URL '" + url + "'");
+  if (rest.empty() || colon == 0)
+    throw Error(ErrorCode::invalid_argument, "bad server URL '" + url + "'");
   if (colon == std::string::npos) {
     address.host = rest;
     address.port = "80";
   } else {
     address.host = rest.substr(0, colon);
     address.port = rest.substr(colon + 1);
-    const bool digits = !address.port.empty() &&
-                        std::all_of(address.port.begin(), address.port.end(),
-                                    [](unsigned char c) { return std::isdigit(c); });
+    const bool digits =
+        !address.port.empty() && std::all_of(address.port.begin(), address.port.end(),
+                                             [](unsigned char c) { return std::isdigit(c); });
     if (!digits) throw Error(ErrorCode::invalid_argument, "bad port in server URL '" + url + "'");
   }
   return address;
@@ -55,7 +56,8 @@ HttpReply http_request(const ServerAddress& server, const HttpCall& call) {
   beast::error_code ec;
   tcp::resolver resolver(io);
   const auto endpoints = resolver.resolve(server.host, server.port, ec);
-  if (ec) throw Error(ErrorCode::unavailable, "cannot resolve " + server.host + ": " + ec.message());
+  if (ec)
+    throw Error(ErrorCode::unavailable, "cannot resolve " + server.host + ": " + ec.message());
   stream.expires_after(call.timeout);
   stream.connect(endpoints, ec);
   if (ec) {

@@ -31,7 +31,7 @@ HttpReply remote_call(const Remote& remote, HttpCall call) {
   if (!json.is_discarded() && json.contains("error") && json["error"].contains("message")) {
     message += ": " + json["error"]["message"].get<std::string>();
   }
-  const ErrorCode code = reply.status == 404 ? ErrorCode::not_found
+  const ErrorCode code = reply.status == 404   ? ErrorCode::not_found
                          : reply.status == 413 ? ErrorCode::too_large
                          : reply.status == 415 ? ErrorCode::unsupported_format
                          : reply.status >= 500 ? ErrorCode::unavailable

@@ -14,7 +14,8 @@ struct Remote {
   std::string api_key;
 };
 
-/// From --server URL (default $VIEWPOINT_SERVER, else http://127.0.0.1:8080) and $VIEWPOINT_API_KEY.
+/// From --server URL (default $VIEWPOINT_SERVER, else http://127.0.0.1:8080) and
+/// $VIEWPOINT_API_KEY.
 Remote remote_from(const Arguments& args);
 
 /// Performs the call; an answer outside 2xx throws vp::Error with the server's error message.

@@ -8,7 +8,7 @@
 #include "render/render_view.h"
 #include "saliency/mesh_saliency.h"
 #include "selection/best_views.h"
-#include "similarity/spherical_harmonics.h"
+#include "similarity/prefilter_features.h"
 #include "visibility/camera.h"
 #include "visibility/embree_scene.h"
 
@@ -36,14 +36,14 @@ MeshSummary summarize(const LoadedMesh& loaded, const Mesh& normalized,
   return summary;
 }
 
-std::vector<BestView> best_views_of(const ChannelAnalysis& analysis, const IngestSettings& settings) {
+std::vector<BestView> best_views_of(const ChannelAnalysis& analysis,
+                                    const IngestSettings& settings) {
   BestViewSettings selection;
   selection.max_views = static_cast<std::size_t>(settings.best_view_count);
   selection.ratio_threshold = settings.best_view_ratio;
   std::vector<BestView> views;
   for (const SelectedView& view : select_best_views(analysis.channel, selection).views) {
-    views.push_back(
-        {view.id, analysis.sphere.positions[view.id], view.vmi_merged, view.ratio});
+    views.push_back({view.id, analysis.sphere.positions[view.id], view.vmi_merged, view.ratio});
   }
   return views;
 }
@@ -56,17 +56,16 @@ std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int si
 
 }  // namespace
 
-std::vector<double> prefilter_features(const ViewpointSphere& sphere, std::span<const double> vmi,
-                                       std::span<const double> saliency, int bands,
-                                       ScaleNormalization normalization) {
-  VP_CHECK(bands >= 1 && vmi.size() == sphere.size() && saliency.size() == sphere.size());
-  const SphericalHarmonicBasis basis(sphere, bands - 1);
-  std::vector<double> features;
-  for (const auto values : {vmi, saliency}) {
-    const auto energies = basis.band_energies(normalized_sphere(to_floats(values), normalization));
-    features.insert(features.end(), energies.begin(), energies.end());
-  }
-  return features;
+std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
+                                    std::span<const double> saliency,
+                                    const SimilaritySettings& similarity) {
+  VP_CHECK(vmi.size() == sphere.size() && saliency.size() == sphere.size());
+  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
+  Descriptor descriptor;
+  descriptor.vmi = to_floats(vmi);
+  descriptor.saliency = to_floats(saliency);
+  const std::vector<float> features = prefilter_features(basis, descriptor, similarity);
+  return std::vector<double>(features.begin(), features.end());
 }
 
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
@@ -94,9 +93,8 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
   const std::vector<double> polygon_saliency =
       mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
   result.saliency_sphere = viewpoint_saliency(analysis.channel, polygon_saliency);
-  result.features =
-      prefilter_features(analysis.sphere, result.vmi_sphere, result.saliency_sphere,
-                         settings.feature_bands, settings.feature_normalization);
+  result.features = sphere_features(analysis.sphere, result.vmi_sphere, result.saliency_sphere,
+                                    settings.similarity);
   report(progress, 0.75);
   if (settings.descriptors_only) return result;
 

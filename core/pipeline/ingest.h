@@ -1,7 +1,7 @@
 #pragma once
 // The ingestion pipeline: from the bytes of a mesh file to everything the store keeps about a model
-// (mesh statistics, channel totals, descriptors, best views, thumbnail, per-vertex saliency and AO).
-// Pure computation: no storage, no JSON, no logging; throws vp::Error on bad input.
+// (mesh statistics, channel totals, descriptors, best views, thumbnail, per-vertex saliency and
+// AO). Pure computation: no storage, no JSON, no logging; throws vp::Error on bad input.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -22,15 +22,15 @@
 namespace vp {
 
 struct IngestSettings {
-  LoadOptions load;                       ///< triangle limit
-  ChannelSettings channel;                ///< viewpoints (642), visibility estimator, image, p(V)
-  int best_view_count = 6;                ///< at most this many best views
-  double best_view_ratio = 0.1;           ///< stop when I(v^,O)/I(V,O) falls below
-  int thumbnail_size = 256;               ///< thumbnail width = height, pixels
-  int feature_bands = 8;                  ///< spherical-harmonic bands 0..feature_bands-1 per sphere
-  /// How each sphere is scaled before its band energies are taken (as registration compares them).
-  ScaleNormalization feature_normalization = ScaleNormalization::sphere_zscore;
-  bool descriptors_only = false;          ///< skip best views, thumbnail and per-vertex values (queries)
+  LoadOptions load;              ///< triangle limit
+  ChannelSettings channel;       ///< viewpoints (642), visibility estimator, image, p(V)
+  int best_view_count = 6;       ///< at most this many best views
+  double best_view_ratio = 0.1;  ///< stop when I(v^,O)/I(V,O) falls below
+  int thumbnail_size = 256;      ///< thumbnail width = height, pixels
+  /// How queries compare descriptors; the prefilter features are normalized and weighted the same
+  /// way.
+  SimilaritySettings similarity;
+  bool descriptors_only = false;  ///< skip best views, thumbnail and per-vertex values (queries)
 };
 
 struct MeshSummary {
@@ -39,15 +39,15 @@ struct MeshSummary {
   std::size_t vertices = 0;
   std::size_t input_triangles = 0;
   std::size_t degenerate_dropped = 0;
-  double area = 0;                        ///< surface area of the normalized mesh
-  BoundingSphere original_sphere;         ///< smallest enclosing sphere before normalization
+  double area = 0;                 ///< surface area of the normalized mesh
+  BoundingSphere original_sphere;  ///< smallest enclosing sphere before normalization
 };
 
 struct BestView {
   std::uint32_t viewpoint = 0;
   Vec3 position;
-  double vmi_merged = 0;                  ///< I(v^,O) of the views selected so far, eq. (3.4) on (3.6)
-  double ratio = 0;                       ///< I(v^,O) / I(V,O)
+  double vmi_merged = 0;  ///< I(v^,O) of the views selected so far, eq. (3.4) on (3.6)
+  double ratio = 0;       ///< I(v^,O) / I(V,O)
 };
 
 struct ModelAnalysis {
@@ -56,28 +56,26 @@ struct ModelAnalysis {
   int width = 0;
   int height = 0;
   ChannelTotals totals;
-  std::vector<double> vmi_sphere;         ///< #N I(v,O), eq. (3.4)
-  std::vector<double> saliency_sphere;    ///< #N viewpoint saliency S(v,O), eq. (5.7)
-  std::vector<double> features;           ///< band energies of the VMI sphere, then the saliency sphere
+  std::vector<double> vmi_sphere;       ///< #N I(v,O), eq. (3.4)
+  std::vector<double> saliency_sphere;  ///< #N viewpoint saliency S(v,O), eq. (5.7)
+  std::vector<double> features;         ///< prefilter features (similarity/prefilter_features.h)
   std::vector<BestView> best_views;
   std::vector<std::uint8_t> thumbnail_png;
-  std::vector<double> vertex_saliency;    ///< #V mesh saliency at the vertices (area-weighted)
-  std::vector<double> vertex_ao;          ///< #V information-theoretic AO at the vertices
+  std::vector<double> vertex_saliency;  ///< #V mesh saliency at the vertices (area-weighted)
+  std::vector<double> vertex_ao;        ///< #V information-theoretic AO at the vertices
 };
 
-/// Called on the calling thread between stages with the fraction done (0..1); it may throw to abandon
-/// the analysis (e.g. at shutdown).
+/// Called on the calling thread between stages with the fraction done (0..1); it may throw to
+/// abandon the analysis (e.g. at shutdown).
 using IngestProgress = std::function<void(double)>;
 
-/// Rotation-invariant prefilter features: the spherical-harmonic band energies of each sphere
-/// (normalized as registration compares them), VMI sphere first. Their distance is a lower bound of
-/// the registered distance of each sphere (see similarity/spherical_harmonics.h).
-std::vector<double> prefilter_features(const ViewpointSphere& sphere, std::span<const double> vmi,
-                                       std::span<const double> saliency, int bands,
-                                       ScaleNormalization normalization);
+/// The prefilter features of two spheres (one value per viewpoint of `sphere`), as doubles.
+std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
+                                    std::span<const double> saliency,
+                                    const SimilaritySettings& similarity);
 
-/// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension or
-/// empty to sniff).
+/// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension
+/// or empty to sniff).
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
                           const IngestSettings& settings, const IngestProgress& progress = {});
 

@@ -1,6 +1,7 @@
 #include "http/http_server.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -83,10 +84,9 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_->header_limit(shared_.settings.max_header_bytes);
     parser_->body_limit(shared_.settings.max_body_bytes);
     stream_.expires_after(shared_.settings.idle_timeout);
-    http::async_read_header(stream_, buffer_, *parser_,
-                            [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                              self->on_header(ec);
-                            });
+    http::async_read_header(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_header(ec); });
   }
 
   void on_header(beast::error_code ec) {
@@ -108,30 +108,32 @@ class Session : public std::enable_shared_from_this<Session> {
     const auto length = parser_->content_length();
     if (length && *length > shared_.settings.max_body_bytes) {
       keep_alive_ = false;
-      return write(request_,
-                   error_response(413, "too_large",
-                                  "body of " + std::to_string(*length) + " bytes exceeds the limit of " +
-                                      std::to_string(shared_.settings.max_body_bytes)),
-                   started_);
+      return write(
+          request_,
+          error_response(413, "too_large",
+                         "body of " + std::to_string(*length) + " bytes exceeds the limit of " +
+                             std::to_string(shared_.settings.max_body_bytes)),
+          started_);
     }
     stream_.expires_after(shared_.settings.request_timeout);
     if (beast::iequals(header[http::field::expect], "100-continue")) {
-      auto interim = std::make_shared<http::response<http::empty_body>>(http::status::continue_, 11);
-      http::async_write(stream_, *interim,
-                        [self = shared_from_this(), interim](beast::error_code write_ec, std::size_t) {
-                          if (write_ec) return self->close();
-                          self->read_body();
-                        });
+      auto interim =
+          std::make_shared<http::response<http::empty_body>>(http::status::continue_, 11);
+      http::async_write(
+          stream_, *interim,
+          [self = shared_from_this(), interim](beast::error_code write_ec, std::size_t) {
+            if (write_ec) return self->close();
+            self->read_body();
+          });
       return;
     }
     read_body();
   }
 
   void read_body() {
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                       self->on_body(ec);
-                     });
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_body(ec); });
   }
 
   void on_body(beast::error_code ec) {
@@ -190,11 +192,9 @@ class Session : public std::enable_shared_from_this<Session> {
     stream_.expires_after(shared_.settings.request_timeout);
     if (head) {
       auto serializer = std::make_shared<http::response_serializer<http::string_body>>(*message);
-      http::async_write_header(
-          stream_, *serializer,
-          [self = shared_from_this(), message, serializer](beast::error_code ec, std::size_t) {
-            self->after_write(ec);
-          });
+      http::async_write_header(stream_, *serializer,
+                               [self = shared_from_this(), message, serializer](
+                                   beast::error_code ec, std::size_t) { self->after_write(ec); });
       return;
     }
     http::async_write(stream_, *message,
@@ -204,8 +204,29 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void after_write(beast::error_code ec) {
-    if (ec || !keep_alive_) return close();
+    if (ec) return close();
+    if (!keep_alive_) return drain_and_close();
     read_header();
+  }
+
+  /// Closing a socket with unread input resets the connection, and the client may lose the answer
+  /// (e.g. a 413 sent while it is still sending the body). So: stop sending, read and discard what
+  /// is still coming for a short while, then close.
+  void drain_and_close() {
+    beast::error_code ignored;
+    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    stream_.expires_after(std::chrono::seconds(2));
+    drain_buffer_ = std::make_shared<std::array<char, 16384>>();
+    drain_next();
+  }
+
+  void drain_next() {
+    stream_.async_read_some(asio::buffer(*drain_buffer_),
+                            [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+                              self->drained_ += n;
+                              if (ec || self->drained_ > (64u << 20)) return self->close();
+                              self->drain_next();
+                            });
   }
 
   void close() {
@@ -222,6 +243,8 @@ class Session : public std::enable_shared_from_this<Session> {
   Clock::time_point started_ = Clock::now();
   bool keep_alive_ = true;
   bool over_capacity_;
+  std::shared_ptr<std::array<char, 16384>> drain_buffer_;
+  std::size_t drained_ = 0;
 };
 
 }  // namespace
@@ -245,8 +268,8 @@ struct HttpServer::Impl {
   Impl(HttpSettings s, Handler handler, RequestObserver observer)
       : settings(std::move(s)),
         handler_pool(std::max<std::size_t>(1, settings.handler_threads)),
-        shared{settings, std::move(handler), std::move(observer), handler_pool, connections,
-               next_request_id} {}
+        shared{settings,     std::move(handler), std::move(observer),
+               handler_pool, connections,        next_request_id} {}
 
   void accept() {
     acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
@@ -263,7 +286,9 @@ struct HttpServer::Impl {
 HttpServer::HttpServer(HttpSettings settings, Handler handler, RequestObserver observer)
     : impl_(std::make_unique<Impl>(std::move(settings), std::move(handler), std::move(observer))) {}
 
-HttpServer::~HttpServer() { stop(); }
+HttpServer::~HttpServer() {
+  stop();
+}
 
 void HttpServer::start() {
   Impl& s = *impl_;
@@ -286,7 +311,9 @@ void HttpServer::start() {
   }
 }
 
-unsigned short HttpServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+unsigned short HttpServer::port() const {
+  return impl_->acceptor.local_endpoint().port();
+}
 
 void HttpServer::run_until_signal() {
   Impl& s = *impl_;

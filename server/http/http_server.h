@@ -1,8 +1,8 @@
 #pragma once
 // The socket side: an asynchronous Boost.Beast HTTP/1.1 server on a small I/O thread pool. It reads
 // requests within limits (header size, body size: 413 as soon as the headers announce too much),
-// enforces timeouts and a connection cap, and hands each complete request to one handler function on
-// a separate handler pool, so no handler ever blocks an I/O thread. It knows nothing of routes.
+// enforces timeouts and a connection cap, and hands each complete request to one handler function
+// on a separate handler pool, so no handler ever blocks an I/O thread. It knows nothing of routes.
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -15,7 +15,7 @@ namespace vp::server {
 
 struct HttpSettings {
   std::string host = "127.0.0.1";
-  unsigned short port = 8080;                   ///< 0: any free port (see HttpServer::port)
+  unsigned short port = 8080;  ///< 0: any free port (see HttpServer::port)
   std::size_t io_threads = 2;
   std::size_t handler_threads = 4;
   std::uint64_t max_body_bytes = 256ull << 20;  ///< larger bodies: 413

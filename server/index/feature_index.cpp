@@ -123,9 +123,8 @@ std::vector<Neighbour> FeatureIndex::nearest(std::span<const double> features,
   const std::size_t live = s.point_of.size();
   if (!s.index || live == 0 || k == 0) return {};
   if (features.size() != s.dimension) {
-    throw Error(ErrorCode::internal, "query features of length " +
-                                         std::to_string(features.size()) + ", index has " +
-                                         std::to_string(s.dimension));
+    throw Error(ErrorCode::internal, "query features of length " + std::to_string(features.size()) +
+                                         ", index has " + std::to_string(s.dimension));
   }
   std::vector<float> query(features.begin(), features.end());
   const std::size_t count = std::min(k, live);
@@ -133,8 +132,8 @@ std::vector<Neighbour> FeatureIndex::nearest(std::span<const double> features,
   std::vector<std::vector<float>> distances;
   flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED);
   // knnSearch only reads the tree; FLANN's const search is safe under a shared lock.
-  s.index->knnSearch(flann::Matrix<float>(query.data(), 1, s.dimension), indices, distances,
-                     count, params);
+  s.index->knnSearch(flann::Matrix<float>(query.data(), 1, s.dimension), indices, distances, count,
+                     params);
   std::vector<Neighbour> result;
   for (std::size_t i = 0; i < indices[0].size(); ++i) {
     const std::size_t point = indices[0][i];

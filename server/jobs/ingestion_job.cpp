@@ -15,7 +15,8 @@ struct Abandoned {};
 
 }  // namespace
 
-void run_ingestion_job(std::int64_t job_id, Services& services, const std::function<bool()>& stopping) {
+void run_ingestion_job(std::int64_t job_id, Services& services,
+                       const std::function<bool()>& stopping) {
   const auto job = services.store.find_job(job_id);
   if (!job || job->state == JobState::done || job->state == JobState::failed) return;
   const auto started = std::chrono::steady_clock::now();
@@ -26,7 +27,8 @@ void run_ingestion_job(std::int64_t job_id, Services& services, const std::funct
   }
   services.store.mark_job_running(job_id);
   try {
-    // The same content may have been stored meanwhile (a deleted-and-reuploaded race): nothing to do.
+    // The same content may have been stored meanwhile (a deleted-and-reuploaded race): nothing to
+    // do.
     if (services.store.find_model(job->model_id)) {
       services.store.mark_job_done(job_id);
       return;
@@ -37,9 +39,8 @@ void run_ingestion_job(std::int64_t job_id, Services& services, const std::funct
           services.store.set_job_progress(job_id, 0.95 * fraction);
         });
     if (stopping()) throw Abandoned{};
-    const ModelRecord record =
-        model_record(job->model_id, job->name, job->content_hash,
-                     static_cast<std::int64_t>(upload->size()), analysis);
+    const ModelRecord record = model_record(job->model_id, job->name, job->content_hash,
+                                            static_cast<std::int64_t>(upload->size()), analysis);
     services.store.complete_job(job_id, record, *upload, analysis);
     services.index.insert(record.id, analysis.features);
     const double seconds =

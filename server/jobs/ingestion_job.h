@@ -1,7 +1,8 @@
 #pragma once
-// One ingestion job: read the upload from the job row, run the pipeline, write the model with all its
-// rows and mark the job done in one transaction, then add it to the index. Failures are recorded in
-// the job row; a job abandoned at shutdown stays running and is resumed at the next start.
+// One ingestion job: read the upload from the job row, run the pipeline, write the model with all
+// its rows and mark the job done in one transaction, then add it to the index. Failures are
+// recorded in the job row; a job abandoned at shutdown stays running and is resumed at the next
+// start.
 #include <cstdint>
 #include <functional>
 
@@ -9,7 +10,8 @@
 
 namespace vp::server {
 
-void run_ingestion_job(std::int64_t job_id, Services& services, const std::function<bool()>& stopping);
+void run_ingestion_job(std::int64_t job_id, Services& services,
+                       const std::function<bool()>& stopping);
 
 /// Re-queues the jobs a previous run left pending or running; returns how many.
 std::size_t resume_unfinished_jobs(Services& services);

@@ -9,7 +9,9 @@ WorkerPool::WorkerPool(std::size_t workers, std::size_t capacity, Work work)
   }
 }
 
-WorkerPool::~WorkerPool() { stop(); }
+WorkerPool::~WorkerPool() {
+  stop();
+}
 
 bool WorkerPool::submit(std::int64_t job_id) {
   {

@@ -1,6 +1,7 @@
 #pragma once
-// The access log line of every answered request (spdlog): request id, method, path, status, duration.
-// The query string is left out (it may carry names) and so is the Authorization header, always.
+// The access log line of every answered request (spdlog): request id, method, path, status,
+// duration. The query string is left out (it may carry names) and so is the Authorization header,
+// always.
 #include <chrono>
 
 #include "http/message.h"

@@ -13,8 +13,7 @@ std::vector<float> to_floats(std::span<const double> values) {
 
 }  // namespace
 
-SimilaritySearch::SimilaritySearch(int sphere_level,
-                                   const SimilaritySettings& similarity_settings,
+SimilaritySearch::SimilaritySearch(int sphere_level, const SimilaritySettings& similarity_settings,
                                    std::size_t prefilter_candidates, Store& store,
                                    FeatureIndex& index)
     : comparer_(sphere_level, similarity_settings),
@@ -57,17 +56,16 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     const auto candidate = stored(candidates[i]);
     if (!candidate || candidate->descriptor.viewpoint_count() != viewpoints) return;
     const Dissimilarity dissimilarity = comparer_.compare(query.descriptor, candidate->descriptor);
-    scored[i] = Match{candidates[i], "", dissimilarity.d, dissimilarity.d_vmi,
-                      dissimilarity.d_saliency};
+    scored[i] =
+        Match{candidates[i], "", dissimilarity.d, dissimilarity.d_vmi, dissimilarity.d_saliency};
   });
   std::vector<Match> matches;
   for (auto& match : scored) {
     if (match) matches.push_back(std::move(*match));
   }
   // Ties (e.g. identical spheres) fall back to the id, so the order is reproducible.
-  std::sort(matches.begin(), matches.end(), [](const Match& a, const Match& b) {
-    return a.d != b.d ? a.d < b.d : a.id < b.id;
-  });
+  std::sort(matches.begin(), matches.end(),
+            [](const Match& a, const Match& b) { return a.d != b.d ? a.d < b.d : a.id < b.id; });
   if (matches.size() > k) matches.resize(k);
   for (Match& match : matches) {
     if (const auto model = store_.find_model(match.id)) match.name = model->name;

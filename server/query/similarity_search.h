@@ -1,7 +1,7 @@
 #pragma once
 // Answering "which stored models look like this one?": the K nearest models by rotation-invariant
-// features (FLANN prefilter), each registered exactly (thesis 7.2) with one shared registration plan,
-// ranked by the combined D (7.3). `exhaustive` registers against every stored model instead.
+// features (FLANN prefilter), each registered exactly (thesis 7.2) with one shared registration
+// plan, ranked by the combined D (7.3). `exhaustive` registers against every stored model instead.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -23,15 +23,14 @@ struct Match {
 };
 
 struct QueryDescriptor {
-  Descriptor descriptor;          ///< spheres as registration compares them
-  std::vector<double> features;   ///< prefilter features
+  Descriptor descriptor;         ///< spheres as registration compares them
+  std::vector<double> features;  ///< prefilter features
 };
 
 class SimilaritySearch {
  public:
-  SimilaritySearch(int sphere_level,
-                   const SimilaritySettings& similarity_settings, std::size_t prefilter_candidates,
-                   Store& store, FeatureIndex& index);
+  SimilaritySearch(int sphere_level, const SimilaritySettings& similarity_settings,
+                   std::size_t prefilter_candidates, Store& store, FeatureIndex& index);
 
   /// The k best matches, best first. Models with a different sphere size are skipped.
   std::vector<Match> search(const QueryDescriptor& query, std::size_t k, bool exhaustive) const;

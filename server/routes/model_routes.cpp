@@ -1,8 +1,8 @@
 // Models and jobs: upload (202 + job), list, get, delete, and each stored artifact.
-#include <algorithm>
-#include <charconv>
-#include <cctype>
 #include <spdlog/spdlog.h>
+#include <algorithm>
+#include <cctype>
+#include <charconv>
 
 #include "mesh/load_mesh.h"
 #include "routes/handlers.h"
@@ -40,7 +40,11 @@ bool is_clean_text(const std::string& text) {
   std::size_t i = 0;
   while (i < text.size()) {
     const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    std::size_t length = c < 0x80           ? 1
+                         : (c >> 5) == 0x6  ? 2
+                         : (c >> 4) == 0xe  ? 3
+                         : (c >> 3) == 0x1e ? 4
+                                            : 0;
     if (length == 0 || i + length > text.size()) return false;
     if (length == 1 && (c < 0x20 || c == 0x7f)) return false;
     for (std::size_t k = 1; k < length; ++k) {
@@ -84,10 +88,8 @@ Response vertex_values_response(const RouteCall& call, Services& services, const
   const ModelRecord model = existing_model(call, services);
   const auto values = services.store.vertex_values(model.id, kind);
   if (!values) throw HttpError(404, "not_found", std::string("no ") + kind + " for " + model.id);
-  return json_response(200, {{"id", model.id},
-                             {"kind", kind},
-                             {"vertices", values->size()},
-                             {"values", *values}});
+  return json_response(
+      200, {{"id", model.id}, {"kind", kind}, {"vertices", values->size()}, {"values", *values}});
 }
 
 }  // namespace
@@ -112,7 +114,7 @@ Response upload_model(const RouteCall& call, Services& services) {
   if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
   const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
   std::string format = lowercase(call.target.query.count("format") ? call.target.query.at("format")
-                                                                     : format_from_name(name));
+                                                                   : format_from_name(name));
   if (format.empty()) format = sniff_mesh_format(bytes);
   if (format.empty() || format_from_name("x." + format).empty()) {
     throw HttpError(415, "unsupported_format",
@@ -212,10 +214,12 @@ Response get_mesh(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   const auto file = services.store.original_file(model.id);
   if (!file) throw HttpError(404, "not_found", "no file for " + model.id);
-  static const std::pair<const char*, const char*> types[] = {
-      {"obj", "model/obj"},           {"stl", "model/stl"},
-      {"gltf", "model/gltf+json"},    {"glb", "model/gltf-binary"},
-      {"ply", "application/octet-stream"}, {"off", "application/octet-stream"}};
+  static const std::pair<const char*, const char*> types[] = {{"obj", "model/obj"},
+                                                              {"stl", "model/stl"},
+                                                              {"gltf", "model/gltf+json"},
+                                                              {"glb", "model/gltf-binary"},
+                                                              {"ply", "application/octet-stream"},
+                                                              {"off", "application/octet-stream"}};
   std::string type = "application/octet-stream";
   for (const auto& [format, mime] : types) {
     if (model.format == format) type = mime;

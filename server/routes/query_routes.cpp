@@ -29,11 +29,12 @@ std::size_t result_count(const RouteCall& call, Services& services) {
 }  // namespace
 
 Response similar_models(const RouteCall& call, Services& services) {
+  // A missing model is a 404 whatever the parameters say.
   const std::string& id = call.parameters.at(0);
-  const std::size_t k = result_count(call, services);
-  const bool exhaustive = query_flag(call.target, "exhaustive", false);
   const auto query = is_model_id(id) ? services.search.stored(id) : std::nullopt;
   if (!query) throw HttpError(404, "not_found", "no model " + id);
+  const std::size_t k = result_count(call, services);
+  const bool exhaustive = query_flag(call.target, "exhaustive", false);
   return json_response(200, matches_json(services.search.search(*query, k, exhaustive)));
 }
 
@@ -42,8 +43,7 @@ Response query_by_mesh(const RouteCall& call, Services& services) {
   const bool exhaustive = query_flag(call.target, "exhaustive", false);
   std::string body = call.request.body;
   std::string hint;
-  if (const auto boundary =
-          multipart_boundary(call.request.header("content-type").value_or(""))) {
+  if (const auto boundary = multipart_boundary(call.request.header("content-type").value_or(""))) {
     UploadedFile file = extract_multipart_file(call.request.body, *boundary);
     body = std::move(file.content);
     if (const auto dot = file.filename.rfind('.'); dot != std::string::npos) {

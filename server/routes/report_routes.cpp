@@ -1,7 +1,10 @@
-// Dissimilarity reports over stored models: every pair registered once (thesis 7.3), as JSON or CSV.
+// Dissimilarity reports over stored models: every pair registered once (thesis 7.3), as JSON, or
+// rendered by core/report as CSV, an SVG or PNG dissimilarity map, or a self-contained HTML report.
 #include <algorithm>
-#include <sstream>
 
+#include "render/png.h"
+#include "report/dissimilarity_map.h"
+#include "report/html_report.h"
 #include "routes/handlers.h"
 #include "routes/responses.h"
 #include "store/content_hash.h"
@@ -24,12 +27,6 @@ std::vector<std::string> split_ids(const std::string& text) {
   return ids;
 }
 
-std::string csv_field(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 }  // namespace
 
 Response dissimilarity_report(const RouteCall& call, Services& services) {
@@ -42,14 +39,15 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   }
   const std::string format =
       call.target.query.count("format") ? call.target.query.at("format") : "json";
-  if (format != "json" && format != "csv") {
-    throw HttpError(400, "invalid_argument", "format must be json or csv");
+  static const char* formats[] = {"json", "csv", "svg", "png", "html"};
+  if (std::find(std::begin(formats), std::end(formats), format) == std::end(formats)) {
+    throw HttpError(400, "invalid_argument", "format must be json, csv, svg, png or html");
   }
   if (ids.size() < 2) throw HttpError(400, "invalid_argument", "a report needs at least two ids");
   if (ids.size() > services.settings.max_report_models) {
-    throw HttpError(400, "invalid_argument",
-                    "at most " + std::to_string(services.settings.max_report_models) +
-                        " models per report");
+    throw HttpError(
+        400, "invalid_argument",
+        "at most " + std::to_string(services.settings.max_report_models) + " models per report");
   }
   std::vector<std::string> names;
   std::vector<Descriptor> descriptors;
@@ -67,20 +65,33 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   const DissimilarityMatrices matrices =
       dissimilarity_matrices(services.search.comparer(), descriptors, 0);
   if (format == "csv") {
-    std::ostringstream out;
-    out << "id_a,name_a,id_b,name_b,d,d_vmi,d_saliency\n";
+    return binary_response("text/csv; charset=utf-8", dissimilarity_csv(names, matrices.d));
+  }
+  if (format == "svg") {
+    return binary_response("image/svg+xml",
+                           dissimilarity_map_svg(names, matrices.d, "Dissimilarity D, eq. (7.3)"));
+  }
+  if (format == "png") {
+    const auto png = encode_png(dissimilarity_map_image(matrices.d));
+    return binary_response("image/png", std::string(png.begin(), png.end()));
+  }
+  if (format == "html") {
+    std::vector<ReportModel> models;
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      for (std::size_t j = 0; j < ids.size(); ++j) {
-        if (i == j) continue;
-        out << ids[i] << "," << csv_field(names[i]) << "," << ids[j] << "," << csv_field(names[j])
-            << "," << matrices.d[i][j] << "," << matrices.d_vmi[i][j] << ","
-            << matrices.d_saliency[i][j] << "\n";
+      const auto thumbnail = services.store.thumbnail(ids[i]);
+      std::vector<std::uint8_t> png;
+      if (thumbnail) {
+        for (const std::byte b : *thumbnail) png.push_back(static_cast<std::uint8_t>(b));
       }
+      models.push_back({names[i], std::move(png)});
     }
-    return binary_response("text/csv; charset=utf-8", out.str());
+    return binary_response(
+        "text/html; charset=utf-8",
+        similarity_report_html(models, {matrices.d, matrices.d_vmi, matrices.d_saliency}));
   }
   nlohmann::json models = nlohmann::json::array();
-  for (std::size_t i = 0; i < ids.size(); ++i) models.push_back({{"id", ids[i]}, {"name", names[i]}});
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    models.push_back({{"id", ids[i]}, {"name", names[i]}});
   return json_response(200, {{"models", models},
                              {"d", matrices.d},
                              {"d_vmi", matrices.d_vmi},

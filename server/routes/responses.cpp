@@ -16,14 +16,22 @@ Response error_response(int status, const std::string& code, const std::string& 
 
 int http_status(ErrorCode code) {
   switch (code) {
-    case ErrorCode::invalid_argument: return 400;
-    case ErrorCode::bad_input: return 400;
-    case ErrorCode::unsupported_format: return 415;
-    case ErrorCode::too_large: return 413;
-    case ErrorCode::not_found: return 404;
-    case ErrorCode::conflict: return 409;
-    case ErrorCode::unavailable: return 503;
-    case ErrorCode::internal: return 500;
+    case ErrorCode::invalid_argument:
+      return 400;
+    case ErrorCode::bad_input:
+      return 400;
+    case ErrorCode::unsupported_format:
+      return 415;
+    case ErrorCode::too_large:
+      return 413;
+    case ErrorCode::not_found:
+      return 404;
+    case ErrorCode::conflict:
+      return 409;
+    case ErrorCode::unavailable:
+      return 503;
+    case ErrorCode::internal:
+      return 500;
   }
   return 500;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Building responses: JSON bodies, the one error shape {"error":{"code","message"}}, and the mapping
-// from vp::ErrorCode to HTTP status. JSON appears only in the routes layer.
+// Building responses: JSON bodies, the one error shape {"error":{"code","message"}}, and the
+// mapping from vp::ErrorCode to HTTP status. JSON appears only in the routes layer.
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -122,8 +122,8 @@ Response dispatch(const Request& request, Services& services) {
     return response;
   }
   if (!is_api && (request.method == "GET" || request.method == "HEAD") &&
-      !(target.segments.size() == 1 && (target.segments[0] == "healthz" ||
-                                        target.segments[0] == "metrics"))) {
+      !(target.segments.size() == 1 &&
+        (target.segments[0] == "healthz" || target.segments[0] == "metrics"))) {
     Response response = static_file(request, target, services.settings.web_root);
     response.route = "static";
     return response;
@@ -133,7 +133,9 @@ Response dispatch(const Request& request, Services& services) {
 
 }  // namespace
 
-std::span<const Route> api_routes() { return kRoutes; }
+std::span<const Route> api_routes() {
+  return kRoutes;
+}
 
 Response handle_request(const Request& request, Services& services) {
   return guarded(request, [&] { return dispatch(request, services); });

@@ -1,6 +1,6 @@
 #pragma once
-// The router: every route of the API as a (method, pattern, handler) row, matched against the decoded
-// path; authorization, error mapping and the static web client around the handlers.
+// The router: every route of the API as a (method, pattern, handler) row, matched against the
+// decoded path; authorization, error mapping and the static web client around the handlers.
 #include <span>
 #include <string>
 #include <vector>

@@ -16,13 +16,20 @@ namespace fs = std::filesystem;
 
 std::string content_type_for(const fs::path& path) {
   static const std::pair<const char*, const char*> types[] = {
-      {".html", "text/html; charset=utf-8"},  {".js", "text/javascript; charset=utf-8"},
-      {".mjs", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
-      {".json", "application/json"},          {".svg", "image/svg+xml"},
-      {".png", "image/png"},                  {".jpg", "image/jpeg"},
-      {".ico", "image/x-icon"},               {".wasm", "application/wasm"},
-      {".map", "application/json"},           {".txt", "text/plain; charset=utf-8"},
-      {".glb", "model/gltf-binary"},          {".gltf", "model/gltf+json"},
+      {".html", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".json", "application/json"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".ico", "image/x-icon"},
+      {".wasm", "application/wasm"},
+      {".map", "application/json"},
+      {".txt", "text/plain; charset=utf-8"},
+      {".glb", "model/gltf-binary"},
+      {".gltf", "model/gltf+json"},
   };
   const std::string extension = path.extension().string();
   for (const auto& [ext, type] : types) {
@@ -39,7 +46,9 @@ bool is_under(const fs::path& path, const fs::path& root) {
   return true;
 }
 
-Response not_found() { return error_response(404, "not_found", "no such file"); }
+Response not_found() {
+  return error_response(404, "not_found", "no such file");
+}
 
 }  // namespace
 

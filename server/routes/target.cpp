@@ -94,9 +94,9 @@ long query_integer(const Target& target, const std::string& name, long fallback,
   const std::string& text = it->second;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
-    throw HttpError(400, "invalid_argument",
-                    name + " must be an integer in [" + std::to_string(min) + ", " +
-                        std::to_string(max) + "]");
+    throw HttpError(
+        400, "invalid_argument",
+        name + " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
   return value;
 }

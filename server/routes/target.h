@@ -9,10 +9,10 @@
 namespace vp::server {
 
 struct Target {
-  std::string path;                           ///< still encoded, without the query
-  std::vector<std::string> segments;          ///< decoded, empty segments dropped
-  std::map<std::string, std::string> query;   ///< decoded; a repeated key keeps the last value
-  bool has_empty_segment = false;             ///< "//" or a trailing "/" somewhere past the root
+  std::string path;                          ///< still encoded, without the query
+  std::vector<std::string> segments;         ///< decoded, empty segments dropped
+  std::map<std::string, std::string> query;  ///< decoded; a repeated key keeps the last value
+  bool has_empty_segment = false;            ///< "//" or a trailing "/" somewhere past the root
 };
 
 /// Throws HttpError(400) on a malformed target.
@@ -22,7 +22,8 @@ Target parse_target(const std::string& target);
 std::optional<std::string> percent_decode(const std::string& text, bool plus_is_space);
 
 /// Integer query parameter in [min, max], `fallback` when absent; HttpError(400) otherwise.
-long query_integer(const Target& target, const std::string& name, long fallback, long min, long max);
+long query_integer(const Target& target, const std::string& name, long fallback, long min,
+                   long max);
 /// Boolean query parameter ("true"/"false"/"1"/"0"), `fallback` when absent.
 bool query_flag(const Target& target, const std::string& name, bool fallback);
 

@@ -15,7 +15,9 @@ std::string content_hash(std::span<const std::byte> bytes) {
   return std::string(text, 40);
 }
 
-std::string model_id_for_hash(const std::string& hash) { return hash.substr(0, 16); }
+std::string model_id_for_hash(const std::string& hash) {
+  return hash.substr(0, 16);
+}
 
 bool is_model_id(const std::string& text) {
   if (text.size() != 16) return false;

@@ -11,7 +11,8 @@ namespace vp::server {
 std::string content_hash(std::span<const std::byte> bytes);
 /// The first 16 hex digits of the content hash.
 std::string model_id_for_hash(const std::string& hash);
-/// True for a string that can be a model id (16 lowercase hex digits); anything else is a 404 early.
+/// True for a string that can be a model id (16 lowercase hex digits); anything else is a 404
+/// early.
 bool is_model_id(const std::string& text);
 
 }  // namespace vp::server

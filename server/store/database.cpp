@@ -12,7 +12,8 @@ namespace {
   const int code = db ? sqlite3_extended_errcode(db) : SQLITE_ERROR;
   const std::string message = what + ": " + (db ? sqlite3_errmsg(db) : "no connection");
   // A full disk or a locked database is a temporary condition for the client, not a bug.
-  if ((code & 0xff) == SQLITE_BUSY || (code & 0xff) == SQLITE_LOCKED || (code & 0xff) == SQLITE_FULL) {
+  if ((code & 0xff) == SQLITE_BUSY || (code & 0xff) == SQLITE_LOCKED ||
+      (code & 0xff) == SQLITE_FULL) {
     throw Error(ErrorCode::unavailable, message);
   }
   if ((code & 0xff) == SQLITE_CONSTRAINT) throw Error(ErrorCode::conflict, message);
@@ -38,7 +39,9 @@ Database::Database(const std::string& path) {
   execute("PRAGMA foreign_keys=ON;");
 }
 
-Database::~Database() { sqlite3_close_v2(db_); }
+Database::~Database() {
+  sqlite3_close_v2(db_);
+}
 
 void Database::execute(const std::string& sql) {
   char* message = nullptr;
@@ -49,9 +52,15 @@ void Database::execute(const std::string& sql) {
   }
 }
 
-Statement Database::prepare(std::string_view sql) { return Statement(db_, sql); }
-std::int64_t Database::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
-int Database::changes() const { return sqlite3_changes(db_); }
+Statement Database::prepare(std::string_view sql) {
+  return Statement(db_, sql);
+}
+std::int64_t Database::last_insert_rowid() const {
+  return sqlite3_last_insert_rowid(db_);
+}
+int Database::changes() const {
+  return sqlite3_changes(db_);
+}
 
 Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
   if (sqlite3_prepare_v2(db, sql.data(), static_cast<int>(sql.size()), &statement_, nullptr) !=
@@ -60,7 +69,9 @@ Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
   }
 }
 
-Statement::~Statement() { sqlite3_finalize(statement_); }
+Statement::~Statement() {
+  sqlite3_finalize(statement_);
+}
 
 Statement::Statement(Statement&& other) noexcept : db_(other.db_), statement_(other.statement_) {
   other.statement_ = nullptr;
@@ -133,7 +144,9 @@ bool Statement::column_is_null(int column) const {
   return sqlite3_column_type(statement_, column) == SQLITE_NULL;
 }
 
-Transaction::Transaction(Database& db) : db_(db) { db_.execute("BEGIN IMMEDIATE"); }
+Transaction::Transaction(Database& db) : db_(db) {
+  db_.execute("BEGIN IMMEDIATE");
+}
 
 Transaction::~Transaction() {
   if (done_) return;

@@ -65,15 +65,21 @@ std::span<const std::byte> as_bytes(const std::vector<std::uint8_t>& v) {
 
 const char* to_string(JobState state) {
   switch (state) {
-    case JobState::pending: return "pending";
-    case JobState::running: return "running";
-    case JobState::done: return "done";
-    case JobState::failed: return "failed";
+    case JobState::pending:
+      return "pending";
+    case JobState::running:
+      return "running";
+    case JobState::done:
+      return "done";
+    case JobState::failed:
+      return "failed";
   }
   return "failed";
 }
 
-Store::Store(const std::string& path) : db_(path) { apply_migrations(db_); }
+Store::Store(const std::string& path) : db_(path) {
+  apply_migrations(db_);
+}
 
 std::optional<ModelRecord> Store::find_model(const std::string& id) {
   std::lock_guard lock(mutex_);
@@ -85,8 +91,8 @@ std::optional<ModelRecord> Store::find_model(const std::string& id) {
 
 std::vector<ModelRecord> Store::list_models() {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(std::string("SELECT ") + kModelColumns +
-                       " FROM models ORDER BY created_at, id");
+  auto s =
+      db_.prepare(std::string("SELECT ") + kModelColumns + " FROM models ORDER BY created_at, id");
   std::vector<ModelRecord> models;
   while (s.step()) models.push_back(read_model(s));
   return models;
@@ -329,8 +335,8 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
 
 std::map<std::string, std::int64_t> Store::job_counts() {
   std::lock_guard lock(mutex_);
-  std::map<std::string, std::int64_t> counts{{"pending", 0}, {"running", 0}, {"done", 0},
-                                             {"failed", 0}};
+  std::map<std::string, std::int64_t> counts{
+      {"pending", 0}, {"running", 0}, {"done", 0}, {"failed", 0}};
   auto s = db_.prepare("SELECT state, count(*) FROM jobs GROUP BY state");
   while (s.step()) counts[s.column_text(0)] = s.column_int(1);
   return counts;

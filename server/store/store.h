@@ -84,7 +84,8 @@ class Store {
   std::optional<JobRecord> active_job_for_hash(const std::string& hash);
   /// The most recent finished job that produced this model.
   std::optional<JobRecord> last_done_job_for_model(const std::string& model_id);
-  /// After a restart: running jobs become pending again; returns every pending job id, oldest first.
+  /// After a restart: running jobs become pending again; returns every pending job id, oldest
+  /// first.
   std::vector<std::int64_t> requeue_unfinished_jobs();
   std::optional<std::vector<std::byte>> job_upload(std::int64_t id);
   void mark_job_running(std::int64_t id);

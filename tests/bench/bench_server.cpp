@@ -1,17 +1,17 @@
 // Retrieval server figures: query latency (p50/p99) and recall@10 of the prefilter against
-// exhaustive registration for 1k and 10k stored models (synthetic descriptors: smooth random spheres
-// in classes, each model a randomly rotated, noisy member of its class), and ingestion throughput of
-// real meshes through the whole pipeline. Usage: bench_server [--quick]
+// exhaustive registration for 1k and 10k stored models (synthetic descriptors: smooth random
+// spheres in classes, each model a randomly rotated, noisy member of its class), and ingestion
+// throughput of real meshes through the whole pipeline. Usage: bench_server [--quick]
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "bench_support.h"
 #include "index/feature_index.h"
@@ -19,6 +19,7 @@
 #include "mesh/write_mesh.h"
 #include "pipeline/ingest.h"
 #include "query/similarity_search.h"
+#include "similarity/prefilter_features.h"
 #include "similarity/rotation.h"
 #include "sphere/viewpoint_sphere.h"
 #include "store/store.h"
@@ -83,6 +84,16 @@ SyntheticModel member(const SphereField& vmi, const SphereField& saliency,
   return model;
 }
 
+/// Prefilter features with one basis for the whole collection (building it is the costly part).
+std::vector<double> features_of(const SphericalHarmonicBasis& basis, const SyntheticModel& model,
+                                const SimilaritySettings& similarity) {
+  Descriptor descriptor;
+  descriptor.vmi.assign(model.vmi.begin(), model.vmi.end());
+  descriptor.saliency.assign(model.saliency.begin(), model.saliency.end());
+  const auto features = prefilter_features(basis, descriptor, similarity);
+  return std::vector<double>(features.begin(), features.end());
+}
+
 double percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const std::size_t i = std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()));
@@ -98,12 +109,14 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   for (std::size_t c = 0; c < classes; ++c) {
     fields.emplace_back(random_field(random, 1.0), random_field(random, 50.0));
   }
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("viewpoint-bench-" + std::to_string(model_count) + "-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("viewpoint-bench-" + std::to_string(model_count) + "-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   Store store((dir / "bench.db").string());
   FeatureIndex index;
   const IngestSettings ingest;
+  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
   const double load_start = bench::now_seconds();
   for (std::size_t i = 0; i < model_count; ++i) {
     const auto& [vmi, saliency] = fields[i % classes];
@@ -113,31 +126,27 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
     analysis.viewpoints = static_cast<int>(sphere.size());
     analysis.vmi_sphere = model.vmi;
     analysis.saliency_sphere = model.saliency;
-    analysis.features = prefilter_features(sphere, model.vmi, model.saliency, ingest.feature_bands,
-                                           ingest.feature_normalization);
+    analysis.features = features_of(basis, model, ingest.similarity);
     char id[17];
     std::snprintf(id, sizeof id, "%016zx", i);
     const std::string hash = std::string(id) + "hash";
     const auto job = store.create_job(id, "synthetic", hash, "obj", {});
-    store.complete_job(job.id, model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
+    store.complete_job(job.id,
+                       model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
                        {}, analysis);
     index.insert(id, analysis.features);
   }
   const double load_seconds = bench::now_seconds() - load_start;
 
-  SimilaritySettings similarity;
-  similarity.normalization = ingest.feature_normalization;
-  const IngestSettings defaults;
-  SimilaritySearch search(level, similarity, 50, store, index);
+  SimilaritySearch search(level, ingest.similarity, 50, store, index);
   std::vector<double> latencies;
   double recall_sum = 0;
   for (std::size_t q = 0; q < query_count; ++q) {
     const auto& [vmi, saliency] = fields[q % classes];
     const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
-    const QueryDescriptor query = search.from_spheres(
-        model.vmi, model.saliency,
-        prefilter_features(sphere, model.vmi, model.saliency, defaults.feature_bands,
-                           defaults.feature_normalization));
+    const QueryDescriptor query =
+        search.from_spheres(model.vmi, model.saliency,
+                            features_of(basis, model, ingest.similarity));
     const double start = bench::now_seconds();
     const auto prefiltered = search.search(query, 10, false);
     latencies.push_back(bench::now_seconds() - start);
@@ -151,7 +160,8 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
     }
   }
   std::printf(
-      "queries  models=%zu classes=%zu K=50: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries vs "
+      "queries  models=%zu classes=%zu K=50: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries "
+      "vs "
       "exhaustive); store load %.1f s (%.0f models/s)\n",
       model_count, classes, 1000 * percentile(latencies, 0.5), 1000 * percentile(latencies, 0.99),
       recall_sum / static_cast<double>(recall_queries), recall_queries, load_seconds,
@@ -166,7 +176,8 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
       {"sphere", make_icosphere(3)}};
   std::vector<std::string> files;
   std::size_t triangles = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("viewpoint-ingest-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("viewpoint-ingest-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   for (const auto& [name, mesh] : meshes) {
     const auto path = dir / (std::string(name) + ".obj");

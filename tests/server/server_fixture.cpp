@@ -27,11 +27,8 @@ ServerFixture::ServerFixture(ServiceSettings settings, const std::string& databa
   index_ = std::make_unique<FeatureIndex>();
   index_->rebuild(store_->all_features());
   metrics_ = std::make_unique<Metrics>();
-  SimilaritySettings similarity;
-  similarity.alpha = settings_.alpha;
-  similarity.normalization = settings_.ingest.feature_normalization;
   search_ = std::make_unique<SimilaritySearch>(
-      level_for_viewpoint_count(settings_.ingest.channel.viewpoints), similarity,
+      level_for_viewpoint_count(settings_.ingest.channel.viewpoints), settings_.ingest.similarity,
       settings_.prefilter_candidates, *store_, *index_);
   services_ = std::make_unique<Services>(
       Services{settings_, *store_, *index_, *search_, *metrics_, nullptr});
@@ -43,7 +40,9 @@ ServerFixture::ServerFixture(ServiceSettings settings, const std::string& databa
   resume_unfinished_jobs(*services_);
 }
 
-ServerFixture::~ServerFixture() { workers_->stop(); }
+ServerFixture::~ServerFixture() {
+  workers_->stop();
+}
 
 Response ServerFixture::request(const std::string& method, const std::string& target,
                                 std::string body, std::map<std::string, std::string> headers) {

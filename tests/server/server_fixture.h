@@ -1,6 +1,6 @@
 #pragma once
-// Services on a fresh database with small analysis settings (162 viewpoints, 160x120), and mesh files
-// as bytes, for handler tests that need no sockets.
+// Services on a fresh database with small analysis settings (162 viewpoints, 160x120), and mesh
+// files as bytes, for handler tests that need no sockets.
 #include <memory>
 #include <string>
 

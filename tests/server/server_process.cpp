@@ -1,7 +1,7 @@
 #include "server_process.h"
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,8 +14,8 @@
 namespace vp::server::test {
 
 std::vector<std::string> small_server_args(const std::string& database) {
-  return {"--db", database, "--viewpoints", "162", "--resolution", "160x120", "--thumbnail-size",
-          "64", "--log-level", "warn"};
+  return {"--db",    database,           "--viewpoints", "162",         "--resolution",
+          "160x120", "--thumbnail-size", "64",           "--log-level", "warn"};
 }
 
 ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) {

@@ -12,7 +12,8 @@ namespace vp::server::test {
 
 class ServerProcess {
  public:
-  /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to `log`.
+  /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to
+  /// `log`.
   ServerProcess(std::vector<std::string> args, std::string log);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;

@@ -12,7 +12,9 @@
 
 namespace {
 
-std::filesystem::path source_dir() { return vp::test::test_data_dir().parent_path().parent_path(); }
+std::filesystem::path source_dir() {
+  return vp::test::test_data_dir().parent_path().parent_path();
+}
 
 std::string read(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -62,7 +64,8 @@ TEST(Dockerfile, BuildStageInstallsTheCiPackageList) {
   bool copies_ci = false, runs_install = false;
   for (const std::string& instruction : all[0].second) {
     if (instruction.starts_with("COPY .ci/")) copies_ci = true;
-    if (instruction.starts_with("RUN") && instruction.find(".ci/install-deps") != std::string::npos) {
+    if (instruction.starts_with("RUN") &&
+        instruction.find(".ci/install-deps") != std::string::npos) {
       runs_install = true;
     }
     EXPECT_EQ(instruction.find("apt-get install"), std::string::npos)
@@ -81,9 +84,9 @@ TEST(Dockerfile, RuntimeLibrariesComeFromCiDevPackages) {
   EXPECT_TRUE(all.back().first.starts_with("FROM debian:bookworm-slim")) << all.back().first;
   // Each runtime shared library and the -dev package of the CI list it comes with.
   const std::map<std::string, std::string> runtime_of = {
-      {"libembree3-3", "libembree-dev"}, {"libtbb12", "libtbb-dev"},
-      {"libassimp5", "libassimp-dev"},   {"libsqlite3-0", "libsqlite3-dev"},
-      {"libpng16-16", "libpng-dev"},     {"liblz4-1", "liblz4-dev"},
+      {"libembree3-3", "libembree-dev"},  {"libtbb12", "libtbb-dev"},
+      {"libassimp5", "libassimp-dev"},    {"libsqlite3-0", "libsqlite3-dev"},
+      {"libpng16-16", "libpng-dev"},      {"liblz4-1", "liblz4-dev"},
       {"libspdlog1.10", "libspdlog-dev"}, {"libfmt9", "libfmt-dev"}};
   const auto packages = ci_packages();
   std::string runtime_install;

@@ -20,7 +20,9 @@ std::vector<std::pair<std::string, std::vector<double>>> random_rows(std::size_t
   for (std::size_t i = 0; i < count; ++i) {
     std::vector<double> v(dimension);
     for (double& x : v) x = normal(random);
-    rows.emplace_back("m" + std::to_string(i), v);
+    std::string id = "m";  // (not "m" + ...: GCC 12 misreports -Wrestrict there)
+    id += std::to_string(i);
+    rows.emplace_back(id, v);
   }
   return rows;
 }

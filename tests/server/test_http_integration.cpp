@@ -21,7 +21,9 @@ namespace {
 using nlohmann::json;
 namespace asio = boost::asio;
 
-json parse(const vp::cli::HttpReply& reply) { return json::parse(reply.body); }
+json parse(const vp::cli::HttpReply& reply) {
+  return json::parse(reply.body);
+}
 
 /// Polls a job until it ends; returns its last state.
 json wait_for_job(const ServerProcess& server, long job) {
@@ -99,12 +101,14 @@ TEST(HttpIntegration, ConcurrentUploadsAllLand) {
   auto args = small_server_args(temp_db("http-concurrent"));
   args.insert(args.end(), {"--workers", "2"});
   ServerProcess server(args, temp_db("http-concurrent-log") + ".log");
-  const std::vector<Mesh> meshes = {make_cube(), make_torus(1.0, 0.3, 16, 8), make_cylinder(0.5, 2, 16),
-                                    make_icosphere(1), make_box(1, 0.5, 0.2, 1), make_cup(1, 1, 0.1, 16)};
+  const std::vector<Mesh> meshes = {
+      make_cube(),       make_torus(1.0, 0.3, 16, 8), make_cylinder(0.5, 2, 16),
+      make_icosphere(1), make_box(1, 0.5, 0.2, 1),    make_cup(1, 1, 0.1, 16)};
   std::vector<std::string> ids(meshes.size());
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
-    threads.emplace_back([&, i] { ids[i] = upload(server, obj_text(meshes[i]), "m" + std::to_string(i)); });
+    threads.emplace_back(
+        [&, i] { ids[i] = upload(server, obj_text(meshes[i]), "m" + std::to_string(i)); });
   }
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(parse(server.get("/api/models")).size(), meshes.size());
@@ -113,20 +117,22 @@ TEST(HttpIntegration, ConcurrentUploadsAllLand) {
   }
   // The same file uploaded concurrently many times is stored once.
   std::vector<std::thread> again;
-  for (int i = 0; i < 4; ++i) again.emplace_back([&] { upload(server, obj_text(meshes[0]), "dup"); });
+  for (int i = 0; i < 4; ++i)
+    again.emplace_back([&] { upload(server, obj_text(meshes[0]), "dup"); });
   for (auto& thread : again) thread.join();
   EXPECT_EQ(parse(server.get("/api/models")).size(), meshes.size());
 }
 
 TEST(HttpIntegration, ErrorPathsOverTheWire) {
   auto args = small_server_args(temp_db("http-errors"));
-  args.insert(args.end(), {"--max-body-bytes", "100000", "--api-key", "k3y", "--max-header-bytes",
-                           "2048"});
+  args.insert(args.end(),
+              {"--max-body-bytes", "100000", "--api-key", "k3y", "--max-header-bytes", "2048"});
   ServerProcess server(args, temp_db("http-errors-log") + ".log");
   // 413 as soon as the headers announce too much: the body is never sent.
-  const std::string too_large = raw_exchange(
-      server.port(), "POST /api/models HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer k3y\r\n"
-                     "Content-Length: 999999999\r\n\r\n");
+  const std::string too_large =
+      raw_exchange(server.port(),
+                   "POST /api/models HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer k3y\r\n"
+                   "Content-Length: 999999999\r\n\r\n");
   EXPECT_TRUE(too_large.starts_with("HTTP/1.1 413")) << too_large;
   EXPECT_NE(too_large.find("\"too_large\""), std::string::npos);
   const std::string malformed = raw_exchange(server.port(), "NONSENSE\r\n\r\n");
@@ -208,7 +214,8 @@ TEST(HttpIntegration, CommandLineUploadAndQuery) {
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
   const std::string out = (dir / "out.json").string();
   ASSERT_EQ(std::system((cli + " upload " + (dir / "torus.obj").string() + " --server " + url +
-                         " --json > " + out).c_str()),
+                         " --json > " + out)
+                            .c_str()),
             0);
   std::ifstream uploaded(out);
   const json result = json::parse(uploaded);
@@ -216,12 +223,15 @@ TEST(HttpIntegration, CommandLineUploadAndQuery) {
   EXPECT_EQ(result[0]["state"], "done");
   const std::string query_out = (dir / "query.json").string();
   ASSERT_EQ(std::system((cli + " query " + (dir / "torus.obj").string() + " --server " + url +
-                         " --json > " + query_out).c_str()),
+                         " --json > " + query_out)
+                            .c_str()),
             0);
   std::ifstream queried(query_out);
   EXPECT_EQ(json::parse(queried)[0]["id"], result[0]["id"]);
   // A bad server address or a missing model is a one-line failure, exit 1.
-  EXPECT_NE(std::system((cli + " query --id 0000000000000000 --server " + url + " 2>/dev/null").c_str()), 0);
+  EXPECT_NE(
+      std::system((cli + " query --id 0000000000000000 --server " + url + " 2>/dev/null").c_str()),
+      0);
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ namespace vp::server::test {
 namespace {
 
 nlohmann::json openapi() {
-  const auto path = vp::test::test_data_dir().parent_path().parent_path() / "schema" / "openapi.yaml";
+  const auto path =
+      vp::test::test_data_dir().parent_path().parent_path() / "schema" / "openapi.yaml";
   std::ifstream in(path);
   EXPECT_TRUE(in) << path;
   std::stringstream text;
@@ -59,7 +60,8 @@ TEST(OpenApi, ListsEveryRouteAndNothingElse) {
     }
   }
   std::set<std::string> served;
-  for (const Route& route : api_routes()) served.insert(lowercase(route.method) + " " + route.pattern);
+  for (const Route& route : api_routes())
+    served.insert(lowercase(route.method) + " " + route.pattern);
   EXPECT_EQ(documented, served);
 }
 

@@ -1,4 +1,5 @@
-// Request targets, multipart bodies, settings and static files: the parsers in front of the handlers.
+// Request targets, multipart bodies, settings and static files: the parsers in front of the
+// handlers.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -61,19 +62,21 @@ TEST(Multipart, FindsTheFilePart) {
       "solid\r\n--b\r\n\r\n--b--\r\n";
   const UploadedFile file = extract_multipart_file(body, "b");
   EXPECT_EQ(file.filename, "x.stl");
-  EXPECT_EQ(file.content, "solid\r\n--b\r\n");
-  const std::string named = "--b\r\nContent-Disposition: form-data; name=\"file\"\r\n\r\nabc\r\n--b--";
+  EXPECT_EQ(file.content, "solid");
+  const std::string named =
+      "--b\r\nContent-Disposition: form-data; name=\"file\"\r\n\r\nabc\r\n--b--";
   EXPECT_EQ(extract_multipart_file(named, "b").content, "abc");
-  EXPECT_THROW(extract_multipart_file("--b\r\nContent-Disposition: form-data; name=\"x\"\r\n\r\n1\r\n--b--", "b"),
+  EXPECT_THROW(extract_multipart_file(
+                   "--b\r\nContent-Disposition: form-data; name=\"x\"\r\n\r\n1\r\n--b--", "b"),
                HttpError);
   EXPECT_THROW(extract_multipart_file("no boundary here", "b"), HttpError);
   EXPECT_THROW(extract_multipart_file("--b\r\nheaders without end", "b"), HttpError);
 }
 
 TEST(Settings, FlagsOverDefaults) {
-  const ServerSettings s = parse_settings({"--listen", "0.0.0.0:0", "--db=/tmp/x.db", "--workers",
-                                           "3", "--viewpoints", "162", "--resolution", "160x120",
-                                           "--api-key", "k", "--protect-reads"});
+  const ServerSettings s =
+      parse_settings({"--listen", "0.0.0.0:0", "--db=/tmp/x.db", "--workers", "3", "--viewpoints",
+                      "162", "--resolution", "160x120", "--api-key", "k", "--protect-reads"});
   EXPECT_EQ(s.http.host, "0.0.0.0");
   EXPECT_EQ(s.http.port, 0);
   EXPECT_EQ(s.service.database, "/tmp/x.db");
@@ -85,10 +88,15 @@ TEST(Settings, FlagsOverDefaults) {
   const ServerSettings d = parse_settings({});
   EXPECT_EQ(d.http.port, 8080);
   EXPECT_EQ(d.http.max_body_bytes, 256ull << 20);
-  for (const auto& bad : std::vector<std::vector<std::string>>{
-           {"--listen", "nohost"}, {"--listen", "a:99999"}, {"--viewpoints", "100"},
-           {"--workers", "0"}, {"--resolution", "10"}, {"--unknown"}, {"--db"},
-           {"--protect-reads=yes"}, {"--alpha", "2"}}) {
+  for (const auto& bad : std::vector<std::vector<std::string>>{{"--listen", "nohost"},
+                                                               {"--listen", "a:99999"},
+                                                               {"--viewpoints", "100"},
+                                                               {"--workers", "0"},
+                                                               {"--resolution", "10"},
+                                                               {"--unknown"},
+                                                               {"--db"},
+                                                               {"--protect-reads=yes"},
+                                                               {"--alpha", "2"}}) {
     EXPECT_THROW(parse_settings(bad), Error) << bad[0];
   }
 }
@@ -133,9 +141,9 @@ TEST_F(StaticFiles, ServesTheClientAndThree) {
 TEST_F(StaticFiles, NothingLeavesTheRoot) {
   for (const std::string target :
        {"/../secret.txt", "/js/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt",
-        "/escape/secret.txt", "/node_modules/three/build/three.module.js",
-        "/vendor/other/x.js", "/vendor/three/../other/x.js", "/vendor/three/%2e%2e/other/x.js",
-        "/.env", "/js", "/missing.html", "/js%5c..%5c..%5csecret.txt"}) {
+        "/escape/secret.txt", "/node_modules/three/build/three.module.js", "/vendor/other/x.js",
+        "/vendor/three/../other/x.js", "/vendor/three/%2e%2e/other/x.js", "/.env", "/js",
+        "/missing.html", "/js%5c..%5c..%5csecret.txt"}) {
     EXPECT_EQ(get(target).status, 404) << target;
   }
 }

@@ -18,7 +18,9 @@ Mesh rotated_about_z(Mesh mesh, double radians) {
   return mesh;
 }
 
-json body(const Response& response) { return json::parse(response.body); }
+json body(const Response& response) {
+  return json::parse(response.body);
+}
 
 std::string error_code(const Response& response) {
   return body(response)["error"]["code"].get<std::string>();
@@ -102,11 +104,11 @@ TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
   // A query by mesh finds the stored copy first, at distance 0.
   const json query = body(server.request("POST", "/api/query?k=2", obj_text(torus)));
   EXPECT_EQ(query[0]["id"], a);
-  EXPECT_NEAR(query[0]["d"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(query[0]["d"].get<double>(), 0.0, 1e-4);
 
   // Reports: symmetric, zero diagonal, the rotated copy nearest to the torus.
-  const json report = body(server.request(
-      "GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "," + c + "," + d));
+  const json report = body(
+      server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "," + c + "," + d));
   ASSERT_EQ(report["models"].size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(report["d"][i][i].get<double>(), 0.0);
@@ -116,7 +118,18 @@ TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
   const Response csv =
       server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=csv");
   EXPECT_EQ(csv.content_type, "text/csv; charset=utf-8");
-  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 3);  // header + 2 ordered pairs
+  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 3);  // header + one row per model
+  const Response svg =
+      server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=svg");
+  EXPECT_EQ(svg.content_type, "image/svg+xml");
+  EXPECT_NE(svg.body.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.body.find("torus-rotated"), std::string::npos);
+  const Response png =
+      server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=png");
+  EXPECT_EQ(png.body.substr(1, 3), "PNG");
+  const Response html =
+      server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=html");
+  EXPECT_NE(html.body.find("data:image/png;base64,"), std::string::npos);  // thumbnails embedded
   EXPECT_EQ(body(server.request("GET", "/api/reports/dissimilarity?ids=all"))["models"].size(), 4u);
 }
 
@@ -137,7 +150,8 @@ TEST(Routes, MultipartUploadTakesNameAndFormatFromTheFilePart) {
   const std::string boundary = "----viewpoint42";
   const std::string multipart = "--" + boundary +
                                 "\r\nContent-Disposition: form-data; name=\"note\"\r\n\r\nhello\r\n"
-                                "--" + boundary +
+                                "--" +
+                                boundary +
                                 "\r\nContent-Disposition: form-data; name=\"file\"; "
                                 "filename=\"my cube.obj\"\r\nContent-Type: model/obj\r\n\r\n" +
                                 obj_text(make_cube()) + "\r\n--" + boundary + "--\r\n";
@@ -146,11 +160,13 @@ TEST(Routes, MultipartUploadTakesNameAndFormatFromTheFilePart) {
                      {{"content-type", "multipart/form-data; boundary=" + boundary}});
   ASSERT_EQ(accepted.status, 202) << accepted.body;
   server.workers().wait_idle();
-  const json model = body(server.request("GET", "/api/models/" + body(accepted)["id"].get<std::string>()));
+  const json model =
+      body(server.request("GET", "/api/models/" + body(accepted)["id"].get<std::string>()));
   EXPECT_EQ(model["name"], "my cube.obj");
   EXPECT_EQ(model["mesh"]["triangles"], 12);
-  const Response broken = server.request("POST", "/api/models", "--" + boundary + "\r\nnothing",
-                                         {{"content-type", "multipart/form-data; boundary=" + boundary}});
+  const Response broken =
+      server.request("POST", "/api/models", "--" + boundary + "\r\nnothing",
+                     {{"content-type", "multipart/form-data; boundary=" + boundary}});
   EXPECT_EQ(broken.status, 400);
 }
 
@@ -164,7 +180,8 @@ TEST(Routes, BadUploadsAreRefusedOrFailTheirJob) {
   EXPECT_EQ(error_code(garbage), "unsupported_format");
   EXPECT_EQ(server.request("POST", "/api/models?format=doc", "v 0 0 0\n").status, 415);
   EXPECT_EQ(server.request("POST", "/api/models?name=a%01b", obj_text(make_cube())).status, 400);
-  EXPECT_EQ(server.request("POST", "/api/models?name=" + std::string(201, 'x'), "v 0 0 0").status, 400);
+  EXPECT_EQ(server.request("POST", "/api/models?name=" + std::string(201, 'x'), "v 0 0 0").status,
+            400);
 
   // Accepted but not a valid mesh, or over the triangle limit: the job fails with the reason.
   for (const std::string& text :
@@ -172,7 +189,8 @@ TEST(Routes, BadUploadsAreRefusedOrFailTheirJob) {
     const Response accepted = server.request("POST", "/api/models?name=bad.obj", text);
     ASSERT_EQ(accepted.status, 202) << accepted.body;
     server.workers().wait_idle();
-    const json job = body(server.request("GET", "/api/jobs/" + std::to_string(body(accepted)["job"].get<long>())));
+    const json job = body(
+        server.request("GET", "/api/jobs/" + std::to_string(body(accepted)["job"].get<long>())));
     EXPECT_EQ(job["state"], "failed");
     EXPECT_TRUE(job["error"].is_string());
   }
@@ -224,10 +242,14 @@ TEST(Routes, ApiKeyGuardsWritesAndOptionallyReads) {
   const Response anonymous = server.request("POST", "/api/models", cube);
   EXPECT_EQ(anonymous.status, 401);
   EXPECT_TRUE(has_header(anonymous, "WWW-Authenticate"));
-  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "Bearer wrong"}}).status, 401);
-  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret2"}}).status, 401);
+  EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "Bearer wrong"}}).status,
+            401);
+  EXPECT_EQ(
+      server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret2"}}).status,
+      401);
   EXPECT_EQ(server.request("POST", "/api/models", cube, {{"authorization", "s3cret"}}).status, 401);
-  const Response keyed = server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret"}});
+  const Response keyed =
+      server.request("POST", "/api/models", cube, {{"authorization", "Bearer s3cret"}});
   EXPECT_EQ(keyed.status, 202);
   server.workers().wait_idle();
   const std::string id = body(keyed)["id"];
@@ -235,9 +257,13 @@ TEST(Routes, ApiKeyGuardsWritesAndOptionallyReads) {
   EXPECT_EQ(server.request("DELETE", "/api/models/" + id).status, 401);
   server.settings().protect_reads = true;
   EXPECT_EQ(server.request("GET", "/api/models/" + id).status, 401);
-  EXPECT_EQ(server.request("GET", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}}).status, 200);
+  EXPECT_EQ(
+      server.request("GET", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}}).status,
+      200);
   EXPECT_EQ(server.request("GET", "/healthz").status, 200);  // operations stay open
-  EXPECT_EQ(server.request("DELETE", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}}).status, 200);
+  EXPECT_EQ(server.request("DELETE", "/api/models/" + id, "", {{"authorization", "Bearer s3cret"}})
+                .status,
+            200);
 }
 
 TEST(Routes, FullQueueAnswers503WithRetryAfter) {

@@ -45,8 +45,9 @@ TEST(Migrations, RefuseADatabaseNewerThanTheServer) {
 
 TEST(Migrations, AFailingMigrationLeavesNoTrace) {
   Database db(":memory:");
-  const Migration broken[] = {{1, "001_a.sql", "CREATE TABLE a (x INTEGER);"},
-                              {2, "002_b.sql", "CREATE TABLE b (x INTEGER); SELECT nonsense FROM;"}};
+  const Migration broken[] = {
+      {1, "001_a.sql", "CREATE TABLE a (x INTEGER);"},
+      {2, "002_b.sql", "CREATE TABLE b (x INTEGER); SELECT nonsense FROM;"}};
   EXPECT_THROW(apply_migrations(db, broken), Error);
   EXPECT_EQ(schema_version(db), 1);
   EXPECT_THROW(db.prepare("SELECT * FROM b"), Error);  // rolled back with its migration
@@ -132,9 +133,10 @@ TEST(Store, AFailedWriteLeavesNoPartialModel) {
   const ModelAnalysis analysis = small_analysis(12);
   const JobRecord job = store.create_job("fedcba9876543210", "b", "hash", "obj", file);
   store.mark_job_running(job.id);
-  EXPECT_THROW(store.complete_job(job.id, model_record("fedcba9876543210", "b", "hash", 10, analysis),
-                                  file, analysis),
-               Error);
+  EXPECT_THROW(
+      store.complete_job(job.id, model_record("fedcba9876543210", "b", "hash", 10, analysis), file,
+                         analysis),
+      Error);
   EXPECT_FALSE(store.find_model("fedcba9876543210"));
   EXPECT_FALSE(store.descriptor("fedcba9876543210"));
   EXPECT_FALSE(store.thumbnail("fedcba9876543210"));

@@ -35,8 +35,8 @@ nlohmann::json scalar(const std::string& raw) {
     std::size_t begin = 0;
     while (!inner.empty() && begin <= inner.size()) {
       const auto comma = inner.find(',', begin);
-      items.push_back(scalar(inner.substr(begin, comma == std::string::npos ? std::string::npos
-                                                                            : comma - begin)));
+      items.push_back(scalar(
+          inner.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
       if (comma == std::string::npos) break;
       begin = comma + 1;
     }
@@ -125,9 +125,9 @@ class Parser {
         object[key] = folded;
       } else if (!rest.empty()) {
         object[key] = scalar(rest);
-      } else if (at_ < lines_.size() && (lines_[at_].indent > indent ||
-                                         (lines_[at_].indent == indent &&
-                                          lines_[at_].text.starts_with("- ")))) {
+      } else if (at_ < lines_.size() &&
+                 (lines_[at_].indent > indent ||
+                  (lines_[at_].indent == indent && lines_[at_].text.starts_with("- ")))) {
         object[key] = node(lines_[at_].indent);
       } else {
         object[key] = nullptr;

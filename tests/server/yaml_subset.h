@@ -1,7 +1,7 @@
 #pragma once
 // Reads the block-style YAML subset our OpenAPI document is written in (nested mappings, "- "
-// sequences, plain/quoted scalars, [a, b] flow sequences, ">-" folded scalars) into JSON, so the test
-// can check the document without a YAML library. Anything outside the subset throws.
+// sequences, plain/quoted scalars, [a, b] flow sequences, ">-" folded scalars) into JSON, so the
+// test can check the document without a YAML library. Anything outside the subset throws.
 #include <nlohmann/json.hpp>
 #include <string>
 
