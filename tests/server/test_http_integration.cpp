@@ -107,8 +107,9 @@ TEST(HttpIntegration, ConcurrentUploadsAllLand) {
   std::vector<std::string> ids(meshes.size());
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
-    threads.emplace_back(
-        [&, i] { ids[i] = upload(server, obj_text(meshes[i]), "m" + std::to_string(i)); });
+    std::string name = "m";  // (not "m" + ...: GCC 12 misreports -Wrestrict there)
+    name += std::to_string(i);
+    threads.emplace_back([&, i, name] { ids[i] = upload(server, obj_text(meshes[i]), name); });
   }
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(parse(server.get("/api/models")).size(), meshes.size());
