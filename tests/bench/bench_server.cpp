@@ -59,11 +59,13 @@ SphereField random_field(std::mt19937& random, double base) {
   return field;
 }
 
+/// A random heading: a rotation about Z. Relative poses of two members are then rotations about Z
+/// too, which the default search (R_Z(theta) R_Y(phi), 7.2) contains, so exhaustive registration
+/// recognises class members and is a fair ground truth for the prefilter. (Arbitrary SO(3) poses
+/// would need RotationSearch::so3: the thesis family is not closed under composition.)
 Matrix3 random_rotation(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  double w = normal(random), x = normal(random), y = normal(random), z = normal(random);
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  return rotation_from_quaternion(w / n, x / n, y / n, z / n);
+  std::uniform_real_distribution<double> angle(0, 2 * 3.141592653589793);
+  return rotation_z(angle(random));
 }
 
 struct SyntheticModel {
@@ -138,33 +140,48 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   }
   const double load_seconds = bench::now_seconds() - load_start;
 
-  SimilaritySearch search(level, ingest.similarity, 50, store, index);
-  std::vector<double> latencies;
-  double recall_sum = 0;
+  // The same queries for each prefilter size K; exhaustive registration is the ground truth.
+  std::vector<QueryDescriptor> queries;
   for (std::size_t q = 0; q < query_count; ++q) {
     const auto& [vmi, saliency] = fields[q % classes];
     const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
-    const QueryDescriptor query =
-        search.from_spheres(model.vmi, model.saliency,
-                            features_of(basis, model, ingest.similarity));
-    const double start = bench::now_seconds();
-    const auto prefiltered = search.search(query, 10, false);
-    latencies.push_back(bench::now_seconds() - start);
-    if (q < recall_queries) {
-      const auto exact = search.search(query, 10, true);
-      std::set<std::string> truth;
-      for (const auto& m : exact) truth.insert(m.id);
-      std::size_t hits = 0;
-      for (const auto& m : prefiltered) hits += truth.count(m.id);
-      recall_sum += static_cast<double>(hits) / static_cast<double>(truth.size());
+    queries.push_back(SimilaritySearch(level, ingest.similarity, 1, store, index)
+                          .from_spheres(model.vmi, model.saliency,
+                                        features_of(basis, model, ingest.similarity)));
+  }
+  std::vector<std::set<std::string>> truth;
+  const SimilaritySearch exhaustive(level, ingest.similarity, 1, store, index);
+  const double exhaustive_start = bench::now_seconds();
+  for (std::size_t q = 0; q < recall_queries; ++q) {
+    std::set<std::string> ids;
+    for (const auto& m : exhaustive.search(queries[q], 10, true)) ids.insert(m.id);
+    truth.push_back(ids);
+  }
+  const double exhaustive_ms =
+      1000 * (bench::now_seconds() - exhaustive_start) / static_cast<double>(recall_queries);
+  for (const std::size_t candidates : {10, 20, 50}) {
+    const SimilaritySearch search(level, ingest.similarity, candidates, store, index);
+    std::vector<double> latencies;
+    double recall_sum = 0;
+    for (std::size_t q = 0; q < query_count; ++q) {
+      const double start = bench::now_seconds();
+      const auto prefiltered = search.search(queries[q], 10, false);
+      latencies.push_back(bench::now_seconds() - start);
+      if (q < recall_queries) {
+        std::size_t hits = 0;
+        for (const auto& m : prefiltered) hits += truth[q].count(m.id);
+        recall_sum += static_cast<double>(hits) / static_cast<double>(truth[q].size());
+      }
     }
+    std::printf("queries  models=%zu K=%zu: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries)\n",
+                model_count, candidates, 1000 * percentile(latencies, 0.5),
+                1000 * percentile(latencies, 0.99),
+                recall_sum / static_cast<double>(recall_queries), recall_queries);
   }
   std::printf(
-      "queries  models=%zu classes=%zu K=50: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries "
-      "vs "
-      "exhaustive); store load %.1f s (%.0f models/s)\n",
-      model_count, classes, 1000 * percentile(latencies, 0.5), 1000 * percentile(latencies, 0.99),
-      recall_sum / static_cast<double>(recall_queries), recall_queries, load_seconds,
+      "queries  models=%zu classes=%zu: exhaustive %.0f ms per query; store load %.1f s (%.0f "
+      "models/s)\n",
+      model_count, classes, exhaustive_ms, load_seconds,
       static_cast<double>(model_count) / load_seconds);
   std::filesystem::remove_all(dir);
 }
