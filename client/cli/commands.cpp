@@ -18,19 +18,9 @@ extern const Command report_command;
 
 std::span<const Command> all_commands() {
   static const Command commands[] = {
-      analyze_command,
-      best_views_command,
-      tour_command,
-      saliency_command,
-      ao_command,
-      render_command,
-      sphere_command,
-      compare_command,
-      map_command,
-      eval_command,
-      upload_command,
-      query_command,
-      report_command,
+      analyze_command, best_views_command, tour_command,    saliency_command, ao_command,
+      render_command,  sphere_command,     compare_command, map_command,      eval_command,
+      upload_command,  query_command,      report_command,
   };
   return commands;
 }
