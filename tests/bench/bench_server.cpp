@@ -219,8 +219,9 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  bench_queries(1000, quick ? 20 : 100, quick ? 5 : 20);
-  if (!quick) bench_queries(10000, 100, 10);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
+  bench_queries(1000, quick ? 20 : 50, quick ? 5 : 10);
+  if (!quick) bench_queries(10000, 50, 5);
   IngestSettings small;
   small.channel.viewpoints = 162;
   small.channel.visibility.width = 160;

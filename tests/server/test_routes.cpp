@@ -292,6 +292,30 @@ TEST(Routes, HealthAndMetrics) {
   EXPECT_NE(metrics.body.find("viewpoint_ingestions_total{outcome=\"done\"} 1"), std::string::npos);
 }
 
+TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
+  ServerFixture server;
+  const std::string id = server.ingest(obj_text(make_cube()), "cube");
+  // A model stored by a server run with 12 viewpoints (rows written directly).
+  ModelAnalysis coarse;
+  coarse.mesh.format = "obj";
+  coarse.viewpoints = 12;
+  coarse.vmi_sphere.assign(12, 0.1);
+  coarse.saliency_sphere.assign(12, 1.0);
+  coarse.features = body(server.request("GET", "/api/models/" + id + "/descriptor"))["features"]
+                        .get<std::vector<double>>();
+  const auto job = server.store().create_job("00000000000000aa", "coarse", "hash-aa", "obj", {});
+  server.store().complete_job(job.id, model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse),
+                              {}, coarse);
+  server.index().insert("00000000000000aa", coarse.features);
+  const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=10"));
+  ASSERT_EQ(similar.size(), 1u);  // not comparable: left out, not mis-ranked
+  EXPECT_EQ(similar[0]["id"], id);
+  const Response report =
+      server.request("GET", "/api/reports/dissimilarity?ids=" + id + ",00000000000000aa");
+  EXPECT_EQ(report.status, 409);
+  EXPECT_EQ(error_code(report), "conflict");
+}
+
 TEST(Routes, RouteNamesAreThePatterns) {
   ServerFixture server;
   EXPECT_EQ(server.request("GET", "/api/models/0000000000000000/similar").route,
