@@ -304,8 +304,8 @@ TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
   coarse.features = body(server.request("GET", "/api/models/" + id + "/descriptor"))["features"]
                         .get<std::vector<double>>();
   const auto job = server.store().create_job("00000000000000aa", "coarse", "hash-aa", "obj", {});
-  server.store().complete_job(job.id, model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse),
-                              {}, coarse);
+  server.store().complete_job(
+      job.id, model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse), {}, coarse);
   server.index().insert("00000000000000aa", coarse.features);
   const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=10"));
   ASSERT_EQ(similar.size(), 1u);  // not comparable: left out, not mis-ranked
