@@ -141,16 +141,15 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   const double load_seconds = bench::now_seconds() - load_start;
 
   // The same queries for each prefilter size K; exhaustive registration is the ground truth.
+  const SimilaritySearch exhaustive(level, ingest.similarity, 1, store, index);
   std::vector<QueryDescriptor> queries;
   for (std::size_t q = 0; q < query_count; ++q) {
     const auto& [vmi, saliency] = fields[q % classes];
     const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
-    queries.push_back(
-        SimilaritySearch(level, ingest.similarity, 1, store, index)
-            .from_spheres(model.vmi, model.saliency, features_of(basis, model, ingest.similarity)));
+    queries.push_back(exhaustive.from_spheres(model.vmi, model.saliency,
+                                              features_of(basis, model, ingest.similarity)));
   }
   std::vector<std::set<std::string>> truth;
-  const SimilaritySearch exhaustive(level, ingest.similarity, 1, store, index);
   const double exhaustive_start = bench::now_seconds();
   for (std::size_t q = 0; q < recall_queries; ++q) {
     std::set<std::string> ids;
