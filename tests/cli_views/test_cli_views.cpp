@@ -1,7 +1,6 @@
 // The selection, saliency, occlusion and picture subcommands through the built `viewpoint` binary:
 // exit codes, JSON keys and sizes, and the files they write.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -13,32 +12,14 @@
 #include "mesh/write_mesh.h"
 #include "render/png.h"
 #include "sphere/viewpoint_sphere.h"
+#include "support/run_viewpoint.h"
 #include "support/test_paths.h"
 
 namespace vp {
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;
-};
-
-Run viewpoint(const std::string& arguments) {
-  const std::string command =
-      (test::binary_dir() / "bin" / "viewpoint").string() + " " + arguments + " 2>/dev/null";
-  Run run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
 nlohmann::json json_of(const std::string& arguments) {
-  const Run run = viewpoint(arguments);
+  const auto run = test::run_viewpoint(arguments);
   EXPECT_EQ(run.status, 0) << arguments;
   return nlohmann::json::parse(run.out);
 }
@@ -102,8 +83,8 @@ TEST(CliBestViews, SaliencyDrivenAndRatioStop) {
   EXPECT_TRUE(doc.contains("I_VO_saliency"));
   const auto by_ratio = json_of(f.with("best-views") + " --ratio 0.2 --json");
   EXPECT_LT(by_ratio["views"].back()["ratio"].get<double>(), 0.2);
-  EXPECT_EQ(viewpoint(f.with("best-views") + " --count 0").status, 2);
-  EXPECT_EQ(viewpoint(f.with("best-views") + " --neighbours faces").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("best-views") + " --count 0").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("best-views") + " --neighbours faces").status, 2);
 }
 
 TEST(CliTour, GuidedAndExploratoryStepBetweenNeighbours) {
@@ -120,8 +101,8 @@ TEST(CliTour, GuidedAndExploratoryStepBetweenNeighbours) {
       EXPECT_NE(std::find(around.begin(), around.end(), path[k]), around.end()) << mode;
     }
   }
-  EXPECT_EQ(viewpoint(f.with("tour")).status, 2);
-  EXPECT_EQ(viewpoint(f.with("tour") + " --guided --exploratory").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("tour")).status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("tour") + " --guided --exploratory").status, 2);
 }
 
 TEST(CliSaliency, PerTriangleAndPerViewpointValues) {
@@ -156,8 +137,8 @@ TEST(CliAo, EveryMethodGivesTriangleAndVertexValuesAndAPly) {
   }
   const auto important = json_of(f.with("ao") + " --best-views 2 --json");
   EXPECT_EQ(important["triangle_ao"].size(), f.shape.triangles.size());
-  EXPECT_EQ(viewpoint(f.with("ao") + " --method bogus").status, 2);
-  EXPECT_EQ(viewpoint(f.with("ao") + " --method classic --best-views 2").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("ao") + " --method bogus").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("ao") + " --method classic --best-views 2").status, 2);
 }
 
 TEST(CliAo, ColourFromAnEnvironmentImage) {
@@ -174,48 +155,51 @@ TEST(CliAo, ColourFromAnEnvironmentImage) {
     std::fputs("not a png", out);
     std::fclose(out);
   }
-  EXPECT_EQ(viewpoint(f.with("ao") + " --environment " + garbage.string()).status, 1);
+  EXPECT_EQ(test::run_viewpoint(f.with("ao") + " --environment " + garbage.string()).status, 1);
 }
 
 TEST(CliPictures, RenderAndSphereWritePngsOfTheRequestedSize) {
   const auto& f = fixture();
   const auto view = f.dir / "view.png";
   ASSERT_EQ(
-      viewpoint(f.with("render") + " --viewpoint 5 --size 120x90 --out " + view.string()).status,
+      test::run_viewpoint(f.with("render") + " --viewpoint 5 --size 120x90 --out " + view.string())
+          .status,
       0);
   Image image = read_png(view);
   EXPECT_EQ(image.width, 120);
   EXPECT_EQ(image.height, 90);
   EXPECT_GT(non_white(image), 500u);
   for (const std::string color : {"saliency", "ao", "pmi"}) {
-    ASSERT_EQ(viewpoint(f.with("render") + " --viewpoint best --size 64x48 --color " + color +
-                        " --out " + view.string())
+    ASSERT_EQ(test::run_viewpoint(f.with("render") + " --viewpoint best --size 64x48 --color " +
+                                  color + " --out " + view.string())
                   .status,
               0)
         << color;
     EXPECT_GT(non_white(read_png(view)), 100u) << color;
   }
-  EXPECT_EQ(viewpoint(f.with("render") + " --viewpoint 42 --out " + view.string()).status, 2);
-  EXPECT_EQ(viewpoint(f.with("render") + " --viewpoint 1").status, 2);
+  EXPECT_EQ(test::run_viewpoint(f.with("render") + " --viewpoint 42 --out " + view.string()).status,
+            2);
+  EXPECT_EQ(test::run_viewpoint(f.with("render") + " --viewpoint 1").status, 2);
 
   const auto map = f.dir / "map.png";
   for (const std::string measure : {"vmi", "ve", "vkl", "hm", "saliency", "unstability"}) {
-    ASSERT_EQ(
-        viewpoint(f.with("sphere") + " --measure " + measure + " --size 64 --out " + map.string())
-            .status,
-        0)
+    ASSERT_EQ(test::run_viewpoint(f.with("sphere") + " --measure " + measure + " --size 64 --out " +
+                                  map.string())
+                  .status,
+              0)
         << measure;
     image = read_png(map);
     EXPECT_EQ(image.width, 128);
     EXPECT_EQ(image.height, 64);
     EXPECT_GT(non_white(image), 2000u);
   }
-  EXPECT_EQ(viewpoint(f.with("sphere") + " --measure beauty --out " + map.string()).status, 2);
+  EXPECT_EQ(
+      test::run_viewpoint(f.with("sphere") + " --measure beauty --out " + map.string()).status, 2);
 }
 
 TEST(CliViews, MissingMeshFailsWithExitOne) {
-  EXPECT_EQ(viewpoint("best-views /nonexistent/mesh.obj --json").status, 1);
-  EXPECT_EQ(viewpoint("saliency /nonexistent/mesh.obj").status, 1);
+  EXPECT_EQ(test::run_viewpoint("best-views /nonexistent/mesh.obj --json").status, 1);
+  EXPECT_EQ(test::run_viewpoint("saliency /nonexistent/mesh.obj").status, 1);
 }
 
 }  // namespace
