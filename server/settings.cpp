@@ -143,7 +143,7 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "candidates taken from the index before registration (default 50)",
+       "candidates taken from the index before registration (default 20)",
        [](S& s, V v) {
          s.service.prefilter_candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));

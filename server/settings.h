@@ -17,7 +17,7 @@ struct ServiceSettings {
   bool protect_reads = false;             ///< with an API key: reads need it too
   std::size_t workers = 1;                ///< ingestion worker threads
   std::size_t queue_capacity = 64;        ///< uploads waiting beyond this: 503 + Retry-After
-  std::size_t prefilter_candidates = 50;  ///< K nearest by features, then registered exactly
+  std::size_t prefilter_candidates = 20;  ///< K nearest by features, then registered exactly
   std::size_t max_results = 1000;         ///< most results a query may ask for (?k=)
   std::size_t max_report_models = 64;     ///< most models in one dissimilarity report
   IngestSettings ingest;
