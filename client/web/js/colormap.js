@@ -1,0 +1,49 @@
+// Colour maps for per-triangle values, viewpoint measures and heat maps.
+
+// Viridis sampled at 9 stops (perceptually uniform, readable by colour-blind users).
+const VIRIDIS = [
+  [0.267, 0.005, 0.329], [0.283, 0.141, 0.458], [0.254, 0.265, 0.530],
+  [0.207, 0.372, 0.553], [0.164, 0.471, 0.558], [0.128, 0.567, 0.551],
+  [0.135, 0.659, 0.518], [0.267, 0.749, 0.441], [0.478, 0.821, 0.318],
+  [0.741, 0.873, 0.150], [0.993, 0.906, 0.144],
+];
+
+/// RGB in 0..1 for t in 0..1 (clamped), linearly interpolated between the stops.
+export function viridis(t) {
+  const x = Math.max(0, Math.min(1, Number.isFinite(t) ? t : 0)) * (VIRIDIS.length - 1);
+  const i = Math.min(Math.floor(x), VIRIDIS.length - 2);
+  const f = x - i;
+  const a = VIRIDIS[i];
+  const b = VIRIDIS[i + 1];
+  return [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
+}
+
+export function css_color(rgb) {
+  const c = rgb.map((v) => Math.round(Math.max(0, Math.min(1, v)) * 255));
+  return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
+}
+
+/// The finite minimum and maximum of an array of numbers ({min, max}; both 0 when none is finite).
+export function value_range(values) {
+  let min = Infinity;
+  let max = -Infinity;
+  for (const v of values) {
+    if (!Number.isFinite(v)) continue;
+    if (v < min) min = v;
+    if (v > max) max = v;
+  }
+  return min <= max ? { min, max } : { min: 0, max: 0 };
+}
+
+/// Maps values to 0..1 over their range (all 0.5 when the range is empty).
+export function normalize_values(values, range = value_range(values)) {
+  const span = range.max - range.min;
+  return Array.from(values, (v) => (span > 0 && Number.isFinite(v) ? (v - range.min) / span : 0.5));
+}
+
+/// A CSS linear-gradient of the colour map, for legends.
+export function gradient_css() {
+  const stops = [];
+  for (let i = 0; i <= 10; ++i) stops.push(`${css_color(viridis(i / 10))} ${i * 10}%`);
+  return `linear-gradient(to right, ${stops.join(', ')})`;
+}

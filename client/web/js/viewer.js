@@ -1,0 +1,314 @@
+// The three.js model viewer: the normalized mesh (unit sphere at the origin, as the server analyses it),
+// per-vertex colours, the viewpoint sphere of radius 3 around it, and camera flights between viewpoints.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { viridis, normalize_values } from './colormap.js';
+
+const PLAIN_COLOR = new THREE.Color(0.78, 0.78, 0.8);
+/// Half the field of view that just encloses the unit sphere seen from distance 3 (server camera).
+const VIEWPOINT_RADIUS = 3;
+const FOV_DEGREES = (2 * Math.asin(1 / VIEWPOINT_RADIUS) * 180) / Math.PI;
+
+/// A camera "up" that is never parallel to the viewing direction.
+function up_for(direction) {
+  return Math.abs(direction.clone().normalize().y) > 0.99 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(0, 1, 0);
+}
+
+/// The point a fraction t along the great-circle arc from a to b, with the radius interpolated.
+function arc_point(a, b, t) {
+  const ra = a.length();
+  const rb = b.length();
+  const ua = a.clone().normalize();
+  const ub = b.clone().normalize();
+  const angle = Math.acos(Math.max(-1, Math.min(1, ua.dot(ub))));
+  let direction;
+  if (angle < 1e-6) {
+    direction = ua;
+  } else if (Math.PI - angle < 1e-3) {
+    // Opposite points: go round through an axis perpendicular to a.
+    const axis = new THREE.Vector3().crossVectors(ua, up_for(ua)).normalize();
+    direction = ua.clone().applyAxisAngle(axis, angle * t);
+  } else {
+    const s = Math.sin(angle);
+    direction = ua.multiplyScalar(Math.sin((1 - t) * angle) / s).add(ub.multiplyScalar(Math.sin(t * angle) / s));
+  }
+  return direction.normalize().multiplyScalar(ra + (rb - ra) * t);
+}
+
+const ease = (t) => (t < 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t));
+
+export class Viewer {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(0x1d2330);
+    this.canvas = this.renderer.domElement;
+    this.canvas.tabIndex = 0;
+    this.canvas.setAttribute('aria-label', '3D view of the model: drag to orbit, wheel to zoom, click a viewpoint to look from it');
+    container.append(this.canvas);
+
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(FOV_DEGREES, 1, 0.05, 100);
+    this.camera.position.set(0, 1.5, 6.5);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.1));
+    this.headlight = new THREE.DirectionalLight(0xffffff, 1.6);
+    this.camera.add(this.headlight);
+    this.scene.add(this.camera);
+
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.enableDamping = false;
+    this.controls.minDistance = 1.2;
+    this.controls.maxDistance = 20;
+    this.controls.listenToKeyEvents(this.canvas);
+    this.controls.addEventListener('change', () => this.request_render());
+    this.controls.addEventListener('start', () => this.stop_animation());
+
+    this.mesh = null;
+    this.markers = null;
+    this.best_markers = null;
+    this.viewpoints = [];
+    this.on_viewpoint_click = null;
+    this.animation = null;
+    this.render_pending = false;
+    this.setup_picking();
+    this.resize_observer = new ResizeObserver(() => this.resize());
+    this.resize_observer.observe(container);
+    this.resize();
+  }
+
+  dispose() {
+    this.stop_animation();
+    this.resize_observer.disconnect();
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.canvas.remove();
+  }
+
+  resize() {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  request_render() {
+    if (this.render_pending) return;
+    this.render_pending = true;
+    requestAnimationFrame(() => {
+      this.render_pending = false;
+      this.render();
+    });
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /// Shows an indexed geometry normalized by the server's enclosing sphere {center:[x,y,z], radius}.
+  set_mesh(geometry, sphere) {
+    if (this.mesh) {
+      this.scene.remove(this.mesh);
+      this.mesh.geometry.dispose();
+    }
+    const center = new THREE.Vector3().fromArray(sphere.center);
+    geometry.translate(-center.x, -center.y, -center.z);
+    geometry.scale(1 / sphere.radius, 1 / sphere.radius, 1 / sphere.radius);
+    const count = geometry.attributes.position.count;
+    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(count * 3), 3));
+    const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
+    this.mesh = new THREE.Mesh(geometry, material);
+    this.scene.add(this.mesh);
+    this.set_vertex_values(null);
+  }
+
+  get vertex_count() {
+    return this.mesh ? this.mesh.geometry.attributes.position.count : 0;
+  }
+
+  /// Colours vertex i by values[i] over the values' range (viridis), interpolated across triangles;
+  /// null gives plain shading.
+  set_vertex_values(values) {
+    const colors = this.mesh.geometry.attributes.color;
+    const normalized = values ? normalize_values(values) : null;
+    for (let i = 0; i < this.vertex_count; ++i) {
+      const rgb = normalized ? viridis(normalized[i]) : [PLAIN_COLOR.r, PLAIN_COLOR.g, PLAIN_COLOR.b];
+      colors.setXYZ(i, rgb[0], rgb[1], rgb[2]);
+    }
+    colors.needsUpdate = true;
+    this.request_render();
+  }
+
+  /// Draws the viewpoint sphere: one marker per viewpoint [{id, position}] coloured by `values`,
+  /// best views (ids, in rank order) as larger white-ringed markers.
+  set_viewpoints(viewpoints, values, best_ids = []) {
+    for (const object of [this.markers, this.best_markers]) {
+      if (object) {
+        this.scene.remove(object);
+        object.geometry.dispose();
+      }
+    }
+    this.viewpoints = viewpoints;
+    const spacing = Math.sqrt((4 * Math.PI * VIEWPOINT_RADIUS * VIEWPOINT_RADIUS) / Math.max(viewpoints.length, 1));
+    const marker_radius = Math.min(0.12, 0.3 * spacing);
+    const geometry = new THREE.SphereGeometry(marker_radius, 10, 8);
+    this.markers = new THREE.InstancedMesh(geometry, new THREE.MeshBasicMaterial(), viewpoints.length);
+    const matrix = new THREE.Matrix4();
+    viewpoints.forEach((viewpoint, i) => {
+      matrix.makeTranslation(viewpoint.position[0], viewpoint.position[1], viewpoint.position[2]);
+      this.markers.setMatrixAt(i, matrix);
+    });
+    this.scene.add(this.markers);
+
+    const by_id = new Map(viewpoints.map((viewpoint, i) => [viewpoint.id, i]));
+    const best = best_ids.filter((id) => by_id.has(id));
+    const ring = new THREE.TorusGeometry(marker_radius * 2.2, marker_radius * 0.35, 8, 24);
+    this.best_markers = new THREE.InstancedMesh(ring, new THREE.MeshBasicMaterial({ color: 0xffffff }), Math.max(best.length, 1));
+    this.best_markers.count = best.length;
+    best.forEach((id, rank) => {
+      const position = new THREE.Vector3().fromArray(viewpoints[by_id.get(id)].position);
+      const orientation = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), position.clone().normalize());
+      matrix.compose(position, orientation, new THREE.Vector3(1, 1, 1));
+      this.best_markers.setMatrixAt(rank, matrix);
+    });
+    this.scene.add(this.best_markers);
+    this.set_viewpoint_values(values);
+  }
+
+  set_viewpoint_values(values) {
+    if (!this.markers) return;
+    const normalized = normalize_values(values);
+    const color = new THREE.Color();
+    normalized.forEach((t, i) => {
+      const rgb = viridis(t);
+      this.markers.setColorAt(i, color.setRGB(rgb[0], rgb[1], rgb[2]));
+    });
+    if (this.markers.instanceColor) this.markers.instanceColor.needsUpdate = true;
+    this.request_render();
+  }
+
+  set_sphere_visible(visible) {
+    if (this.markers) this.markers.visible = visible;
+    if (this.best_markers) this.best_markers.visible = visible;
+    this.request_render();
+  }
+
+  setup_picking() {
+    const raycaster = new THREE.Raycaster();
+    let down = null;
+    this.canvas.addEventListener('pointerdown', (event) => { down = { x: event.clientX, y: event.clientY }; });
+    this.canvas.addEventListener('pointerup', (event) => {
+      if (!down || Math.hypot(event.clientX - down.x, event.clientY - down.y) > 4) return;
+      down = null;
+      if (!this.markers || !this.markers.visible || !this.on_viewpoint_click) return;
+      const rect = this.canvas.getBoundingClientRect();
+      const pointer = new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1,
+        -((event.clientY - rect.top) / rect.height) * 2 + 1);
+      raycaster.setFromCamera(pointer, this.camera);
+      const hit = raycaster.intersectObject(this.markers, false)[0];
+      if (hit && hit.instanceId !== undefined) this.on_viewpoint_click(this.viewpoints[hit.instanceId]);
+    });
+  }
+
+  /// Where viewpoint i lands on the canvas in CSS pixels (null when behind the camera): for tests and hints.
+  viewpoint_screen_position(index) {
+    const p = new THREE.Vector3().fromArray(this.viewpoints[index].position).project(this.camera);
+    if (p.z > 1) return null;
+    const rect = this.canvas.getBoundingClientRect();
+    return { x: ((p.x + 1) / 2) * rect.width, y: ((1 - p.y) / 2) * rect.height };
+  }
+
+  place_camera(position) {
+    this.camera.position.copy(position);
+    this.camera.up.copy(up_for(position));
+    this.camera.lookAt(0, 0, 0);
+    this.controls.target.set(0, 0, 0);
+    this.controls.update();
+    this.render();
+  }
+
+  /// Puts the camera on the ray from the origin through `position`, at `scale` times its distance.
+  place_camera_at(position, scale = 1) {
+    this.place_camera(new THREE.Vector3().fromArray(position).multiplyScalar(scale));
+  }
+
+  stop_animation() {
+    if (this.animation) {
+      cancelAnimationFrame(this.animation.frame);
+      this.animation.resolve(false);
+      this.animation = null;
+    }
+  }
+
+  /// Flies the camera through the positions ([x,y,z] each) along great circles; resolves true when
+  /// the flight completes, false when interrupted. `on_step(i)` is called on reaching position i.
+  fly_through(positions, { seconds_per_leg = 1.2, on_step = null } = {}) {
+    this.stop_animation();
+    const stops = [this.camera.position.clone(), ...positions.map((p) => new THREE.Vector3().fromArray(p))];
+    return new Promise((resolve) => {
+      const start = performance.now();
+      const step = () => {
+        const elapsed = (performance.now() - start) / 1000 / seconds_per_leg;
+        const leg = Math.min(Math.floor(elapsed), stops.length - 2);
+        const t = Math.min(elapsed - leg, 1);
+        this.place_camera(arc_point(stops[leg], stops[leg + 1], ease(t)));
+        if (this.animation && leg !== this.animation.leg) {
+          if (on_step && this.animation.leg >= 0) on_step(this.animation.leg);
+          this.animation.leg = leg;
+        }
+        if (elapsed >= stops.length - 1) {
+          if (on_step) on_step(stops.length - 2);
+          this.animation = null;
+          resolve(true);
+          return;
+        }
+        this.animation.frame = requestAnimationFrame(step);
+      };
+      this.animation = { resolve, frame: 0, leg: -1 };
+      this.animation.frame = requestAnimationFrame(step);
+    });
+  }
+
+  /// Renders the mesh alone from a viewpoint position into a PNG data URL (for the best-views gallery).
+  snapshot(position, width = 240, height = 180) {
+    const camera = new THREE.PerspectiveCamera(FOV_DEGREES, width / height, 0.05, 100);
+    const p = new THREE.Vector3().fromArray(position);
+    camera.position.copy(p);
+    camera.up.copy(up_for(p));
+    camera.lookAt(0, 0, 0);
+    const light = new THREE.DirectionalLight(0xffffff, 1.6);
+    camera.add(light);
+    this.scene.add(camera);
+    const marker_visibility = [this.markers, this.best_markers].map((m) => m && m.visible);
+    this.set_sphere_visible(false);
+    this.headlight.visible = false;
+    const target = new THREE.WebGLRenderTarget(width, height, { colorSpace: THREE.SRGBColorSpace });
+    this.renderer.setRenderTarget(target);
+    this.renderer.render(this.scene, camera);
+    const pixels = new Uint8Array(width * height * 4);
+    this.renderer.readRenderTargetPixels(target, 0, 0, width, height, pixels);
+    this.renderer.setRenderTarget(null);
+    target.dispose();
+    this.scene.remove(camera);
+    this.headlight.visible = true;
+    if (this.markers) this.markers.visible = marker_visibility[0];
+    if (this.best_markers) this.best_markers.visible = marker_visibility[1];
+    this.render();
+
+    // Render targets are read bottom row first: flip into a 2D canvas.
+    const canvas = document.createElement('canvas');
+    canvas.width = width;
+    canvas.height = height;
+    const context = canvas.getContext('2d');
+    const image = context.createImageData(width, height);
+    for (let row = 0; row < height; ++row) {
+      image.data.set(pixels.subarray(row * width * 4, (row + 1) * width * 4), (height - 1 - row) * width * 4);
+    }
+    context.putImageData(image, 0, 0);
+    return canvas.toDataURL('image/png');
+  }
+}
+
+export { VIEWPOINT_RADIUS };
