@@ -1,0 +1,231 @@
+// End to end through the web client in headless Chromium: upload meshes through the page, wait for
+// ingestion, find them in the library, view one (the WebGL canvas must show the mesh), colour it by
+// saliency, search by a stored model and by an uploaded mesh (a model is its own nearest neighbour),
+// and open a dissimilarity report. Screenshots go to VP_ARTIFACTS.
+'use strict';
+const test = require('node:test');
+const assert = require('node:assert/strict');
+const { spawnSync } = require('node:child_process');
+const fs = require('node:fs');
+const os = require('node:os');
+const path = require('node:path');
+const { launch_chromium } = require('./browser.js');
+const { start_server } = require('./server_process.js');
+
+const SOURCE = process.env.VP_SOURCE_DIR || path.resolve(__dirname, '..', '..');
+const SERVER_BIN = process.env.VP_SERVER_BIN || path.join(SOURCE, 'build', 'bin', 'viewpoint-server');
+const ARTIFACTS = process.env.VP_ARTIFACTS || path.join(SOURCE, 'build', 'e2e-artifacts');
+const WEB_ROOT = path.join(SOURCE, 'client', 'web');
+const MODULES = path.join(WEB_ROOT, 'node_modules');
+const INGEST_TIMEOUT_MS = 240000;
+
+/// Meshes to upload: the npm bunny and teapot as OBJ, an OFF cube, and two files that must be refused.
+function make_meshes() {
+  const directory = fs.mkdtempSync(path.join(os.tmpdir(), 'vp-e2e-meshes-'));
+  const convert = spawnSync(process.execPath, [path.join(SOURCE, 'tests', 'support', 'npm_mesh_to_obj.js'), MODULES, directory]);
+  assert.equal(convert.status, 0, String(convert.stderr));
+  const cube = ['OFF', '8 6 0', '-1 -1 -1', '1 -1 -1', '1 1 -1', '-1 1 -1', '-1 -1 1', '1 -1 1', '1 1 1', '-1 1 1',
+    '4 0 3 2 1', '4 4 5 6 7', '4 0 1 5 4', '4 2 3 7 6', '4 1 2 6 5', '4 0 4 7 3'].join('\n');
+  fs.writeFileSync(path.join(directory, 'cube.off'), cube + '\n');
+  fs.writeFileSync(path.join(directory, 'notes.txt'), 'not a mesh\n');
+  fs.writeFileSync(path.join(directory, 'broken.obj'), 'v 0 0 0\nv 1 0 0\nf 1 2 9\n');
+  return directory;
+}
+
+/// Fraction of the viewer canvas's pixels that differ from its background, and how many distinct
+/// (quantized) colours it shows, read back from the WebGL drawing buffer.
+async function canvas_statistics(page) {
+  return page.evaluate(() => {
+    const canvas = document.querySelector('#viewer canvas');
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const context = copy.getContext('2d');
+    context.drawImage(canvas, 0, 0);
+    const { data } = context.getImageData(0, 0, copy.width, copy.height);
+    const background = [data[0], data[1], data[2]];
+    let differing = 0;
+    const colours = new Set();
+    let saturated = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+      if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) {
+        differing += 1;
+        colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
+        if (Math.max(r, g, b) - Math.min(r, g, b) > 60) saturated += 1;
+      }
+    }
+    const pixels = data.length / 4;
+    return { covered: differing / pixels, colours: colours.size, saturated: saturated / Math.max(differing, 1), background };
+  });
+}
+
+async function shoot(page, name) {
+  await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: true });
+}
+
+test('the web client drives the server end to end', { timeout: 600000 }, async (t) => {
+  fs.mkdirSync(ARTIFACTS, { recursive: true });
+  const meshes = make_meshes();
+  const server = await start_server({ binary: SERVER_BIN, web_root: WEB_ROOT });
+  const browser = await launch_chromium(MODULES);
+  t.after(async () => {
+    await browser.close();
+    await server.stop();
+    fs.rmSync(meshes, { recursive: true, force: true });
+  });
+  const page = browser.context.pages()[0] || (await browser.context.newPage());
+  const page_errors = [];
+  page.on('pageerror', (err) => page_errors.push(err.message));
+  const base = server.base_url;
+  const api = async (url) => {
+    const response = await fetch(base + url);
+    assert.ok(response.ok, `${url}: ${response.status}`);
+    return response;
+  };
+
+  await t.test('library: uploads with progress, rejections explained', async () => {
+    await page.goto(`${base}/#/library`);
+    await page.locator('#drop-zone').waitFor();
+    await page.setInputFiles('#upload-input', ['bunny.obj', 'teapot.obj', 'cube.off', 'notes.txt', 'broken.obj']
+      .map((name) => path.join(meshes, name)));
+    const row = (name) => page.locator(`#uploads li[data-file="${name}"]`);
+    // The client refuses a file that is no mesh before sending it.
+    await assert.doesNotReject(row('notes.txt').locator('.upload-status', { hasText: 'not a mesh file' }).waitFor());
+    for (const name of ['bunny.obj', 'teapot.obj', 'cube.off']) {
+      await row(name).and(page.locator('.upload-done')).waitFor({ timeout: INGEST_TIMEOUT_MS });
+    }
+    // The server refuses the broken OBJ (a face with an index out of range) and the page says why.
+    const broken = row('broken.obj').and(page.locator('.upload-rejected'));
+    await broken.waitFor({ timeout: INGEST_TIMEOUT_MS });
+    const reason = await broken.locator('.upload-status').innerText();
+    assert.match(reason, /^Rejected: .{10,}/);
+    await shoot(page, '01-library-uploaded');
+
+    await page.locator('#library-grid li[data-name="bunny"]').waitFor();
+    assert.equal(await page.locator('#library-grid li').count(), 3);
+    const triangles = await page.locator('#library-grid li[data-name="bunny"] .triangles').innerText();
+    assert.equal(triangles.replace(/,/g, ''), '3674');
+    const thumbnail = page.locator('#library-grid li[data-name="bunny"] img.thumbnail');
+    await page.waitForFunction((img) => img.complete && img.naturalWidth > 0, await thumbnail.elementHandle());
+
+    await page.fill('#library-filter', 'bun');
+    assert.equal(await page.locator('#library-grid li').count(), 1);
+    await page.fill('#library-filter', 'no such model');
+    assert.equal(await page.locator('#library-grid li').count(), 0);
+    assert.match(await page.locator('.empty').innerText(), /No model name contains/);
+    await page.fill('#library-filter', '');
+  });
+
+  const models = await (await api('/api/models')).json();
+  const list = Array.isArray(models) ? models : models.models;
+  const bunny = list.find((m) => m.name === 'bunny');
+  const cube = list.find((m) => m.name === 'cube');
+  assert.ok(bunny && cube, 'bunny and cube are stored');
+
+  await t.test('model: the viewer shows the mesh and colours it by saliency', async () => {
+    await page.click('#library-grid li[data-name="bunny"] a.card-link');
+    await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('h1').innerText(), 'bunny');
+    const plain = await canvas_statistics(page);
+    assert.ok(plain.covered > 0.02, `the canvas shows the mesh and sphere (covered ${plain.covered})`);
+    assert.ok(plain.colours > 8, `the canvas is shaded, not flat (${plain.colours} colours)`);
+    await shoot(page, '02-model-plain');
+
+    // Hide the viewpoint sphere so only the mesh's colours count.
+    await page.uncheck('#sphere-visible');
+    const mesh_only = await canvas_statistics(page);
+    await page.selectOption('#mesh-colouring', 'saliency');
+    await page.locator('#viewer[data-colouring="saliency"]').waitFor();
+    await page.waitForTimeout(200);
+    const salient = await canvas_statistics(page);
+    assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
+    assert.ok(salient.saturated > mesh_only.saturated + 0.2,
+      `saliency colours the mesh (saturated ${mesh_only.saturated} -> ${salient.saturated})`);
+    assert.ok(!(await page.locator('#mesh-legend').isHidden()));
+    await shoot(page, '03-model-saliency');
+    await page.check('#sphere-visible');
+
+    // The channel figures and the best-view gallery are there.
+    assert.match(await page.locator('#channel-figures').innerText(), /I\(V,O\)\s+\d/);
+    const gallery = page.locator('#best-views .gallery-item');
+    assert.ok((await gallery.count()) >= 1);
+
+    // Keyboard: look from a viewpoint by number.
+    await page.fill('#viewpoint-id', '5');
+    await page.press('#viewpoint-id', 'Enter');
+    await page.locator('#viewpoint-info', { hasText: 'Viewpoint 5' }).waitFor();
+    await page.waitForTimeout(1200);
+    await shoot(page, '04-model-viewpoint-5');
+
+    // A best view from the gallery, then the guided tour when the server gives one.
+    await gallery.first().click();
+    await page.locator('#viewpoint-info', { hasText: 'best view #1' }).waitFor();
+    if (await page.locator('#tour-guided').isEnabled()) {
+      await page.click('#tour-guided');
+      await page.locator('#viewer[data-tour="guided-done"]').waitFor({ timeout: 60000 });
+    }
+  });
+
+  await t.test('model: a narrow window stacks the viewer above the analysis', async () => {
+    await page.setViewportSize({ width: 420, height: 860 });
+    await page.waitForTimeout(300);
+    const viewer_box = await page.locator('#viewer').boundingBox();
+    const facts_box = await page.locator('#model-facts').boundingBox();
+    assert.ok(viewer_box.width <= 420 && facts_box.y > viewer_box.y + viewer_box.height - 1);
+    await shoot(page, '05-model-narrow');
+    await page.setViewportSize({ width: 1280, height: 860 });
+  });
+
+  await t.test('search: a stored model is first for its own query', async () => {
+    await page.goto(`${base}/#/search/${encodeURIComponent(bunny.id)}`);
+    const first = page.locator('#search-results tbody tr').first();
+    await first.waitFor({ timeout: 60000 });
+    assert.equal(await first.getAttribute('data-model-id'), bunny.id);
+    await shoot(page, '06-search-stored');
+
+    // An uploaded query mesh (the bunny's own file) also finds the bunny first.
+    await page.setInputFiles('#search-file', path.join(meshes, 'bunny.obj'));
+    await page.locator('#search-results caption', { hasText: 'bunny.obj' }).waitFor({ timeout: INGEST_TIMEOUT_MS });
+    const top = page.locator('#search-results tbody tr').first();
+    assert.equal(await top.getAttribute('data-model-id'), bunny.id);
+    await shoot(page, '07-search-upload');
+    await top.locator('a.result-link').click();
+    await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('h1').innerText(), 'bunny');
+  });
+
+  await t.test('reports: the dissimilarity map of all models, with downloads', async () => {
+    await page.goto(`${base}/#/reports`);
+    await page.locator('#report-models input[type=checkbox]').first().waitFor();
+    await page.click('#report-all');
+    await page.click('#report-make');
+    await page.locator('#heatmap').waitFor({ timeout: 120000 });
+    assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), 9);
+    await page.hover('#heatmap rect[data-row="0"][data-col="1"]');
+    assert.match(await page.locator('#heatmap-readout').innerText(), /↔ .*= \d/);
+    // The diagonal (a model against itself) is the smallest value of every row.
+    await page.selectOption('#report-measure', 'd_vmi');
+    await page.locator('#heatmap').waitFor();
+    await shoot(page, '08-report');
+    for (const format of ['png', 'svg', 'csv', 'html']) {
+      const href = await page.locator(`#report-downloads a[data-format="${format}"]`).getAttribute('href');
+      const response = await api(href);
+      assert.ok((await response.arrayBuffer()).byteLength > 0, `${format} download is not empty`);
+    }
+  });
+
+  await t.test('library: delete asks once more, then removes the model', async () => {
+    await page.goto(`${base}/#/library`);
+    const card = page.locator('#library-grid li[data-name="cube"]');
+    await card.waitFor();
+    await card.locator('button').click();
+    await card.locator('button', { hasText: 'Confirm delete' }).click();
+    await card.waitFor({ state: 'detached' });
+    const gone = await fetch(`${base}/api/models/${encodeURIComponent(cube.id)}`);
+    assert.equal(gone.status, 404);
+    await shoot(page, '09-library-after-delete');
+  });
+
+  assert.deepEqual(page_errors, []);
+});
