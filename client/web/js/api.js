@@ -97,12 +97,8 @@ export async function wait_for_job(job_id, on_progress, interval_ms = 400) {
     const job = await get_json(`/api/jobs/${encodeURIComponent(job_id)}`);
     const progress = typeof job.progress === 'number' ? job.progress : 0;
     on_progress(progress, job);
-    if (job.state === 'done' || job.state === 'succeeded' || job.state === 'completed') return job;
-    if (job.state === 'failed' || job.state === 'error') {
-      const err = job.error || {};
-      const message = typeof err === 'string' ? err : err.message || 'Ingestion failed';
-      throw new ApiError(422, (err && err.code) || 'job_failed', message);
-    }
+    if (job.state === 'done') return job;
+    if (job.state === 'failed') throw new ApiError(422, 'job_failed', job.error || 'ingestion failed');
     await sleep(interval_ms);
   }
 }

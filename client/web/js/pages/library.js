@@ -12,13 +12,15 @@ export async function fetch_models() {
 
 /// Why a file cannot be uploaded before sending it, or null when it may be.
 export function rejection_reason(file) {
-  const extension = (file.name.split('.').pop() || '').toLowerCase();
+  const extension = extension_of(file);
   if (!file.name.includes('.') || !MESH_EXTENSIONS.includes(extension)) {
     return `not a mesh file: the server reads ${MESH_EXTENSIONS.map((e) => e.toUpperCase()).join(', ')}`;
   }
   if (file.size === 0) return 'the file is empty';
   return null;
 }
+
+export const extension_of = (file) => (file.name.split('.').pop() || '').toLowerCase();
 
 export const model_name_of = (file) => file.name.replace(/\.[^.]+$/, '') || file.name;
 
@@ -54,7 +56,7 @@ function model_card(model, on_deleted) {
   return el('li', { class: 'card', dataset: { modelId: model.id, name: model.name } },
     link,
     el('dl', { class: 'card-facts' },
-      el('dt', {}, 'Triangles'), el('dd', { class: 'triangles' }, format_count(model.triangles)),
+      el('dt', {}, 'Triangles'), el('dd', { class: 'triangles' }, format_count(model.mesh ? model.mesh.triangles : undefined)),
       el('dt', {}, 'Added'), el('dd', {}, format_date(model.created_at))),
     remove);
 }
@@ -74,10 +76,11 @@ async function upload_one(file, list, on_stored) {
   const bar = progress_bar('Uploading');
   row.append(bar.root, status);
   try {
-    const url = `/api/models?name=${encodeURIComponent(model_name_of(file))}`;
+    const url = `/api/models?name=${encodeURIComponent(model_name_of(file))}&format=${extension_of(file)}`;
     const accepted = await post_with_progress(url, file, (fraction) => bar.set(fraction));
     bar.label('Analysing');
     bar.set(0);
+    // A file already stored answers at once with its model (and the job that made it, if any).
     if (accepted.job !== undefined && accepted.job !== null) {
       await wait_for_job(accepted.job, (fraction, job) => {
         bar.set(fraction);

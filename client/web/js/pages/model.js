@@ -43,9 +43,10 @@ function figures_table(model, totals, viewpoint_count) {
     ['I(V,O)', 'mutual information of the viewpoint channel, eq. (3.3)', format_number(totals.I_VO)],
     ['H(O)', 'entropy of the polygons seen from the sphere', format_number(totals.H_O)],
     ['H(O|V)', 'conditional entropy, H(O) − I(V,O)', format_number(totals.H_O_given_V)],
-    ['Viewpoints', 'on the sphere of radius 3', format_count(model.viewpoints ?? viewpoint_count)],
+    ['Viewpoints', 'on the sphere of radius 3', format_count(viewpoint_count)],
   ];
-  if (model.width && model.height) rows.push(['Images', 'projected-area resolution', `${model.width}×${model.height}`]);
+  const settings = model.settings || {};
+  if (settings.width && settings.height) rows.push(['Images', 'projected-area resolution', `${settings.width}×${settings.height}`]);
   return el('table', { class: 'figures', id: 'channel-figures' },
     el('caption', {}, 'Channel figures (bits)'),
     el('tbody', {}, rows.map(([name, what, value]) =>
@@ -182,8 +183,8 @@ export function show_model(id) {
       title.textContent = model.name;
       document.title = `${model.name} · Viewpoint`;
       facts.replaceChildren(
-        el('dt', {}, 'Triangles'), el('dd', {}, format_count(model.triangles)),
-        el('dt', {}, 'Vertices'), el('dd', {}, format_count(model.vertices)),
+        el('dt', {}, 'Triangles'), el('dd', {}, format_count(model.mesh.triangles)),
+        el('dt', {}, 'Vertices'), el('dd', {}, format_count(model.mesh.vertices)),
         el('dt', {}, 'Format'), el('dd', {}, String(model.format || '').toUpperCase()),
         el('dt', {}, 'Added'), el('dd', {}, format_date(model.created_at)),
         el('dt', {}, 'Similar'), el('dd', {}, el('a', { href: `#/search/${encodeURIComponent(id)}` }, 'Find similar models')));
@@ -209,8 +210,10 @@ export function show_model(id) {
         viewer.set_viewpoints(viewpoints, measures.vmi || viewpoints.map(() => 0), best.map((b) => b.id));
         if (sphere_select.value) colour_sphere(sphere_select.value);
       }
-      guided_button.disabled = !tours.guided;
-      exploratory_button.disabled = !tours.exploratory;
+      for (const [button, name] of [[guided_button, 'guided'], [exploratory_button, 'exploratory']]) {
+        button.disabled = !tours[name];
+        button.title = tours[name] ? `${tours[name].length} viewpoints` : 'The server gives no such tour for this model';
+      }
 
       figures.replaceChildren(figures_table(model, channel_totals(model), viewpoints.length));
       if (best.length) figures.append(ratio_chart(best));

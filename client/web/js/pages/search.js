@@ -1,7 +1,7 @@
 // Search: a query mesh (uploaded, or a stored model) → models ranked by the combined distance D.
 import { get_json, post_with_progress, model_url } from '../api.js';
 import { el, set_page, show_error, progress_bar, format_number } from '../ui.js';
-import { fetch_models, rejection_reason, MESH_EXTENSIONS } from './library.js';
+import { fetch_models, rejection_reason, extension_of, MESH_EXTENSIONS } from './library.js';
 
 const results_of = (doc) => (Array.isArray(doc) ? doc : doc.results || []);
 
@@ -52,7 +52,7 @@ export function show_search(stored_id) {
     progress_box.replaceChildren(bar.root);
     output.replaceChildren();
     try {
-      const doc = await post_with_progress(`/api/query?k=${k()}`, file, (fraction) => {
+      const doc = await post_with_progress(`/api/query?k=${k()}&format=${extension_of(file)}`, file, (fraction) => {
         bar.set(fraction);
         if (fraction >= 1) {
           bar.label(`Analysing ${file.name} and comparing`);
