@@ -204,14 +204,25 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), 9);
     await page.hover('#heatmap rect[data-row="0"][data-col="1"]');
     assert.match(await page.locator('#heatmap-readout').innerText(), /↔ .*= \d/);
-    // The diagonal (a model against itself) is the smallest value of every row.
+    // A model is at distance 0 from itself and the map is symmetric (registration is symmetric).
+    const values = await page.locator('#heatmap rect.heatmap-cell').evaluateAll((cells) =>
+      cells.map((c) => [Number(c.dataset.row), Number(c.dataset.col), Number(c.getAttribute('aria-label').split('= ').pop())]));
+    const at = (i, j) => values.find(([r, c]) => r === i && c === j)[2];
+    for (let i = 0; i < 3; ++i) {
+      assert.ok(Math.abs(at(i, i)) < 1e-9, `D(${i},${i}) = ${at(i, i)}`);
+      for (let j = 0; j < 3; ++j) assert.ok(Math.abs(at(i, j) - at(j, i)) <= 1e-3 * Math.max(at(i, j), 1e-9) + 1e-9);
+    }
     await page.selectOption('#report-measure', 'd_vmi');
     await page.locator('#heatmap').waitFor();
     await shoot(page, '08-report');
-    for (const format of ['png', 'svg', 'csv', 'html']) {
-      const href = await page.locator(`#report-downloads a[data-format="${format}"]`).getAttribute('href');
-      const response = await api(href);
-      assert.ok((await response.arrayBuffer()).byteLength > 0, `${format} download is not empty`);
+    const signatures = { png: (b) => b.subarray(1, 4).toString() === 'PNG', svg: (b) => b.toString().includes('<svg'),
+      csv: (b) => b.toString().startsWith('id_a,name_a,id_b,name_b,d,d_vmi,d_saliency'), html: (b) => b.toString().includes('<table') };
+    for (const [format, looks_right] of Object.entries(signatures)) {
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#report-downloads [data-format="${format}"]`)]);
+      const file = await download.path();
+      const bytes = fs.readFileSync(file);
+      assert.ok(looks_right(bytes), `${format} download: ${bytes.subarray(0, 40).toString()}`);
+      fs.copyFileSync(file, path.join(ARTIFACTS, `report-d_vmi.${format}`));
     }
   });
 

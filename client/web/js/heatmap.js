@@ -64,3 +64,79 @@ export function heat_map(labels, matrix, measure_label) {
     el('span', { class: 'legend-high' }, format_number(range.max, 3)));
   return el('figure', { class: 'heatmap-figure' }, el('div', { class: 'heatmap-scroll' }, map), legend, readout);
 }
+
+/// The heat map as a self-contained SVG document (styles inlined, white background).
+export function standalone_svg(map) {
+  const copy = map.cloneNode(true);
+  copy.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
+  copy.removeAttribute('id');
+  for (const text of copy.querySelectorAll('text')) {
+    text.setAttribute('font-family', 'sans-serif');
+    text.setAttribute('font-size', '11');
+    text.setAttribute('fill', '#1d2330');
+  }
+  for (const rect of copy.querySelectorAll('rect')) {
+    rect.removeAttribute('tabindex');
+    rect.removeAttribute('class');
+  }
+  const background = svg('rect', { x: 0, y: 0, width: '100%', height: '100%', fill: '#ffffff' });
+  copy.insertBefore(background, copy.firstChild);
+  return new XMLSerializer().serializeToString(copy);
+}
+
+export const svg_blob = (map) => new Blob([standalone_svg(map)], { type: 'image/svg+xml' });
+
+/// The heat map rasterized at twice its size.
+export function png_blob(map) {
+  return new Promise((resolve, reject) => {
+    const width = Number(map.getAttribute('width'));
+    const height = Number(map.getAttribute('height'));
+    const url = URL.createObjectURL(svg_blob(map));
+    const image = new Image();
+    image.onload = () => {
+      const canvas = document.createElement('canvas');
+      canvas.width = 2 * width;
+      canvas.height = 2 * height;
+      const context = canvas.getContext('2d');
+      context.scale(2, 2);
+      context.drawImage(image, 0, 0, width, height);
+      URL.revokeObjectURL(url);
+      canvas.toBlob((blob) => (blob ? resolve(blob) : reject(new Error('the browser could not encode a PNG'))), 'image/png');
+    };
+    image.onerror = () => {
+      URL.revokeObjectURL(url);
+      reject(new Error('the browser could not draw the SVG'));
+    };
+    image.src = url;
+  });
+}
+
+const escape_html = (text) => String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+
+/// A self-contained HTML page: the map and the table of values.
+export function html_blob(map, labels, matrix, measure_label) {
+  const header = labels.map((l) => `<th scope="col">${escape_html(l)}</th>`).join('');
+  const rows = matrix.map((row, i) => `<tr><th scope="row">${escape_html(labels[i])}</th>${row.map((v) => `<td>${Number.isFinite(v) ? v.toPrecision(6) : ''}</td>`).join('')}</tr>`).join('\n');
+  const html = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>Dissimilarity map: ${escape_html(measure_label)}</title>
+<style>body{font-family:sans-serif;margin:2rem}table{border-collapse:collapse}th,td{border:1px solid #ccc;padding:.2rem .4rem}td{text-align:right;font-variant-numeric:tabular-nums}</style>
+</head><body>
+<h1>Dissimilarity map: ${escape_html(measure_label)}</h1>
+${standalone_svg(map)}
+<table><thead><tr><th></th>${header}</tr></thead><tbody>
+${rows}
+</tbody></table>
+</body></html>
+`;
+  return new Blob([html], { type: 'text/html' });
+}
+
+/// Offers a blob to the user as a downloaded file.
+export function save_blob(blob, file_name) {
+  const url = URL.createObjectURL(blob);
+  const link = el('a', { href: url, download: file_name, hidden: true });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10000);
+}

@@ -4,7 +4,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { viridis, normalize_values } from './colormap.js';
 
-const PLAIN_COLOR = new THREE.Color(0.78, 0.78, 0.8);
+const PLAIN_COLOR = new THREE.Color().setRGB(0.78, 0.78, 0.8, THREE.SRGBColorSpace);
 /// Half the field of view that just encloses the unit sphere seen from distance 3 (server camera).
 const VIEWPOINT_RADIUS = 3;
 const FOV_DEGREES = (2 * Math.asin(1 / VIEWPOINT_RADIUS) * 180) / Math.PI;
@@ -35,6 +35,9 @@ function arc_point(a, b, t) {
   return direction.normalize().multiplyScalar(ra + (rb - ra) * t);
 }
 
+/// Where the camera starts: far enough to see the whole viewpoint sphere with the server's field of view.
+export const HOME_POSITION = [0, 3.2, 9.5];
+
 const ease = (t) => (t < 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t));
 
 export class Viewer {
@@ -50,7 +53,7 @@ export class Viewer {
 
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(FOV_DEGREES, 1, 0.05, 100);
-    this.camera.position.set(0, 1.5, 6.5);
+    this.camera.position.fromArray(HOME_POSITION);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.1));
     this.headlight = new THREE.DirectionalLight(0xffffff, 1.6);
     this.camera.add(this.headlight);
@@ -59,7 +62,7 @@ export class Viewer {
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
     this.controls.minDistance = 1.2;
-    this.controls.maxDistance = 20;
+    this.controls.maxDistance = 30;
     this.controls.listenToKeyEvents(this.canvas);
     this.controls.addEventListener('change', () => this.request_render());
     this.controls.addEventListener('start', () => this.stop_animation());
@@ -133,9 +136,11 @@ export class Viewer {
   set_vertex_values(values) {
     const colors = this.mesh.geometry.attributes.color;
     const normalized = values ? normalize_values(values) : null;
+    const color = new THREE.Color();
     for (let i = 0; i < this.vertex_count; ++i) {
-      const rgb = normalized ? viridis(normalized[i]) : [PLAIN_COLOR.r, PLAIN_COLOR.g, PLAIN_COLOR.b];
-      colors.setXYZ(i, rgb[0], rgb[1], rgb[2]);
+      if (normalized) color.setRGB(...viridis(normalized[i]), THREE.SRGBColorSpace);
+      else color.copy(PLAIN_COLOR);
+      colors.setXYZ(i, color.r, color.g, color.b);
     }
     colors.needsUpdate = true;
     this.request_render();
@@ -152,7 +157,7 @@ export class Viewer {
     }
     this.viewpoints = viewpoints;
     const spacing = Math.sqrt((4 * Math.PI * VIEWPOINT_RADIUS * VIEWPOINT_RADIUS) / Math.max(viewpoints.length, 1));
-    const marker_radius = Math.min(0.12, 0.3 * spacing);
+    const marker_radius = Math.min(0.07, 0.16 * spacing);
     const geometry = new THREE.SphereGeometry(marker_radius, 10, 8);
     this.markers = new THREE.InstancedMesh(geometry, new THREE.MeshBasicMaterial(), viewpoints.length);
     const matrix = new THREE.Matrix4();
@@ -183,7 +188,7 @@ export class Viewer {
     const color = new THREE.Color();
     normalized.forEach((t, i) => {
       const rgb = viridis(t);
-      this.markers.setColorAt(i, color.setRGB(rgb[0], rgb[1], rgb[2]));
+      this.markers.setColorAt(i, color.setRGB(rgb[0], rgb[1], rgb[2], THREE.SRGBColorSpace));
     });
     if (this.markers.instanceColor) this.markers.instanceColor.needsUpdate = true;
     this.request_render();

@@ -1,6 +1,6 @@
 // Model: the three.js viewer with mesh colouring, the viewpoint sphere, tours, best-views gallery and
 // the channel figures.
-import { Viewer } from '../viewer.js';
+import { Viewer, HOME_POSITION } from '../viewer.js';
 import { parse_mesh } from '../mesh_loaders.js';
 import { gradient_css, value_range } from '../colormap.js';
 import {
@@ -166,7 +166,7 @@ export function show_model(id) {
   guided_button.addEventListener('click', () => play_tour('guided'));
   exploratory_button.addEventListener('click', () => play_tour('exploratory'));
   stop_button.addEventListener('click', () => viewer.stop_animation());
-  reset_button.addEventListener('click', () => viewer.fly_through([[0, 1.5, 6.5]], { seconds_per_leg: 0.6 }));
+  reset_button.addEventListener('click', () => viewer.fly_through([HOME_POSITION], { seconds_per_leg: 0.6 }));
   const go = () => {
     const viewpoint = viewpoints.find((v) => String(v.id) === viewpoint_input.value.trim());
     if (viewpoint) look_from(viewpoint);
@@ -222,7 +222,8 @@ export function show_model(id) {
           el('img', { src: viewer.snapshot(view.position), alt: `Best view ${rank + 1}`, width: '240', height: '180' }),
           el('span', {}, `#${rank + 1} · viewpoint ${view.id} · I(v̂,O)/I(V,O) = ${format_number(view.ratio, 3)}`)))));
 
-      if (best.length) viewer.place_camera_at(best[0].position, 1.8);
+      // Start on the ray of the best view, far enough out to see the whole viewpoint sphere.
+      if (best.length) viewer.place_camera_at(best[0].position, Math.hypot(...HOME_POSITION) / 3);
       status.textContent = `${format_count(parsed.triangles)} triangles · drag to orbit, wheel to zoom, click a viewpoint to look from it`;
       viewer_box.dataset.ready = 'true';
     } catch (err) {

@@ -1,7 +1,7 @@
 // Reports: the dissimilarity map of chosen models (or all) as a heat map, with the server's downloads.
 import { get_json } from '../api.js';
 import { el, set_page, show_error, show_message } from '../ui.js';
-import { heat_map } from '../heatmap.js';
+import { heat_map, svg_blob, png_blob, html_blob, save_blob } from '../heatmap.js';
 import { fetch_models } from './library.js';
 
 const MEASURES = [
@@ -9,19 +9,15 @@ const MEASURES = [
   ['d_vmi', 'D_VMI (VMI sphere)'],
   ['d_saliency', 'D_saliency (saliency sphere)'],
 ];
-const DOWNLOADS = ['png', 'svg', 'csv', 'html'];
+export const report_url = (ids, format) =>
+  `/api/reports/dissimilarity?ids=${ids.map(encodeURIComponent).join(',')}&format=${format}`;
 
-export const report_url = (ids, format, measure) =>
-  `/api/reports/dissimilarity?ids=${ids.map(encodeURIComponent).join(',')}&format=${format}${measure ? `&measure=${measure}` : ''}`;
-
-/// {labels, matrices: {d, d_vmi, d_saliency}} from the JSON report.
+/// {labels, matrices: {d, d_vmi, d_saliency}} from the JSON report ({models:[{id,name}], d, d_vmi, d_saliency}).
 export function report_matrices(doc) {
-  const models = doc.models || [];
-  const labels = models.map((m) => (typeof m === 'string' ? m : m.name || m.id));
+  const labels = (doc.models || []).map((m) => m.name || m.id);
   const matrices = {};
   for (const [name] of MEASURES) {
-    const matrix = (doc.matrices && doc.matrices[name]) || doc[name];
-    if (Array.isArray(matrix) && matrix.length === labels.length) matrices[name] = matrix;
+    if (Array.isArray(doc[name]) && doc[name].length === labels.length) matrices[name] = doc[name];
   }
   return { labels, matrices };
 }
@@ -48,9 +44,23 @@ export function show_reports() {
       output.replaceChildren(el('p', { class: 'empty' }, `The report has no ${label} matrix.`));
       return;
     }
-    output.replaceChildren(heat_map(report.labels, matrix, label));
-    downloads.replaceChildren('Download: ', ...DOWNLOADS.map((format) =>
-      el('a', { href: report_url(report_ids, format, measure), download: `dissimilarity-${measure}.${format}`, class: 'button-small', dataset: { format } }, format.toUpperCase())));
+    const figure = heat_map(report.labels, matrix, label);
+    output.replaceChildren(figure);
+    const map = figure.querySelector('svg');
+    const name = `dissimilarity-${measure}`;
+    const save_button = (format, make) => el('button', { type: 'button', class: 'button-small', dataset: { format },
+      onclick: async () => {
+        try {
+          save_blob(await make(), `${name}.${format}`);
+        } catch (err) {
+          show_error(err, `Cannot make the ${format.toUpperCase()} file`);
+        }
+      } }, format.toUpperCase());
+    downloads.replaceChildren('Download: ',
+      save_button('png', () => png_blob(map)),
+      save_button('svg', () => svg_blob(map)),
+      el('a', { href: report_url(report_ids, 'csv'), download: 'dissimilarity.csv', class: 'button-small', dataset: { format: 'csv' } }, 'CSV'),
+      save_button('html', () => html_blob(map, report.labels, matrix, label)));
   }
 
   async function make() {

@@ -77,15 +77,14 @@ export function show_search(stored_id) {
   });
 
   set_page('Search',
+    el('div', { class: 'toolbar' }, el('label', { for: 'search-k' }, 'Number of results'), k_input),
     el('div', { class: 'search-forms' },
       el('section', { class: 'panel', 'aria-labelledby': 'search-stored-title' },
         el('h2', { id: 'search-stored-title' }, 'By a stored model'),
         el('label', { for: 'search-stored' }, 'Query model'), stored_select, stored_button),
       el('section', { class: 'panel', 'aria-labelledby': 'search-upload-title' },
         el('h2', { id: 'search-upload-title' }, 'By a mesh file'),
-        el('label', { for: 'search-file' }, 'Query mesh (not stored)'), file_input, progress_box),
-      el('section', { class: 'panel' },
-        el('label', { for: 'search-k' }, 'Results'), k_input)),
+        el('label', { for: 'search-file' }, 'Query mesh (not stored)'), file_input, progress_box)),
     output);
 
   (async () => {
