@@ -3,24 +3,7 @@ import { get_json } from '../api.js';
 import { el, set_page, show_error, show_message } from '../ui.js';
 import { heat_map, svg_blob, png_blob, html_blob, save_blob } from '../heatmap.js';
 import { fetch_models } from './library.js';
-
-const MEASURES = [
-  ['d', 'Combined D'],
-  ['d_vmi', 'D_VMI (VMI sphere)'],
-  ['d_saliency', 'D_saliency (saliency sphere)'],
-];
-export const report_url = (ids, format) =>
-  `/api/reports/dissimilarity?ids=${ids.map(encodeURIComponent).join(',')}&format=${format}`;
-
-/// {labels, matrices: {d, d_vmi, d_saliency}} from the JSON report ({models:[{id,name}], d, d_vmi, d_saliency}).
-export function report_matrices(doc) {
-  const labels = (doc.models || []).map((m) => m.name || m.id);
-  const matrices = {};
-  for (const [name] of MEASURES) {
-    if (Array.isArray(doc[name]) && doc[name].length === labels.length) matrices[name] = doc[name];
-  }
-  return { labels, matrices };
-}
+import { MEASURES, report_url, report_matrices } from '../report_data.js';
 
 export function show_reports() {
   const list = el('fieldset', { class: 'model-picker', id: 'report-models' }, el('legend', {}, 'Models'));
