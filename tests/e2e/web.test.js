@@ -158,12 +158,26 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await page.waitForTimeout(1200);
     await shoot(page, '04-model-viewpoint-5');
 
-    // A best view from the gallery, then the guided tour when the server gives one.
+    // A best view from the gallery puts the camera there.
     await gallery.first().click();
     await page.locator('#viewpoint-info', { hasText: 'best view #1' }).waitFor();
-    if (await page.locator('#tour-guided').isEnabled()) {
-      await page.click('#tour-guided');
-      await page.locator('#viewer[data-tour="guided-done"]').waitFor({ timeout: 60000 });
+
+    // The flight through the best views ends on the last one; Stop interrupts a flight.
+    const best_count = await gallery.count();
+    await page.click('#tour-best');
+    await page.locator('#viewer[data-tour="best-done"]').waitFor({ timeout: 60000 });
+    await page.locator('#viewpoint-info', { hasText: `best view #${best_count}` }).waitFor();
+    if (best_count > 1) {
+      await page.click('#tour-best');
+      await page.click('#tour-stop');
+      await page.locator('#viewer[data-tour="best-stopped"]').waitFor();
+    }
+    // The thesis's guided and exploratory tours, when the server gives them.
+    for (const name of ['guided', 'exploratory']) {
+      if (await page.locator(`#tour-${name}`).isEnabled()) {
+        await page.click(`#tour-${name}`);
+        await page.locator(`#viewer[data-tour="${name}-done"]`).waitFor({ timeout: 120000 });
+      }
     }
   });
 
@@ -173,6 +187,8 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     const viewer_box = await page.locator('#viewer').boundingBox();
     const facts_box = await page.locator('#model-facts').boundingBox();
     assert.ok(viewer_box.width <= 420 && facts_box.y > viewer_box.y + viewer_box.height - 1);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.equal(overflow, 0, 'nothing sticks out of a narrow window');
     await shoot(page, '05-model-narrow');
     await page.setViewportSize({ width: 1280, height: 860 });
   });

@@ -1,7 +1,7 @@
 // Properties of the colour maps used for meshes, viewpoint spheres and heat maps.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { viridis, value_range, normalize_values } from '../../client/web/js/colormap.js';
+import { viridis, value_range, normalize_values, quantile_range } from '../../client/web/js/colormap.js';
 
 const luminance = ([r, g, b]) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
 
@@ -34,4 +34,15 @@ test('a constant or empty array has an empty range and maps to the middle', () =
   assert.deepEqual(normalize_values([4, 4, 4]), [0.5, 0.5, 0.5]);
   assert.deepEqual(value_range([]), { min: 0, max: 0 });
   assert.deepEqual(value_range([Number.NaN, 2, Infinity, -1]), { min: -1, max: 2 });
+});
+
+test('the quantile range ignores a few extremes and lies inside the full range', () => {
+  const values = Array.from({ length: 100 }, (_, i) => i);
+  values.push(1e6, -1e6);
+  const { min, max } = quantile_range(values);
+  assert.ok(min >= 0 && min < 5, `min ${min}`);
+  assert.ok(max <= 99 && max > 94, `max ${max}`);
+  const full = value_range(values);
+  assert.ok(full.min <= min && max <= full.max);
+  assert.deepEqual(quantile_range([Number.NaN]), { min: 0, max: 0 });
 });

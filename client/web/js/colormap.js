@@ -35,6 +35,15 @@ export function value_range(values) {
   return min <= max ? { min, max } : { min: 0, max: 0 };
 }
 
+/// The range between two quantiles of the finite values (e.g. 2% and 98%), so that a few extreme
+/// values (saliency is heavy-tailed) do not squeeze all others into one colour.
+export function quantile_range(values, low = 0.02, high = 0.98) {
+  const sorted = Array.from(values).filter(Number.isFinite).sort((a, b) => a - b);
+  if (sorted.length === 0) return { min: 0, max: 0 };
+  const at = (q) => sorted[Math.min(sorted.length - 1, Math.max(0, Math.round(q * (sorted.length - 1))))];
+  return { min: at(low), max: at(high) };
+}
+
 /// Maps values to 0..1 over their range (all 0.5 when the range is empty).
 export function normalize_values(values, range = value_range(values)) {
   const span = range.max - range.min;

@@ -7,7 +7,7 @@ import { el, format_number } from './ui.js';
 /// labels: n names; matrix: n×n distances. Returns the element holding the map, legend and readout.
 export function heat_map(labels, matrix, measure_label) {
   const n = labels.length;
-  const cell = Math.max(14, Math.min(48, Math.floor(560 / Math.max(n, 1))));
+  const cell = Math.max(14, Math.min(88, Math.floor(560 / Math.max(n, 1))));
   const label_space = Math.min(180, 12 + 7 * Math.max(...labels.map((l) => l.length), 4));
   const size = label_space + n * cell;
   const values = matrix.flat();
@@ -38,6 +38,13 @@ export function heat_map(labels, matrix, measure_label) {
       rect.addEventListener('pointerenter', show);
       rect.addEventListener('focus', show);
       row.append(rect);
+      // Large cells carry their value; the text is drawn over the cell and lets the pointer through.
+      if (cell >= 44 && Number.isFinite(value)) {
+        const t = (value - range.min) / span;
+        row.append(svg('text', { x: label_space + j * cell + cell / 2, y: label_space + i * cell + cell / 2 + 4,
+          'text-anchor': 'middle', class: 'heatmap-value', fill: t > 0.6 ? '#1d2330' : '#ffffff', 'pointer-events': 'none' },
+        format_number(value, 3)));
+      }
     }
     map.append(row);
   }
@@ -73,7 +80,7 @@ export function standalone_svg(map) {
   for (const text of copy.querySelectorAll('text')) {
     text.setAttribute('font-family', 'sans-serif');
     text.setAttribute('font-size', '11');
-    text.setAttribute('fill', '#1d2330');
+    if (!text.hasAttribute('fill')) text.setAttribute('fill', '#1d2330');
   }
   for (const rect of copy.querySelectorAll('rect')) {
     rect.removeAttribute('tabindex');

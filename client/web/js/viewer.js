@@ -2,7 +2,7 @@
 // per-vertex colours, the viewpoint sphere of radius 3 around it, and camera flights between viewpoints.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { viridis, normalize_values } from './colormap.js';
+import { viridis, normalize_values, quantile_range } from './colormap.js';
 
 const PLAIN_COLOR = new THREE.Color().setRGB(0.78, 0.78, 0.8, THREE.SRGBColorSpace);
 /// Half the field of view that just encloses the unit sphere seen from distance 3 (server camera).
@@ -36,7 +36,7 @@ function arc_point(a, b, t) {
 }
 
 /// Where the camera starts: far enough to see the whole viewpoint sphere with the server's field of view.
-export const HOME_POSITION = [0, 3.2, 9.5];
+export const HOME_POSITION = [0, 2.6, 7.6];
 
 const ease = (t) => (t < 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t));
 
@@ -131,11 +131,11 @@ export class Viewer {
     return this.mesh ? this.mesh.geometry.attributes.position.count : 0;
   }
 
-  /// Colours vertex i by values[i] over the values' range (viridis), interpolated across triangles;
+  /// Colours vertex i by values[i] over `range` (viridis, clamped), interpolated across triangles;
   /// null gives plain shading.
-  set_vertex_values(values) {
+  set_vertex_values(values, range = values ? quantile_range(values) : null) {
     const colors = this.mesh.geometry.attributes.color;
-    const normalized = values ? normalize_values(values) : null;
+    const normalized = values ? normalize_values(values, range) : null;
     const color = new THREE.Color();
     for (let i = 0; i < this.vertex_count; ++i) {
       if (normalized) color.setRGB(...viridis(normalized[i]), THREE.SRGBColorSpace);

@@ -2,7 +2,7 @@
 // the channel figures.
 import { Viewer, HOME_POSITION } from '../viewer.js';
 import { parse_mesh } from '../mesh_loaders.js';
-import { gradient_css, value_range } from '../colormap.js';
+import { gradient_css, value_range, quantile_range } from '../colormap.js';
 import {
   fetch_model_page_data, fetch_vertex_values, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
 } from '../model_data.js';
@@ -28,10 +28,11 @@ function legend(id) {
     el('span', { class: 'legend-bar', style: `background: ${gradient_css()}` }), low, high);
   return {
     root,
-    show(values) {
-      const range = value_range(values);
-      low.textContent = format_number(range.min, 3);
-      high.textContent = format_number(range.max, 3);
+    /// Shows the range the colours span; `clipped` marks the ends as quantiles of the values.
+    show(range, clipped = false) {
+      low.textContent = `${clipped ? '≤ ' : ''}${format_number(range.min, 3)}`;
+      high.textContent = `${clipped ? '≥ ' : ''}${format_number(range.max, 3)}`;
+      root.title = clipped ? 'Colours span the 2% to 98% quantiles of the values' : 'Colours span all values';
       root.hidden = false;
     },
     hide() { root.hidden = true; },
@@ -64,6 +65,7 @@ export function show_model(id) {
   const go_button = el('button', { type: 'button', id: 'go-viewpoint' }, 'Look from viewpoint');
   const guided_button = el('button', { type: 'button', id: 'tour-guided', disabled: true }, 'Guided tour');
   const exploratory_button = el('button', { type: 'button', id: 'tour-exploratory', disabled: true }, 'Exploratory tour');
+  const best_tour_button = el('button', { type: 'button', id: 'tour-best', disabled: true, title: 'The camera flies through the best views in the order they were selected' }, 'Fly through best views');
   const stop_button = el('button', { type: 'button', id: 'tour-stop', disabled: true }, 'Stop');
   const reset_button = el('button', { type: 'button', id: 'reset-view' }, 'Reset view');
   const viewpoint_info = el('p', { class: 'viewpoint-info', id: 'viewpoint-info', 'aria-live': 'polite' });
@@ -81,7 +83,7 @@ export function show_model(id) {
           el('label', { for: 'sphere-measure' }, 'Colour sphere by'), sphere_select, sphere_legend.root,
           el('label', { class: 'inline' }, sphere_toggle, ' Show viewpoint sphere'),
           el('div', { class: 'button-row' }, el('label', { for: 'viewpoint-id' }, 'Viewpoint'), viewpoint_input, go_button, reset_button),
-          el('div', { class: 'button-row' }, guided_button, exploratory_button, stop_button),
+          el('div', { class: 'button-row' }, best_tour_button, guided_button, exploratory_button, stop_button),
           viewpoint_info)),
       el('section', { class: 'side-column', 'aria-label': 'Analysis' },
         facts, figures,
@@ -133,8 +135,9 @@ export function show_model(id) {
         mesh_select.value = 'plain';
         return colour_mesh('plain');
       }
-      viewer.set_vertex_values(values);
-      mesh_legend.show(values);
+      const range = quantile_range(values);
+      viewer.set_vertex_values(values, range);
+      mesh_legend.show(range, true);
       viewer_box.dataset.colouring = kind;
     } catch (err) {
       show_error(err, `Cannot colour by ${kind}`);
@@ -144,16 +147,18 @@ export function show_model(id) {
   function colour_sphere(name) {
     if (!measures[name]) return;
     viewer.set_viewpoint_values(measures[name]);
-    sphere_legend.show(measures[name]);
+    sphere_legend.show(value_range(measures[name]));
   }
 
+  /// Plays a tour: `name` is 'best' (the best views in selection order) or a tour of the server.
   async function play_tour(name) {
     const by_id = new Map(viewpoints.map((v) => [v.id, v]));
-    const stops = tours[name].map((vid) => by_id.get(vid)).filter(Boolean);
+    const ids = name === 'best' ? best.map((b) => b.id) : tours[name];
+    const stops = ids.map((vid) => by_id.get(vid)).filter(Boolean);
     stop_button.disabled = false;
     viewer_box.dataset.tour = name;
     const completed = await viewer.fly_through(stops.map((s) => s.position), {
-      seconds_per_leg: name === 'guided' ? 1.2 : 0.5,
+      seconds_per_leg: name === 'exploratory' ? 0.5 : 1.2,
       on_step: (i) => describe_viewpoint(stops[i]),
     });
     stop_button.disabled = true;
@@ -163,6 +168,7 @@ export function show_model(id) {
   mesh_select.addEventListener('change', () => colour_mesh(mesh_select.value));
   sphere_select.addEventListener('change', () => colour_sphere(sphere_select.value));
   sphere_toggle.addEventListener('change', () => viewer.set_sphere_visible(sphere_toggle.checked));
+  best_tour_button.addEventListener('click', () => play_tour('best'));
   guided_button.addEventListener('click', () => play_tour('guided'));
   exploratory_button.addEventListener('click', () => play_tour('exploratory'));
   stop_button.addEventListener('click', () => viewer.stop_animation());
@@ -210,6 +216,7 @@ export function show_model(id) {
         viewer.set_viewpoints(viewpoints, measures.vmi || viewpoints.map(() => 0), best.map((b) => b.id));
         if (sphere_select.value) colour_sphere(sphere_select.value);
       }
+      best_tour_button.disabled = best.length === 0;
       for (const [button, name] of [[guided_button, 'guided'], [exploratory_button, 'exploratory']]) {
         button.disabled = !tours[name];
         button.title = tours[name] ? `${tours[name].length} viewpoints` : 'The server gives no such tour for this model';

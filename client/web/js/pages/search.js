@@ -7,7 +7,7 @@ const results_of = (doc) => (Array.isArray(doc) ? doc : doc.results || []);
 
 function results_table(results, query_label) {
   if (results.length === 0) return el('p', { class: 'empty' }, 'No stored model to compare with.');
-  return el('table', { class: 'results', id: 'search-results' },
+  return el('div', { class: 'table-scroll' }, el('table', { class: 'results', id: 'search-results' },
     el('caption', {}, `Models most similar to ${query_label}, most similar first`),
     el('thead', {}, el('tr', {},
       ['Rank', 'Model', 'D', 'D_VMI', 'D_saliency'].map((h) => el('th', { scope: 'col' }, h)))),
@@ -18,7 +18,7 @@ function results_table(results, query_label) {
         el('span', { class: 'result-name' }, r.name))),
       el('td', { class: 'num' }, format_number(r.d)),
       el('td', { class: 'num' }, format_number(r.d_vmi)),
-      el('td', { class: 'num' }, format_number(r.d_saliency))))));
+      el('td', { class: 'num' }, format_number(r.d_saliency)))))));
 }
 
 export function show_search(stored_id) {
