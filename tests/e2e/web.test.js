@@ -52,12 +52,17 @@ async function canvas_statistics(page) {
       if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) {
         differing += 1;
         colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
-        if (Math.max(r, g, b) - Math.min(r, g, b) > 60) saturated += 1;
+        if (Math.max(r, g, b) - Math.min(r, g, b) > 25) saturated += 1;
       }
     }
     const pixels = data.length / 4;
     return { covered: differing / pixels, colours: colours.size, saturated: saturated / Math.max(differing, 1), background };
   });
+}
+
+/// Waits until the viewer has drawn the frames requested so far (it renders on animation frames).
+async function next_frames(page) {
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
 }
 
 async function shoot(page, name) {
@@ -123,6 +128,70 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
   const cube = list.find((m) => m.name === 'cube');
   assert.ok(bunny && cube, 'bunny and cube are stored');
 
+  await t.test('every format is numbered as the server numbers it, so per-vertex values line up', async () => {
+    // In the page: the bunny as read from its OBJ is written as binary PLY, binary STL, GLB and OFF,
+    // each is uploaded, and the viewer's reading of each stored file must give the same vertices in
+    // the same order while the server's saliency of each is the OBJ's, vertex for vertex.
+    const report = await page.evaluate(async (obj_id) => {
+      const { parse_mesh } = await import('/js/mesh_loaders.js');
+      const { PLYExporter } = await import('/vendor/three/examples/jsm/exporters/PLYExporter.js');
+      const { STLExporter } = await import('/vendor/three/examples/jsm/exporters/STLExporter.js');
+      const { GLTFExporter } = await import('/vendor/three/examples/jsm/exporters/GLTFExporter.js');
+      const THREE = await import('three');
+      const get = async (url, as = 'json') => {
+        const response = await fetch(url);
+        if (!response.ok) throw new Error(`${url}: ${response.status} ${await response.text()}`);
+        return as === 'json' ? response.json() : response.arrayBuffer();
+      };
+      const reference = await parse_mesh(await get(`/api/models/${obj_id}/mesh`, 'buffer'));
+      const reference_saliency = (await get(`/api/models/${obj_id}/saliency`)).values;
+      const mesh = new THREE.Mesh(reference.geometry, new THREE.MeshBasicMaterial());
+      const p = reference.geometry.attributes.position.array;
+      const index = reference.geometry.index.array;
+      const off = ['OFF', `${p.length / 3} ${index.length / 3} 0`];
+      for (let v = 0; v < p.length; v += 3) off.push(`${p[v]} ${p[v + 1]} ${p[v + 2]}`);
+      for (let t = 0; t < index.length; t += 3) off.push(`3 ${index[t]} ${index[t + 1]} ${index[t + 2]}`);
+      const files = {
+        ply: await new Promise((resolve) => new PLYExporter().parse(mesh, resolve, { binary: true })),
+        stl: new STLExporter().parse(mesh, { binary: true }).buffer,
+        glb: await new GLTFExporter().parseAsync(mesh, { binary: true }),
+        off: new TextEncoder().encode(off.join('\n') + '\n'),
+      };
+      const results = {};
+      for (const [format, body] of Object.entries(files)) {
+        const upload = await fetch(`/api/models?name=bunny-${format}&format=${format}`, { method: 'POST', body });
+        const accepted = await upload.json();
+        if (!upload.ok) throw new Error(`${format}: ${JSON.stringify(accepted)}`);
+        for (;;) {
+          const job = await get(`/api/jobs/${accepted.job}`);
+          if (job.state === 'failed') throw new Error(`${format}: ${job.error}`);
+          if (job.state === 'done') break;
+          await new Promise((resolve) => setTimeout(resolve, 300));
+        }
+        const stored = await get(`/api/models/${accepted.id}`);
+        const parsed = await parse_mesh(await get(`/api/models/${accepted.id}/mesh`, 'buffer'));
+        const saliency = (await get(`/api/models/${accepted.id}/saliency`)).values;
+        const q = parsed.geometry.attributes.position.array;
+        let same_positions = q.length === p.length;
+        for (let i = 0; same_positions && i < p.length; ++i) same_positions = Math.abs(p[i] - q[i]) <= 1e-6 * Math.abs(p[i]) + 1e-9;
+        let saliency_gap = saliency.length === reference_saliency.length ? 0 : Infinity;
+        for (let i = 0; i < saliency.length && saliency_gap < Infinity; ++i) {
+          saliency_gap = Math.max(saliency_gap, Math.abs(saliency[i] - reference_saliency[i]));
+        }
+        results[format] = { id: accepted.id, server_vertices: stored.mesh.vertices, viewer_vertices: parsed.vertices,
+          server_triangles: stored.mesh.triangles, viewer_triangles: parsed.triangles, same_positions, saliency_gap };
+      }
+      return results;
+    }, bunny.id);
+    for (const [format, r] of Object.entries(report)) {
+      assert.equal(r.viewer_vertices, r.server_vertices, `${format}: vertices`);
+      assert.equal(r.viewer_triangles, r.server_triangles, `${format}: triangles`);
+      assert.ok(r.same_positions, `${format}: the viewer reads the same vertices in the same order`);
+      assert.ok(r.saliency_gap < 1e-6, `${format}: the server's saliency is the OBJ's vertex for vertex (gap ${r.saliency_gap})`);
+      await fetch(`${base}/api/models/${r.id}`, { method: 'DELETE' });
+    }
+  });
+
   await t.test('model: the viewer shows the mesh and colours it by saliency', async () => {
     await page.click('#library-grid li[data-name="bunny"] a.card-link');
     await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
@@ -134,13 +203,15 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
 
     // Hide the viewpoint sphere so only the mesh's colours count.
     await page.uncheck('#sphere-visible');
+    await next_frames(page);
     const mesh_only = await canvas_statistics(page);
+    assert.ok(mesh_only.saturated < 0.05, `plain shading is grey (saturated ${mesh_only.saturated})`);
     await page.selectOption('#mesh-colouring', 'saliency');
     await page.locator('#viewer[data-colouring="saliency"]').waitFor();
-    await page.waitForTimeout(200);
+    await next_frames(page);
     const salient = await canvas_statistics(page);
     assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
-    assert.ok(salient.saturated > mesh_only.saturated + 0.2,
+    assert.ok(salient.saturated > 0.8,
       `saliency colours the mesh (saturated ${mesh_only.saturated} -> ${salient.saturated})`);
     assert.ok(!(await page.locator('#mesh-legend').isHidden()));
     await shoot(page, '03-model-saliency');
