@@ -229,6 +229,30 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await page.waitForTimeout(1200);
     await shoot(page, '04-model-viewpoint-5');
 
+    // Clicking a viewpoint marker looks from it: from the home position, the marker nearest the line
+    // of sight sits in front of the mesh; project it with the viewer's camera settings and click it.
+    await page.click('#reset-view');
+    await page.waitForTimeout(1200);
+    const target = await page.evaluate(async () => {
+      const THREE = await import('three');
+      const { HOME_POSITION, FOV_DEGREES } = await import('/js/viewer.js');
+      const canvas = document.querySelector('#viewer canvas');
+      const rect = canvas.getBoundingClientRect();
+      const camera = new THREE.PerspectiveCamera(FOV_DEGREES, rect.width / rect.height, 0.05, 100);
+      camera.position.fromArray(HOME_POSITION);
+      camera.lookAt(0, 0, 0);
+      camera.updateMatrixWorld();
+      const id = location.hash.split('/').pop();
+      const { positions } = await (await fetch(`/api/models/${id}/descriptor`)).json();
+      const direction = camera.position.clone().normalize();
+      let front = 0;
+      positions.forEach((p, i) => { if (new THREE.Vector3(...p).dot(direction) > new THREE.Vector3(...positions[front]).dot(direction)) front = i; });
+      const screen = new THREE.Vector3(...positions[front]).project(camera);
+      return { id: front, x: rect.left + ((screen.x + 1) / 2) * rect.width, y: rect.top + ((1 - screen.y) / 2) * rect.height };
+    });
+    await page.mouse.click(target.x, target.y);
+    await page.locator('#viewpoint-info', { hasText: `Viewpoint ${target.id} ` }).waitFor();
+
     // A best view from the gallery puts the camera there.
     await gallery.first().click();
     await page.locator('#viewpoint-info', { hasText: 'best view #1' }).waitFor();
@@ -291,6 +315,11 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), 9);
     await page.hover('#heatmap rect[data-row="0"][data-col="1"]');
     assert.match(await page.locator('#heatmap-readout').innerText(), /↔ .*= \d/);
+    // The keyboard walks the cells too.
+    await page.focus('#heatmap rect[data-row="0"][data-col="0"]');
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('ArrowRight');
+    assert.equal(await page.evaluate(() => document.activeElement.dataset.row + document.activeElement.dataset.col), '11');
     // A model is at distance 0 from itself and the map is symmetric (registration is symmetric).
     const values = await page.locator('#heatmap rect.heatmap-cell').evaluateAll((cells) =>
       cells.map((c) => [Number(c.dataset.row), Number(c.dataset.col), Number(c.getAttribute('aria-label').split('= ').pop())]));
@@ -311,6 +340,12 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
       assert.ok(looks_right(bytes), `${format} download: ${bytes.subarray(0, 40).toString()}`);
       fs.copyFileSync(file, path.join(ARTIFACTS, `report-d_vmi.${format}`));
     }
+  });
+
+  await t.test('server errors reach the user', async () => {
+    await page.goto(`${base}/#/model/0123456789abcdef`);
+    await page.locator('#messages .message-error', { hasText: 'no model 0123456789abcdef' }).waitFor();
+    await shoot(page, '10-error-message');
   });
 
   await t.test('library: delete asks once more, then removes the model', async () => {

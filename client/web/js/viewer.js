@@ -316,4 +316,4 @@ export class Viewer {
   }
 }
 
-export { VIEWPOINT_RADIUS };
+export { VIEWPOINT_RADIUS, FOV_DEGREES };
