@@ -134,6 +134,7 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     // the same order while the server's saliency of each is the OBJ's, vertex for vertex.
     const report = await page.evaluate(async (obj_id) => {
       const { parse_mesh } = await import('/js/mesh_loaders.js');
+      const { wait_for_job } = await import('/js/api.js');
       const { PLYExporter } = await import('/vendor/three/examples/jsm/exporters/PLYExporter.js');
       const { STLExporter } = await import('/vendor/three/examples/jsm/exporters/STLExporter.js');
       const { GLTFExporter } = await import('/vendor/three/examples/jsm/exporters/GLTFExporter.js');
@@ -162,12 +163,7 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
         const upload = await fetch(`/api/models?name=bunny-${format}&format=${format}`, { method: 'POST', body });
         const accepted = await upload.json();
         if (!upload.ok) throw new Error(`${format}: ${JSON.stringify(accepted)}`);
-        for (;;) {
-          const job = await get(`/api/jobs/${accepted.job}`);
-          if (job.state === 'failed') throw new Error(`${format}: ${job.error}`);
-          if (job.state === 'done') break;
-          await new Promise((resolve) => setTimeout(resolve, 300));
-        }
+        await wait_for_job(accepted.job, () => {});
         const stored = await get(`/api/models/${accepted.id}`);
         const parsed = await parse_mesh(await get(`/api/models/${accepted.id}/mesh`, 'buffer'));
         const saliency = (await get(`/api/models/${accepted.id}/saliency`)).values;

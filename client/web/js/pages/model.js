@@ -235,7 +235,8 @@ export function show_model(id) {
       viewer_box.dataset.ready = 'true';
     } catch (err) {
       if (disposed) return;
-      status.textContent = 'The model could not be shown.';
+      page.querySelector('.model-layout').replaceChildren(el('p', { class: 'empty' },
+        'The model could not be shown. ', el('a', { href: '#/library' }, 'Back to the library')));
       show_error(err, 'Cannot show the model');
     }
   })();
