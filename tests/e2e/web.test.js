@@ -211,6 +211,12 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
       `saliency colours the mesh (saturated ${mesh_only.saturated} -> ${salient.saturated})`);
     assert.ok(!(await page.locator('#mesh-legend').isHidden()));
     await shoot(page, '03-model-saliency');
+    await page.selectOption('#mesh-colouring', 'ao');
+    await page.locator('#viewer[data-colouring="ao"]').waitFor();
+    await next_frames(page);
+    assert.ok((await canvas_statistics(page)).saturated > 0.8, 'AO colours the mesh');
+    assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
+    await shoot(page, '03-model-ao');
     await page.check('#sphere-visible');
 
     // The channel figures and the best-view gallery are there.

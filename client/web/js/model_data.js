@@ -47,10 +47,20 @@ export async function fetch_model_page_data(id) {
   return { model, descriptor, views, mesh };
 }
 
-/// Per-vertex values for colouring the mesh ({values} of /saliency or /ao; PMI when /ao gives `pmi`),
-/// or null when the server has none of that kind.
-export async function fetch_vertex_values(id, kind) {
-  const doc = await get_json(model_url(id, kind === 'pmi' ? 'ao' : kind));
-  const values = kind === 'pmi' ? doc.pmi : doc.values;
-  return Array.isArray(values) ? values : null;
+/// Per-vertex values for colouring the mesh, fetched once per endpoint: saliency ({values} of
+/// /saliency), AO ({values} of /ao) and PMI (a `pmi` array of /ao, when the server gives one).
+/// `values(kind)` resolves to the array, or null when the server has none of that kind.
+export function vertex_value_source(id) {
+  const documents = new Map();
+  const document_of = (endpoint) => {
+    if (!documents.has(endpoint)) documents.set(endpoint, get_json(model_url(id, endpoint)));
+    return documents.get(endpoint);
+  };
+  return {
+    async values(kind) {
+      const doc = await document_of(kind === 'pmi' ? 'ao' : kind);
+      const values = kind === 'pmi' ? doc.pmi : doc.values;
+      return Array.isArray(values) ? values : null;
+    },
+  };
 }

@@ -4,7 +4,7 @@ import { Viewer, HOME_POSITION } from '../viewer.js';
 import { parse_mesh } from '../mesh_loaders.js';
 import { gradient_css, value_range, quantile_range } from '../colormap.js';
 import {
-  fetch_model_page_data, fetch_vertex_values, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
+  fetch_model_page_data, vertex_value_source, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
 } from '../model_data.js';
 import { el, set_page, show_error, show_message, format_number, format_count, format_date } from '../ui.js';
 import { ratio_chart } from '../charts.js';
@@ -96,7 +96,7 @@ export function show_model(id) {
   let measures = {};
   let best = [];
   let tours = {};
-  const vertex_cache = new Map();
+  const vertex_values = vertex_value_source(id);
 
   const describe_viewpoint = (viewpoint) => {
     const index = viewpoints.findIndex((v) => v.id === viewpoint.id);
@@ -122,8 +122,7 @@ export function show_model(id) {
       return;
     }
     try {
-      if (!vertex_cache.has(kind)) vertex_cache.set(kind, await fetch_vertex_values(id, kind));
-      const values = vertex_cache.get(kind);
+      const values = await vertex_values.values(kind);
       if (disposed) return;
       if (!values) {
         show_message(`The server gives no per-vertex ${kind.toUpperCase()} values for this model`, 'error');
@@ -212,6 +211,14 @@ export function show_model(id) {
         .map(([value, label]) => el('option', { value }, label)));
       sphere_select.disabled = sphere_select.options.length === 0;
       mesh_select.disabled = false;
+      // PMI comes with the AO document only when the server gives it: say so in the menu.
+      vertex_values.values('pmi').then((pmi) => {
+        const option = mesh_select.querySelector('option[value="pmi"]');
+        if (!pmi && option) {
+          option.disabled = true;
+          option.textContent += ' (not given by the server)';
+        }
+      }, () => {});
       if (viewpoints.length) {
         viewer.set_viewpoints(viewpoints, measures.vmi || viewpoints.map(() => 0), best.map((b) => b.id));
         if (sphere_select.value) colour_sphere(sphere_select.value);
