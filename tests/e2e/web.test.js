@@ -47,16 +47,20 @@ async function canvas_statistics(page) {
     let differing = 0;
     const colours = new Set();
     let saturated = 0;
+    let brightness = 0;
     for (let i = 0; i < data.length; i += 4) {
       const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
       if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) {
         differing += 1;
+        brightness += (r + g + b) / 3;
         colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
         if (Math.max(r, g, b) - Math.min(r, g, b) > 25) saturated += 1;
       }
     }
     const pixels = data.length / 4;
-    return { covered: differing / pixels, colours: colours.size, saturated: saturated / Math.max(differing, 1), background };
+    const covered_pixels = Math.max(differing, 1);
+    return { covered: differing / pixels, colours: colours.size, saturated: saturated / covered_pixels,
+      brightness: brightness / covered_pixels, background };
   });
 }
 
@@ -214,7 +218,10 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await page.selectOption('#mesh-colouring', 'ao');
     await page.locator('#viewer[data-colouring="ao"]').waitFor();
     await next_frames(page);
-    assert.ok((await canvas_statistics(page)).saturated > 0.8, 'AO colours the mesh');
+    const shaded = await canvas_statistics(page);
+    assert.ok(shaded.saturated < 0.05 && shaded.colours > 8, `AO shades the mesh in grey (${shaded.colours} tones)`);
+    assert.ok(Math.abs(shaded.brightness - mesh_only.brightness) > 8,
+      `AO shading differs from plain shading (brightness ${mesh_only.brightness} -> ${shaded.brightness})`);
     assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
     await shoot(page, '03-model-ao');
     await page.check('#sphere-visible');

@@ -18,6 +18,12 @@ export function viridis(t) {
   return [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
 }
 
+/// Grey from black (0) to white (1): ambient occlusion is read as light and shade.
+export function grey(t) {
+  const x = Math.max(0, Math.min(1, Number.isFinite(t) ? t : 0));
+  return [x, x, x];
+}
+
 export function css_color(rgb) {
   const c = rgb.map((v) => Math.round(Math.max(0, Math.min(1, v)) * 255));
   return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
@@ -50,9 +56,9 @@ export function normalize_values(values, range = value_range(values)) {
   return Array.from(values, (v) => (span > 0 && Number.isFinite(v) ? (v - range.min) / span : 0.5));
 }
 
-/// A CSS linear-gradient of the colour map, for legends.
-export function gradient_css() {
+/// A CSS linear-gradient of a colour map, for legends.
+export function gradient_css(map = viridis) {
   const stops = [];
-  for (let i = 0; i <= 10; ++i) stops.push(`${css_color(viridis(i / 10))} ${i * 10}%`);
+  for (let i = 0; i <= 10; ++i) stops.push(`${css_color(map(i / 10))} ${i * 10}%`);
   return `linear-gradient(to right, ${stops.join(', ')})`;
 }

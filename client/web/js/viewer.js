@@ -131,14 +131,14 @@ export class Viewer {
     return this.mesh ? this.mesh.geometry.attributes.position.count : 0;
   }
 
-  /// Colours vertex i by values[i] over `range` (viridis, clamped), interpolated across triangles;
-  /// null gives plain shading.
-  set_vertex_values(values, range = values ? quantile_range(values) : null) {
+  /// Colours vertex i by values[i] over `range` (clamped) through `map` (viridis unless given),
+  /// interpolated across triangles; null gives plain shading.
+  set_vertex_values(values, range = values ? quantile_range(values) : null, map = viridis) {
     const colors = this.mesh.geometry.attributes.color;
     const normalized = values ? normalize_values(values, range) : null;
     const color = new THREE.Color();
     for (let i = 0; i < this.vertex_count; ++i) {
-      if (normalized) color.setRGB(...viridis(normalized[i]), THREE.SRGBColorSpace);
+      if (normalized) color.setRGB(...map(normalized[i]), THREE.SRGBColorSpace);
       else color.copy(PLAIN_COLOR);
       colors.setXYZ(i, color.r, color.g, color.b);
     }

@@ -2,7 +2,7 @@
 // the channel figures.
 import { Viewer, HOME_POSITION } from '../viewer.js';
 import { parse_mesh } from '../mesh_loaders.js';
-import { gradient_css, value_range, quantile_range } from '../colormap.js';
+import { gradient_css, value_range, quantile_range, viridis, grey } from '../colormap.js';
 import {
   fetch_model_page_data, vertex_value_source, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
 } from '../model_data.js';
@@ -21,15 +21,19 @@ const SPHERE_MEASURES = [
   ['unstability', 'Unstability U(v)'],
 ];
 
+/// Colour maps of the mesh colourings: AO reads as shade, the others on viridis.
+const COLOUR_MAPS = { ao: grey };
+
 function legend(id) {
   const low = el('span', { class: 'legend-low' });
   const high = el('span', { class: 'legend-high' });
-  const root = el('div', { class: 'legend', id, hidden: true },
-    el('span', { class: 'legend-bar', style: `background: ${gradient_css()}` }), low, high);
+  const bar = el('span', { class: 'legend-bar', style: `background: ${gradient_css()}` });
+  const root = el('div', { class: 'legend', id, hidden: true }, bar, low, high);
   return {
     root,
     /// Shows the range the colours span; `clipped` marks the ends as quantiles of the values.
-    show(range, clipped = false) {
+    show(range, clipped = false, map = viridis) {
+      bar.style.background = gradient_css(map);
       low.textContent = `${clipped ? '≤ ' : ''}${format_number(range.min, 3)}`;
       high.textContent = `${clipped ? '≥ ' : ''}${format_number(range.max, 3)}`;
       root.title = clipped ? 'Colours span the 2% to 98% quantiles of the values' : 'Colours span all values';
@@ -135,8 +139,9 @@ export function show_model(id) {
         return colour_mesh('plain');
       }
       const range = quantile_range(values);
-      viewer.set_vertex_values(values, range);
-      mesh_legend.show(range, true);
+      const map = COLOUR_MAPS[kind] || viridis;
+      viewer.set_vertex_values(values, range, map);
+      mesh_legend.show(range, true, map);
       viewer_box.dataset.colouring = kind;
     } catch (err) {
       show_error(err, `Cannot colour by ${kind}`);
