@@ -357,6 +357,20 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await shoot(page, '10-error-message');
   });
 
+  await t.test('library: files dropped on the page are uploaded', async () => {
+    await page.goto(`${base}/#/library`);
+    await page.locator('#drop-zone').waitFor();
+    const tetrahedron = 'OFF\n4 4 0\n1 1 1\n-1 -1 1\n-1 1 -1\n1 -1 -1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n';
+    const transfer = await page.evaluateHandle((text) => {
+      const data = new DataTransfer();
+      data.items.add(new File([text], 'tetrahedron.off'));
+      return data;
+    }, tetrahedron);
+    await page.dispatchEvent('#drop-zone', 'drop', { dataTransfer: transfer });
+    await page.locator('#uploads li[data-file="tetrahedron.off"].upload-done').waitFor({ timeout: INGEST_TIMEOUT_MS });
+    await page.locator('#library-grid li[data-name="tetrahedron"]').waitFor();
+  });
+
   await t.test('library: delete asks once more, then removes the model', async () => {
     await page.goto(`${base}/#/library`);
     const card = page.locator('#library-grid li[data-name="cube"]');
