@@ -341,7 +341,7 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await page.locator('#heatmap').waitFor();
     await shoot(page, '08-report');
     const signatures = { png: (b) => b.subarray(1, 4).toString() === 'PNG', svg: (b) => b.toString().includes('<svg'),
-      csv: (b) => b.toString().startsWith('id_a,name_a,id_b,name_b,d,d_vmi,d_saliency'), html: (b) => b.toString().includes('<table') };
+      csv: (b) => b.toString().startsWith('model,') && b.toString().trim().split('\n').length === 4, html: (b) => b.toString().includes('<table') };
     for (const [format, looks_right] of Object.entries(signatures)) {
       const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#report-downloads [data-format="${format}"]`)]);
       const file = await download.path();
