@@ -2,6 +2,8 @@
 // for a glTF read from disk, only sibling files of the same folder (no absolute paths, no "..").
 #include "mesh/load_mesh.h"
 
+#include <assimp/BaseImporter.h>
+#include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/IOStream.hpp>
@@ -11,11 +13,16 @@
 #include <assimp/Importer.hpp>
 #include <cstring>
 #include <fstream>
+#include <memory>
+#include <new>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "common/error.h"
 #include "mesh/mesh_header_checks.h"
+#include "mesh/printable_text.h"
 #include "mesh/read_off.h"
 #include "mesh/read_ply.h"
 
@@ -115,7 +122,12 @@ class SandboxedIoSystem : public Assimp::IOSystem {
     const auto path = *sibling_dir_ / name;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-    return path;
+    // A link may point anywhere: only a target inside the same folder is a sibling.
+    const auto target = std::filesystem::canonical(path, ec);
+    if (ec || target.parent_path() != std::filesystem::canonical(*sibling_dir_, ec) || ec) {
+      return std::nullopt;
+    }
+    return target;
   }
 
   std::vector<std::byte> main_;
@@ -195,7 +207,23 @@ LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
     loaded.format = format;
     return loaded;
   }
+  // Declared before the importer so they outlive it (unregistering does not delete them).
+  std::vector<std::unique_ptr<Assimp::BaseImporter>> other_formats;
   Assimp::Importer importer;
+  // Only the reader of the named format may see the bytes: assimp would otherwise fall back to
+  // guessing among its dozens of readers, so a ".gltf" upload could reach any of them.
+  std::vector<Assimp::BaseImporter*> unwanted;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* info = importer.GetImporterInfo(i);
+    std::istringstream extensions(info && info->mFileExtensions ? info->mFileExtensions : "");
+    std::string extension;
+    bool reads_format = false;
+    while (extensions >> extension) reads_format = reads_format || extension == format;
+    if (!reads_format) unwanted.push_back(importer.GetImporter(i));
+  }
+  for (Assimp::BaseImporter* reader : unwanted) {
+    if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) other_formats.emplace_back(reader);
+  }
   const std::string main_name = std::string(kMainName) + "." + format;
   importer.SetIOHandler(new SandboxedIoSystem(bytes, main_name, std::move(sibling_dir)));
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -242,8 +270,25 @@ std::string sniff_mesh_format(std::span<const std::byte> bytes) {
   return {};
 }
 
-LoadedMesh load_mesh_memory(std::span<const std::byte> bytes, std::string_view format_hint,
-                            const LoadOptions& options) {
+namespace {
+
+// Runs a load so that every failure leaves as a vp::Error whose message is one printable line:
+// messages quote file names and parser complaints, and both come from the input.
+template <typename Load>
+LoadedMesh with_clean_errors(Load load) {
+  try {
+    return load();
+  } catch (const Error& e) {
+    throw Error(e.code(), printable_text(e.what()));
+  } catch (const std::bad_alloc&) {
+    throw Error(ErrorCode::too_large, "not enough memory to load the mesh");
+  } catch (const std::length_error& e) {
+    throw Error(ErrorCode::bad_input, printable_text(std::string("mesh too large: ") + e.what()));
+  }
+}
+
+LoadedMesh load_memory_unchecked(std::span<const std::byte> bytes, std::string_view format_hint,
+                                 const LoadOptions& options) {
   if (bytes.empty()) throw Error(ErrorCode::bad_input, "empty mesh file");
   std::string format = lower(std::string(format_hint));
   if (!format.empty() && format.front() == '.') format.erase(0, 1);
@@ -259,7 +304,7 @@ LoadedMesh load_mesh_memory(std::span<const std::byte> bytes, std::string_view f
   return import(bytes, format, options, std::nullopt);
 }
 
-LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& options) {
+LoadedMesh load_file_unchecked(const std::filesystem::path& path, const LoadOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw Error(ErrorCode::bad_input, "no such file: " + path.string());
@@ -280,6 +325,17 @@ LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& 
   } catch (const Error& e) {
     throw Error(e.code(), path.filename().string() + ": " + e.what());
   }
+}
+
+}  // namespace
+
+LoadedMesh load_mesh_memory(std::span<const std::byte> bytes, std::string_view format_hint,
+                            const LoadOptions& options) {
+  return with_clean_errors([&] { return load_memory_unchecked(bytes, format_hint, options); });
+}
+
+LoadedMesh load_mesh_file(const std::filesystem::path& path, const LoadOptions& options) {
+  return with_clean_errors([&] { return load_file_unchecked(path, options); });
 }
 
 }  // namespace vp

@@ -69,6 +69,11 @@ void check_off(std::span<const std::byte> bytes, std::size_t max_triangles) {
   std::istringstream in{std::string(as_text(bytes, 4096))};
   std::string magic;
   in >> magic;
+  if (in >> std::ws && in.peek() == 'B') {
+    std::string word;
+    in >> word;
+    if (word == "BINARY") throw Error(ErrorCode::unsupported_format, "binary OFF is not supported");
+  }
   // Skip comment lines between the magic and the counts.
   long long v = -1, f = -1;
   while (in >> std::ws && in.peek() == '#') {
@@ -100,6 +105,32 @@ void check_stl(std::span<const std::byte> bytes, std::size_t max_triangles) {
   }
 }
 
+// The JSON reader of glTF recurses once per nesting level: a file of a million '[' would overflow
+// the stack. Real glTF documents nest about ten levels deep.
+void check_json_depth(std::string_view json) {
+  constexpr int kMaxDepth = 256;
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxDepth) {
+        throw Error(ErrorCode::bad_input,
+                    "glTF JSON nests deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 void check_glb(std::span<const std::byte> bytes) {
   if (bytes.size() < 12) throw Error(ErrorCode::bad_input, "GLB shorter than its 12-byte header");
   std::uint32_t length = 0;
@@ -108,6 +139,25 @@ void check_glb(std::span<const std::byte> bytes) {
     throw Error(ErrorCode::bad_input, "GLB declares " + std::to_string(length) + " bytes but has " +
                                           std::to_string(bytes.size()));
   }
+  // Each chunk's length must fit inside the declared length: a reader allocates what it says.
+  std::uint64_t offset = 12;
+  std::size_t chunks = 0;
+  while (offset + 8 <= length) {
+    std::uint32_t chunk_length = 0, chunk_type = 0;
+    std::memcpy(&chunk_length, bytes.data() + offset, 4);
+    std::memcpy(&chunk_type, bytes.data() + offset + 4, 4);
+    if (chunks == 0 && (chunk_type != 0x4E4F534Au || chunk_length == 0)) {
+      throw Error(ErrorCode::bad_input, "GLB does not start with a JSON chunk");
+    }
+    if (offset + 8 + chunk_length > length) {
+      throw Error(ErrorCode::bad_input, "GLB chunk " + std::to_string(chunks) + " declares " +
+                                            std::to_string(chunk_length) + " bytes past the end");
+    }
+    if (chunks == 0) check_json_depth(as_text(bytes.subspan(offset + 8), chunk_length));
+    offset += 8 + chunk_length;
+    ++chunks;
+  }
+  if (chunks == 0) throw Error(ErrorCode::bad_input, "GLB has no chunks");
 }
 
 }  // namespace
@@ -118,6 +168,7 @@ void check_declared_counts(std::span<const std::byte> bytes, const std::string& 
   if (format == "off") check_off(bytes, max_triangles);
   if (format == "stl") check_stl(bytes, max_triangles);
   if (format == "glb") check_glb(bytes);
+  if (format == "gltf") check_json_depth(as_text(bytes, bytes.size()));
 }
 
 }  // namespace vp

@@ -1,6 +1,8 @@
 #include "mesh/read_off.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -61,8 +63,9 @@ std::vector<double> numbers_of(std::string_view line, const Lines& lines) {
   return out;
 }
 
+// A count or index: whole, non-negative, and small enough to convert without overflow.
 bool is_whole(double x) {
-  return x >= 0 && x == static_cast<double>(static_cast<long long>(x));
+  return x >= 0 && x < 0x1p53 && x == std::floor(x);
 }
 
 }  // namespace
@@ -96,8 +99,10 @@ Mesh read_off(std::string_view text) {
   const auto vertex_count = static_cast<std::size_t>(counts[0]);
   const auto face_count = static_cast<std::size_t>(counts[1]);
 
+  // Reserve only what the text can hold (a vertex line takes at least 6 bytes, a face line 8):
+  // the counts are the file's word, not a promise.
   Mesh mesh;
-  mesh.vertices.reserve(vertex_count);
+  mesh.vertices.reserve(std::min(vertex_count, text.size() / 6));
   for (std::size_t v = 0; v < vertex_count; ++v) {
     if (!lines.next(line))
       fail(lines, "file ends after " + std::to_string(v) + " of " + std::to_string(vertex_count) +
@@ -106,7 +111,7 @@ Mesh read_off(std::string_view text) {
     if (xyz.size() < 3) fail(lines, "a vertex needs three coordinates");
     mesh.vertices.push_back({xyz[0], xyz[1], xyz[2]});  // extra columns (normals, colours) ignored
   }
-  mesh.triangles.reserve(face_count);
+  mesh.triangles.reserve(std::min(face_count, text.size() / 8));
   for (std::size_t f = 0; f < face_count; ++f) {
     if (!lines.next(line))
       fail(lines,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -235,11 +236,15 @@ Mesh read_ply(std::span<const std::byte> bytes) {
       if ((name == "vertex_indices" || name == "vertex_index") && e.properties[i].is_list)
         indices = i;
     }
+    // An element without properties has no bytes: nothing to read, whatever its count says.
+    if (e.properties.empty()) continue;
     const bool is_vertex = e.name == "vertex";
     if (is_vertex) {
       if (x < 0 || y < 0 || z < 0) fail("vertex element lacks x, y or z");
       vertex_count = e.count;
-      mesh.vertices.reserve(e.count);
+      // Every property takes at least a byte: reserve no more items than the body can hold.
+      const std::uint64_t body_bytes = bytes.size() - header.body_offset;
+      mesh.vertices.reserve(std::min<std::uint64_t>(e.count, body_bytes / e.properties.size()));
     }
     const bool is_face = e.name == "face" && indices >= 0;
     const bool is_strip = e.name == "tristrips" && indices >= 0;
@@ -261,9 +266,10 @@ Mesh read_ply(std::span<const std::byte> bytes) {
         for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(n); ++k) {
           const double index = reader.read(p.type);
           if (i == indices) {
-            if (index != static_cast<double>(static_cast<std::int64_t>(index)) ||
-                index >= static_cast<double>(vertex_count) ||
-                (index < 0 && !(is_strip && index == -1))) {
+            // Range first: converting an out-of-range double to an integer is undefined.
+            const bool in_range = (index >= 0 && index < static_cast<double>(vertex_count)) ||
+                                  (is_strip && index == -1);
+            if (!in_range || index != std::floor(index)) {
               fail("vertex index " + std::to_string(index) + " out of range (" +
                    std::to_string(vertex_count) + " vertices)");
             }
