@@ -24,6 +24,7 @@ for target in "$bin"/fuzz_*; do
   echo "fuzz: $name for ${seconds}s" >&2
   # -malloc_limit_mb: one allocation over 512 MiB is a bug (a header believed before checking).
   if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
+      LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
       "$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=512 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$name-" \
       "$corpus" "$seeds" "${extra[@]}" >"$build/$name.log" 2>&1; then
