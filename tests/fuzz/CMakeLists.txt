@@ -28,3 +28,17 @@ target_include_directories(write_fuzz_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(write_fuzz_seeds PRIVATE vp_mesh vp_warnings)
 set_target_properties(write_fuzz_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(vp_fuzz_targets write_fuzz_seeds)
+
+# The server's request parsing (request target, multipart uploads, JSON error answers), built from
+# its plain-function sources so the target needs neither sockets nor the rest of the server.
+set(vp_server_parsing ${PROJECT_SOURCE_DIR}/server/routes/target.cpp
+    ${PROJECT_SOURCE_DIR}/server/routes/multipart.cpp ${PROJECT_SOURCE_DIR}/server/routes/responses.cpp)
+if(EXISTS ${PROJECT_SOURCE_DIR}/server/routes/target.cpp)
+  add_executable(fuzz_request_parsing fuzz_request_parsing.cpp ${vp_server_parsing})
+  target_include_directories(fuzz_request_parsing PRIVATE ${PROJECT_SOURCE_DIR}/server)
+  target_compile_options(fuzz_request_parsing PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_request_parsing PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_request_parsing PRIVATE vp_common nlohmann_json::nlohmann_json vp_warnings)
+  set_target_properties(fuzz_request_parsing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(vp_fuzz_targets fuzz_request_parsing)
+endif()
