@@ -9,3 +9,12 @@ if(NOT VP_SANITIZE)
   vp_test(test_allocation_bound SOURCES test_allocation_bound.cpp bad_corpus.cpp LIBS vp_mesh
           LABELS unit)
 endif()
+# The server under hostile clients, over real HTTP on loopback (needs the server build).
+if(TARGET vp_server)
+  vp_test(test_server_hostile SOURCES test_server_hostile.cpp bad_corpus.cpp
+          LIBS vp_server_test_support LABELS integration TIMEOUT 900)
+  add_dependencies(test_server_hostile viewpoint-server)
+  vp_test(test_server_concurrency SOURCES test_server_concurrency.cpp bad_corpus.cpp
+          LIBS vp_server_test_support LABELS integration tsan TIMEOUT 900)
+  add_dependencies(test_server_concurrency viewpoint-server)
+endif()
