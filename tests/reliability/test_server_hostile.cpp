@@ -183,6 +183,31 @@ TEST(ServerHostile, ConnectionCapAnswers503WithRetryAfter) {
   EXPECT_EQ(server.get("/healthz").status, 200);
 }
 
+TEST(ServerHostile, FullIngestionQueueAnswers503WithRetryAfter) {
+  auto args = small_server_args(temp_db("hostile-queue"));
+  args.insert(args.end(), {"--queue-capacity", "1", "--workers", "1", "--viewpoints", "642",
+                           "--resolution", "320x240"});
+  ServerProcess server(args, temp_db("hostile-queue-log") + ".log");
+  std::vector<long> jobs;
+  int refused = 0;
+  for (int i = 0; i < 6; ++i) {
+    const auto reply = server.post("/api/models?name=q" + std::to_string(i),
+                                   obj_text(make_torus(1.0, 0.1 + 0.05 * i, 32, 16)));
+    if (reply.status == 503 || reply.status == 429) {
+      ++refused;
+      EXPECT_TRUE(reply.headers.count("retry-after")) << reply.status;
+      EXPECT_TRUE(is_json_error(reply)) << reply.body;
+    } else {
+      ASSERT_EQ(reply.status, 202) << reply.body;
+      jobs.push_back(parse_or_null(reply)["job"]);
+    }
+  }
+  EXPECT_GT(refused, 0) << "six uploads at once never filled a queue of one";
+  // What was accepted still completes.
+  for (const long job : jobs) EXPECT_EQ(wait_for_job(server, job)["state"], "done") << job;
+  EXPECT_EQ(model_count(server), jobs.size());
+}
+
 TEST(ServerHostile, TricklingClientIsCutOffByTheRequestTimeout) {
   auto args = small_server_args(temp_db("hostile-slow"));
   args.insert(args.end(), {"--request-timeout", "2", "--idle-timeout", "2"});
