@@ -1,17 +1,17 @@
 // Retrieval server figures: query latency (p50/p99) and recall@10 of the prefilter against
-// exhaustive registration for 1k and 10k stored models (synthetic descriptors: smooth random spheres
-// in classes, each model a randomly rotated, noisy member of its class), and ingestion throughput of
-// real meshes through the whole pipeline. Usage: bench_server [--quick]
+// exhaustive registration for 1k and 10k stored models (synthetic descriptors: smooth random
+// spheres in classes, each model a randomly rotated, noisy member of its class), and ingestion
+// throughput of real meshes through the whole pipeline. Usage: bench_server [--quick]
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "bench_support.h"
 #include "index/feature_index.h"
@@ -19,6 +19,7 @@
 #include "mesh/write_mesh.h"
 #include "pipeline/ingest.h"
 #include "query/similarity_search.h"
+#include "similarity/prefilter_features.h"
 #include "similarity/rotation.h"
 #include "sphere/viewpoint_sphere.h"
 #include "store/store.h"
@@ -58,11 +59,13 @@ SphereField random_field(std::mt19937& random, double base) {
   return field;
 }
 
+/// A random heading: a rotation about Z. Relative poses of two members are then rotations about Z
+/// too, which the default search (R_Z(theta) R_Y(phi), 7.2) contains, so exhaustive registration
+/// recognises class members and is a fair ground truth for the prefilter. (Arbitrary SO(3) poses
+/// would need RotationSearch::so3: the thesis family is not closed under composition.)
 Matrix3 random_rotation(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  double w = normal(random), x = normal(random), y = normal(random), z = normal(random);
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  return rotation_from_quaternion(w / n, x / n, y / n, z / n);
+  std::uniform_real_distribution<double> angle(0, 2 * 3.141592653589793);
+  return rotation_z(angle(random));
 }
 
 struct SyntheticModel {
@@ -83,6 +86,16 @@ SyntheticModel member(const SphereField& vmi, const SphereField& saliency,
   return model;
 }
 
+/// Prefilter features with one basis for the whole collection (building it is the costly part).
+std::vector<double> features_of(const SphericalHarmonicBasis& basis, const SyntheticModel& model,
+                                const SimilaritySettings& similarity) {
+  Descriptor descriptor;
+  descriptor.vmi.assign(model.vmi.begin(), model.vmi.end());
+  descriptor.saliency.assign(model.saliency.begin(), model.saliency.end());
+  const auto features = prefilter_features(basis, descriptor, similarity);
+  return std::vector<double>(features.begin(), features.end());
+}
+
 double percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const std::size_t i = std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()));
@@ -98,12 +111,14 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   for (std::size_t c = 0; c < classes; ++c) {
     fields.emplace_back(random_field(random, 1.0), random_field(random, 50.0));
   }
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("viewpoint-bench-" + std::to_string(model_count) + "-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("viewpoint-bench-" + std::to_string(model_count) + "-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   Store store((dir / "bench.db").string());
   FeatureIndex index;
   const IngestSettings ingest;
+  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
   const double load_start = bench::now_seconds();
   for (std::size_t i = 0; i < model_count; ++i) {
     const auto& [vmi, saliency] = fields[i % classes];
@@ -113,48 +128,59 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
     analysis.viewpoints = static_cast<int>(sphere.size());
     analysis.vmi_sphere = model.vmi;
     analysis.saliency_sphere = model.saliency;
-    analysis.features = prefilter_features(sphere, model.vmi, model.saliency, ingest.feature_bands,
-                                           ingest.feature_normalization);
+    analysis.features = features_of(basis, model, ingest.similarity);
     char id[17];
     std::snprintf(id, sizeof id, "%016zx", i);
     const std::string hash = std::string(id) + "hash";
     const auto job = store.create_job(id, "synthetic", hash, "obj", {});
-    store.complete_job(job.id, model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
+    store.complete_job(job.id,
+                       model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
                        {}, analysis);
     index.insert(id, analysis.features);
   }
   const double load_seconds = bench::now_seconds() - load_start;
 
-  SimilaritySettings similarity;
-  similarity.normalization = ingest.feature_normalization;
-  const IngestSettings defaults;
-  SimilaritySearch search(level, similarity, 50, store, index);
-  std::vector<double> latencies;
-  double recall_sum = 0;
+  // The same queries for each prefilter size K; exhaustive registration is the ground truth.
+  const SimilaritySearch exhaustive(level, ingest.similarity, 1, store, index);
+  std::vector<QueryDescriptor> queries;
   for (std::size_t q = 0; q < query_count; ++q) {
     const auto& [vmi, saliency] = fields[q % classes];
     const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
-    const QueryDescriptor query = search.from_spheres(
-        model.vmi, model.saliency,
-        prefilter_features(sphere, model.vmi, model.saliency, defaults.feature_bands,
-                           defaults.feature_normalization));
-    const double start = bench::now_seconds();
-    const auto prefiltered = search.search(query, 10, false);
-    latencies.push_back(bench::now_seconds() - start);
-    if (q < recall_queries) {
-      const auto exact = search.search(query, 10, true);
-      std::set<std::string> truth;
-      for (const auto& m : exact) truth.insert(m.id);
-      std::size_t hits = 0;
-      for (const auto& m : prefiltered) hits += truth.count(m.id);
-      recall_sum += static_cast<double>(hits) / static_cast<double>(truth.size());
+    queries.push_back(exhaustive.from_spheres(model.vmi, model.saliency,
+                                              features_of(basis, model, ingest.similarity)));
+  }
+  std::vector<std::set<std::string>> truth;
+  const double exhaustive_start = bench::now_seconds();
+  for (std::size_t q = 0; q < recall_queries; ++q) {
+    std::set<std::string> ids;
+    for (const auto& m : exhaustive.search(queries[q], 10, true)) ids.insert(m.id);
+    truth.push_back(ids);
+  }
+  const double exhaustive_ms =
+      1000 * (bench::now_seconds() - exhaustive_start) / static_cast<double>(recall_queries);
+  for (const std::size_t candidates : {10, 20, 50}) {
+    const SimilaritySearch search(level, ingest.similarity, candidates, store, index);
+    std::vector<double> latencies;
+    double recall_sum = 0;
+    for (std::size_t q = 0; q < query_count; ++q) {
+      const double start = bench::now_seconds();
+      const auto prefiltered = search.search(queries[q], 10, false);
+      latencies.push_back(bench::now_seconds() - start);
+      if (q < recall_queries) {
+        std::size_t hits = 0;
+        for (const auto& m : prefiltered) hits += truth[q].count(m.id);
+        recall_sum += static_cast<double>(hits) / static_cast<double>(truth[q].size());
+      }
     }
+    std::printf("queries  models=%zu K=%zu: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries)\n",
+                model_count, candidates, 1000 * percentile(latencies, 0.5),
+                1000 * percentile(latencies, 0.99),
+                recall_sum / static_cast<double>(recall_queries), recall_queries);
   }
   std::printf(
-      "queries  models=%zu classes=%zu K=50: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries vs "
-      "exhaustive); store load %.1f s (%.0f models/s)\n",
-      model_count, classes, 1000 * percentile(latencies, 0.5), 1000 * percentile(latencies, 0.99),
-      recall_sum / static_cast<double>(recall_queries), recall_queries, load_seconds,
+      "queries  models=%zu classes=%zu: exhaustive %.0f ms per query; store load %.1f s (%.0f "
+      "models/s)\n",
+      model_count, classes, exhaustive_ms, load_seconds,
       static_cast<double>(model_count) / load_seconds);
   std::filesystem::remove_all(dir);
 }
@@ -166,7 +192,8 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
       {"sphere", make_icosphere(3)}};
   std::vector<std::string> files;
   std::size_t triangles = 0;
-  const auto dir = std::filesystem::temp_directory_path() / ("viewpoint-ingest-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("viewpoint-ingest-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   for (const auto& [name, mesh] : meshes) {
     const auto path = dir / (std::string(name) + ".obj");
@@ -191,8 +218,9 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  bench_queries(1000, quick ? 20 : 100, quick ? 5 : 20);
-  if (!quick) bench_queries(10000, 100, 10);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
+  bench_queries(1000, quick ? 20 : 50, quick ? 5 : 10);
+  if (!quick) bench_queries(10000, 50, 5);
   IngestSettings small;
   small.channel.viewpoints = 162;
   small.channel.visibility.width = 160;
