@@ -3,6 +3,7 @@
 // the API key never reaches the log, the connection cap answers 503 with Retry-After, and SIGKILL
 // during ingestion or deletion leaves only whole models behind.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include <boost/asio/connect.hpp>
@@ -11,6 +12,7 @@
 #include <boost/asio/write.hpp>
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "mesh/procedural.h"
@@ -65,6 +67,41 @@ std::string raw_exchange(unsigned short port, const std::string& bytes) {
   return answer;
 }
 
+// Rows of every table of the database (read while the server runs: it uses WAL), and the jobs
+// that still hold an upload.
+std::map<std::string, long> table_rows(const std::string& path) {
+  std::map<std::string, long> rows;
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    ADD_FAILURE() << "cannot open " << path;
+    sqlite3_close(db);
+    return rows;
+  }
+  const auto scalar = [&](const std::string& sql) {
+    sqlite3_stmt* statement = nullptr;
+    long value = -1;
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) == SQLITE_OK &&
+        sqlite3_step(statement) == SQLITE_ROW) {
+      value = sqlite3_column_int64(statement, 0);
+    }
+    sqlite3_finalize(statement);
+    return value;
+  };
+  std::vector<std::string> tables;
+  sqlite3_stmt* statement = nullptr;
+  sqlite3_prepare_v2(db, "SELECT name FROM sqlite_master WHERE type = 'table'", -1, &statement,
+                     nullptr);
+  while (sqlite3_step(statement) == SQLITE_ROW) {
+    tables.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(statement, 0)));
+  }
+  sqlite3_finalize(statement);
+  for (const auto& table : tables) rows[table] = scalar("SELECT COUNT(*) FROM \"" + table + "\"");
+  rows["jobs holding an upload"] = scalar("SELECT COUNT(*) FROM jobs WHERE upload IS NOT NULL");
+  rows["jobs not failed"] = scalar("SELECT COUNT(*) FROM jobs WHERE state != 'failed'");
+  sqlite3_close(db);
+  return rows;
+}
+
 // A JSON error body as the API promises: {"error":{"code","message"}}.
 bool is_json_error(const vp::cli::HttpReply& reply) {
   const json body = parse_or_null(reply);
@@ -84,10 +121,11 @@ std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh,
 }
 
 TEST(ServerHostile, EveryCorpusFileIsRefusedAndStoresNothing) {
-  ServerProcess server(small_server_args(temp_db("hostile-corpus")),
-                       temp_db("hostile-corpus-log") + ".log");
+  const std::string db = temp_db("hostile-corpus");
+  ServerProcess server(small_server_args(db), temp_db("hostile-corpus-log") + ".log");
   const std::string kept = upload_and_wait(server, make_box(1, 2, 3, 1), "kept");
   ASSERT_EQ(model_count(server), 1u);
+  auto rows_before = table_rows(db);
   std::size_t refused_at_once = 0, failed_jobs = 0;
   int n = 0;
   for (const auto& e : vp::test::read_bad_corpus()) {
@@ -111,7 +149,15 @@ TEST(ServerHostile, EveryCorpusFileIsRefusedAndStoresNothing) {
   }
   std::printf("corpus uploads: %zu refused with 4xx, %zu accepted then failed\n", refused_at_once,
               failed_jobs);
-  // Still serving, the database unchanged, the kept model whole and answering queries.
+  // The database unchanged but for one failed job per upload that got that far, each without its
+  // bytes.
+  auto rows_after = table_rows(db);
+  EXPECT_EQ(rows_after["jobs"], rows_before["jobs"] + static_cast<long>(failed_jobs));
+  EXPECT_EQ(rows_after["jobs not failed"], rows_before["jobs not failed"]);
+  EXPECT_EQ(rows_after["jobs holding an upload"], 0);
+  rows_after["jobs"] = rows_before["jobs"];
+  EXPECT_EQ(rows_after, rows_before);
+  // Still serving, the kept model whole and answering queries.
   EXPECT_EQ(server.get("/healthz").status, 200);
   EXPECT_EQ(model_count(server), 1u);
   EXPECT_EQ(server.get("/api/models/" + kept).status, 200);
