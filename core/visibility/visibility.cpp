@@ -23,14 +23,20 @@ struct SparseRow {
 
 // Moves the accumulator's nonzero entries, in triangle order, into a sparse row and clears it.
 SparseRow take_row(RowAccumulator& acc) {
-  SparseRow row;
   float* area = acc.area.data();
   const auto n = static_cast<std::uint32_t>(acc.area.size());
-  for (std::uint32_t t = 0; t < n; ++t) {
+  std::size_t count = 0;
+  for (std::uint32_t t = 0; t < n; ++t) count += area[t] > 0.0f;
+  SparseRow row;  // sized exactly: growing it would copy (page faults showed in profiles)
+  row.triangles.resize(count);
+  row.areas.resize(count);
+  std::size_t k = 0;
+  for (std::uint32_t t = 0; t < n && k < count; ++t) {
     if (area[t] > 0.0f) {
-      row.triangles.push_back(t);
-      row.areas.push_back(area[t]);
+      row.triangles[k] = t;
+      row.areas[k] = area[t];
       area[t] = 0.0f;
+      ++k;
     }
   }
   return row;
@@ -61,6 +67,8 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
   const std::vector<float> pixel_omega =
       settings.estimator == Estimator::image ? pixel_solid_angles(reference) : std::vector<float>{};
   const int grid = std::max(1, static_cast<int>(std::lround(std::sqrt(settings.object_samples))));
+  const std::vector<std::uint32_t> order =
+      settings.estimator == Estimator::object ? spatial_order(mesh) : std::vector<std::uint32_t>{};
 
   tbb::enumerable_thread_specific<RowAccumulator> accumulators(
       [&] { return RowAccumulator(mesh.triangles.size()); });
@@ -76,7 +84,7 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
                 make_viewpoint_camera(sphere.positions[v], settings.width, settings.height);
             accumulate_image_row(scene.scene(), camera, pixel_omega, acc);
           } else {
-            accumulate_object_row(scene.scene(), mesh, sphere.positions[v], grid, acc);
+            accumulate_object_row(scene.scene(), mesh, order, sphere.positions[v], grid, acc);
           }
           rows[v] = take_row(acc);
           const std::size_t finished = ++done;
