@@ -84,6 +84,13 @@ TEST(AllocationBound, AnnouncedCountsJustUnderTheTriangleLimit) {
       "property list uchar int vertex_indices\nend_header\n";
   EXPECT_LT(largest_allocation_loading(ply, "ply"), kBound);
   EXPECT_LT(largest_allocation_loading("OFF\n4999999 4999999 0\n0 0 0\n", "off"), kBound);
+  // Counts glued to the keyword, and a second vertex element the header check does not see.
+  EXPECT_LT(largest_allocation_loading("OFF4000000000 1 0\n0 0 0\n", "off"), kBound);
+  const std::string two_vertex_elements =
+      "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n0 0 0\n";
+  EXPECT_LT(largest_allocation_loading(two_vertex_elements, "ply"), kBound);
 }
 
 }  // namespace
