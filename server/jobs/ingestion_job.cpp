@@ -41,8 +41,15 @@ void run_ingestion_job(std::int64_t job_id, Services& services,
     if (stopping()) throw Abandoned{};
     const ModelRecord record = model_record(job->model_id, job->name, job->content_hash,
                                             static_cast<std::int64_t>(upload->size()), analysis);
-    services.store.complete_job(job_id, record, *upload, analysis);
+    // Indexed before the commit that shows the job done, so a client that sees "done" finds the
+    // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
     services.index.insert(record.id, analysis.features);
+    try {
+      services.store.complete_job(job_id, record, *upload, analysis);
+    } catch (...) {
+      services.index.remove(record.id);
+      throw;
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     services.metrics.count_ingestion(true, seconds);

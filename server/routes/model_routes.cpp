@@ -120,6 +120,10 @@ Response upload_model(const RouteCall& call, Services& services) {
     throw HttpError(415, "unsupported_format",
                     "not a mesh format we read (obj, off, ply, stl, gltf, glb)");
   }
+  // Hostile or broken files are refused now, with the loader's reason (400/413/415), rather than
+  // accepted and failed later in a job; nothing is stored for them. The loader throws vp::Error,
+  // which the router maps to the status.
+  (void)load_mesh_memory(bytes, format, services.settings.ingest.load);
   const std::string hash = content_hash(bytes);
   const std::string id = model_id_for_hash(hash);
   if (name.empty()) name = "model-" + id;

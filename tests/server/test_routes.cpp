@@ -183,17 +183,16 @@ TEST(Routes, BadUploadsAreRefusedOrFailTheirJob) {
   EXPECT_EQ(server.request("POST", "/api/models?name=" + std::string(201, 'x'), "v 0 0 0").status,
             400);
 
-  // Accepted but not a valid mesh, or over the triangle limit: the job fails with the reason.
-  for (const std::string& text :
-       {std::string("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), obj_text(make_icosphere(2))}) {
-    const Response accepted = server.request("POST", "/api/models?name=bad.obj", text);
-    ASSERT_EQ(accepted.status, 202) << accepted.body;
-    server.workers().wait_idle();
-    const json job = body(
-        server.request("GET", "/api/jobs/" + std::to_string(body(accepted)["job"].get<long>())));
-    EXPECT_EQ(job["state"], "failed");
-    EXPECT_TRUE(job["error"].is_string());
-  }
+  // Not a valid mesh, or over the triangle limit: refused at once with the loader's reason, and no
+  // job is created for it.
+  const Response nan_upload =
+      server.request("POST", "/api/models?name=bad.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(nan_upload.status, 400) << nan_upload.body;
+  EXPECT_EQ(error_code(nan_upload), "bad_input");
+  const Response too_many =
+      server.request("POST", "/api/models?name=big.obj", obj_text(make_icosphere(2)));
+  EXPECT_EQ(too_many.status, 413) << too_many.body;
+  EXPECT_EQ(error_code(too_many), "too_large");
   EXPECT_TRUE(body(server.request("GET", "/api/models")).empty());
   // A query over the limit answers 413 at once.
   const Response large = server.request("POST", "/api/query", obj_text(make_icosphere(2)));
