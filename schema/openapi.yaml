@@ -191,6 +191,11 @@ components:
           type: array
           items:
             type: number
+        pmi:
+          type: array
+          description: only in the ao answer, for models stored with it; polygonal mutual information I(o,V) (5.2) at the vertices
+          items:
+            type: number
 paths:
   /healthz:
     get:
@@ -356,6 +361,11 @@ paths:
                     type: array
                     items:
                       type: number
+                  unstability:
+                    type: array
+                    description: viewpoint unstability U(v) (3.10), one per viewpoint; absent for models stored without it
+                    items:
+                      type: number
         "404":
           $ref: "#/components/responses/Error"
   /api/models/{id}/views:
@@ -390,6 +400,18 @@ paths:
                           type: number
                         ratio:
                           type: number
+                  tours:
+                    type: object
+                    description: guided (4.2.1) and exploratory (4.2.2) tours as viewpoint ids; absent for models stored without them
+                    properties:
+                      guided:
+                        type: array
+                        items:
+                          type: integer
+                      exploratory:
+                        type: array
+                        items:
+                          type: integer
         "404":
           $ref: "#/components/responses/Error"
   /api/models/{id}/thumbnail.png:

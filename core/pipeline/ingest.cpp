@@ -1,6 +1,7 @@
 #include "pipeline/ingest.h"
 
 #include "channel/channel_analysis.h"
+#include "channel/reversed_channel.h"
 #include "common/error.h"
 #include "mesh/adjacency.h"
 #include "occlusion/information_ambient_occlusion.h"
@@ -8,6 +9,7 @@
 #include "render/render_view.h"
 #include "saliency/mesh_saliency.h"
 #include "selection/best_views.h"
+#include "selection/tours.h"
 #include "similarity/prefilter_features.h"
 #include "visibility/camera.h"
 #include "visibility/embree_scene.h"
@@ -46,6 +48,14 @@ std::vector<BestView> best_views_of(const ChannelAnalysis& analysis,
     views.push_back({view.id, analysis.sphere.positions[view.id], view.vmi_merged, view.ratio});
   }
   return views;
+}
+
+std::vector<double> unstability_of(const ChannelAnalysis& analysis) {
+  std::vector<double> unstability(analysis.sphere.size());
+  for (std::size_t v = 0; v < unstability.size(); ++v) {
+    unstability[v] = viewpoint_unstability(analysis.channel, analysis.sphere, v);
+  }
+  return unstability;
 }
 
 std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int size) {
@@ -100,6 +110,15 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
 
   // What the web client shows: best views, a thumbnail from the best one, per-vertex fields.
   result.best_views = best_views_of(analysis, settings);
+  if (!result.best_views.empty()) {
+    std::vector<std::uint32_t> best;
+    for (const BestView& view : result.best_views) best.push_back(view.viewpoint);
+    result.guided_tour = guided_tour(analysis.channel, analysis.sphere, best).path;
+    ExploratoryTourSettings exploratory;
+    exploratory.ratio_threshold = settings.best_view_ratio;
+    result.exploratory_tour = exploratory_tour(analysis.channel, analysis.sphere, exploratory).path;
+  }
+  result.unstability_sphere = unstability_of(analysis);
   report(progress, 0.8);
   if (!result.best_views.empty()) {
     result.thumbnail_png =
@@ -109,6 +128,8 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
   result.vertex_saliency = area_weighted_vertex_values(mesh, polygon_saliency);
   result.vertex_ao =
       area_weighted_vertex_values(mesh, information_ambient_occlusion(analysis.channel));
+  result.vertex_pmi =
+      area_weighted_vertex_values(mesh, polygonal_mutual_information(analysis.channel));
   report(progress, 1.0);
   return result;
 }

@@ -22,15 +22,16 @@
 namespace vp {
 
 struct IngestSettings {
-  LoadOptions load;              ///< triangle limit
-  ChannelSettings channel;       ///< viewpoints (642), visibility estimator, image, p(V)
-  int best_view_count = 6;       ///< at most this many best views
-  double best_view_ratio = 0.1;  ///< stop when I(v^,O)/I(V,O) falls below
-  int thumbnail_size = 256;      ///< thumbnail width = height, pixels
+  LoadOptions load;         ///< triangle limit
+  ChannelSettings channel;  ///< viewpoints (642), visibility estimator, image, p(V)
+  int best_view_count = 6;  ///< at most this many best views
+  /// Best views, and the exploratory tour, stop when I(v^,O)/I(V,O) falls below this.
+  double best_view_ratio = 0.1;
+  int thumbnail_size = 256;  ///< thumbnail width = height, pixels
   /// How queries compare descriptors; the prefilter features are normalized and weighted the same
   /// way.
   SimilaritySettings similarity;
-  bool descriptors_only = false;  ///< skip best views, thumbnail and per-vertex values (queries)
+  bool descriptors_only = false;  ///< skip best views, thumbnail, tours and per-vertex values
 };
 
 struct MeshSummary {
@@ -61,8 +62,12 @@ struct ModelAnalysis {
   std::vector<double> features;         ///< prefilter features (similarity/prefilter_features.h)
   std::vector<BestView> best_views;
   std::vector<std::uint8_t> thumbnail_png;
-  std::vector<double> vertex_saliency;  ///< #V mesh saliency at the vertices (area-weighted)
-  std::vector<double> vertex_ao;        ///< #V information-theoretic AO at the vertices
+  std::vector<double> vertex_saliency;     ///< #V mesh saliency at the vertices (area-weighted)
+  std::vector<double> vertex_ao;           ///< #V information-theoretic AO at the vertices
+  std::vector<double> unstability_sphere;  ///< #N viewpoint unstability U(v), eq. (3.10)
+  std::vector<std::uint32_t> guided_tour;  ///< viewpoint ids of the guided tour (4.2.1)
+  std::vector<std::uint32_t> exploratory_tour;  ///< viewpoint ids of the exploratory tour (4.2.2)
+  std::vector<double> vertex_pmi;  ///< #V polygonal mutual information I(o,V) (5.2), area-weighted
 };
 
 /// Called on the calling thread between stages with the fraction done (0..1); it may throw to

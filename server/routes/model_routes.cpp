@@ -88,8 +88,13 @@ Response vertex_values_response(const RouteCall& call, Services& services, const
   const ModelRecord model = existing_model(call, services);
   const auto values = services.store.vertex_values(model.id, kind);
   if (!values) throw HttpError(404, "not_found", std::string("no ") + kind + " for " + model.id);
-  return json_response(
-      200, {{"id", model.id}, {"kind", kind}, {"vertices", values->size()}, {"values", *values}});
+  nlohmann::json answer = {
+      {"id", model.id}, {"kind", kind}, {"vertices", values->size()}, {"values", *values}};
+  // The AO answer also carries PMI I(o,V) at the vertices, when the model was stored with it.
+  if (std::string_view(kind) == "ao") {
+    if (const auto pmi = services.store.vertex_values(model.id, "pmi")) answer["pmi"] = *pmi;
+  }
+  return json_response(200, answer);
 }
 
 }  // namespace
@@ -173,12 +178,17 @@ Response get_descriptor(const RouteCall& call, Services& services) {
       make_viewpoint_sphere(level_for_viewpoint_count(descriptor->vmi_sphere.size()));
   nlohmann::json positions = nlohmann::json::array();
   for (const Vec3& p : sphere.positions) positions.push_back({p.x, p.y, p.z});
-  return json_response(200, {{"id", model.id},
-                             {"viewpoints", descriptor->vmi_sphere.size()},
-                             {"positions", positions},
-                             {"vmi", descriptor->vmi_sphere},
-                             {"saliency", descriptor->saliency_sphere},
-                             {"features", descriptor->features}});
+  nlohmann::json answer = {{"id", model.id},
+                           {"viewpoints", descriptor->vmi_sphere.size()},
+                           {"positions", positions},
+                           {"vmi", descriptor->vmi_sphere},
+                           {"saliency", descriptor->saliency_sphere},
+                           {"features", descriptor->features}};
+  // Models stored before unstability was computed answer without it.
+  if (const auto unstability = services.store.viewpoint_values(model.id, "unstability")) {
+    answer["unstability"] = *unstability;
+  }
+  return json_response(200, answer);
 }
 
 Response get_views(const RouteCall& call, Services& services) {
@@ -190,7 +200,12 @@ Response get_views(const RouteCall& call, Services& services) {
                      {"vmi_merged", view.vmi_merged},
                      {"ratio", view.ratio}});
   }
-  return json_response(200, {{"id", model.id}, {"I_VO", model.totals.I_VO}, {"views", views}});
+  nlohmann::json answer = {{"id", model.id}, {"I_VO", model.totals.I_VO}, {"views", views}};
+  // Models stored before tours were computed (or that no viewpoint sees) answer without them.
+  const auto guided = services.store.tour(model.id, "guided");
+  const auto exploratory = services.store.tour(model.id, "exploratory");
+  if (guided && exploratory) answer["tours"] = {{"guided", *guided}, {"exploratory", *exploratory}};
+  return json_response(200, answer);
 }
 
 Response get_thumbnail(const RouteCall& call, Services& services) {

@@ -174,6 +174,27 @@ std::optional<std::vector<double>> Store::vertex_values(const std::string& id,
   return blob_to_doubles(s.column_blob(0));
 }
 
+std::optional<std::vector<double>> Store::viewpoint_values(const std::string& id,
+                                                           const std::string& kind) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT vals FROM viewpoint_values WHERE model_id = ? AND kind = ?");
+  s.bind(1, id).bind(2, kind);
+  if (!s.step()) return std::nullopt;
+  return blob_to_doubles(s.column_blob(0));
+}
+
+std::optional<std::vector<std::uint32_t>> Store::tour(const std::string& id,
+                                                      const std::string& kind) {
+  std::lock_guard lock(mutex_);
+  auto s =
+      db_.prepare("SELECT viewpoint_id FROM tours WHERE model_id = ? AND kind = ? ORDER BY step");
+  s.bind(1, id).bind(2, kind);
+  std::vector<std::uint32_t> path;
+  while (s.step()) path.push_back(static_cast<std::uint32_t>(s.column_int(0)));
+  if (path.empty()) return std::nullopt;
+  return path;
+}
+
 JobRecord Store::create_job(const std::string& model_id, const std::string& name,
                             const std::string& content_hash, const std::string& format_hint,
                             std::span<const std::byte> upload) {
@@ -324,6 +345,32 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
     s.reset();
     s.bind(1, m.id).bind(2, std::string_view("ao"));
     s.bind_blob(3, doubles_to_blob(analysis.vertex_ao)).run();
+    if (!analysis.vertex_pmi.empty()) {
+      s.reset();
+      s.bind(1, m.id).bind(2, std::string_view("pmi"));
+      s.bind_blob(3, doubles_to_blob(analysis.vertex_pmi)).run();
+    }
+  }
+  if (!analysis.unstability_sphere.empty()) {
+    db_.prepare("INSERT INTO viewpoint_values (model_id, kind, vals) VALUES (?, ?, ?)")
+        .bind(1, m.id)
+        .bind(2, std::string_view("unstability"))
+        .bind_blob(3, doubles_to_blob(analysis.unstability_sphere))
+        .run();
+  }
+  {
+    auto s =
+        db_.prepare("INSERT INTO tours (model_id, kind, step, viewpoint_id) VALUES (?, ?, ?, ?)");
+    const std::pair<std::string_view, const std::vector<std::uint32_t>*> tours[] = {
+        {"guided", &analysis.guided_tour}, {"exploratory", &analysis.exploratory_tour}};
+    for (const auto& [kind, path] : tours) {
+      for (std::size_t step = 0; step < path->size(); ++step) {
+        s.reset();
+        s.bind(1, m.id).bind(2, kind).bind(3, static_cast<std::int64_t>(step));
+        s.bind(4, static_cast<std::int64_t>((*path)[step]));
+        s.run();
+      }
+    }
   }
   db_.prepare(
          "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "

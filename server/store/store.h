@@ -71,8 +71,13 @@ class Store {
   std::vector<BestView> best_views(const std::string& id);
   std::optional<std::vector<std::byte>> thumbnail(const std::string& id);
   std::optional<std::vector<std::byte>> original_file(const std::string& id);
-  /// kind: "saliency" or "ao".
+  /// kind: "saliency", "ao" or "pmi".
   std::optional<std::vector<double>> vertex_values(const std::string& id, const std::string& kind);
+  /// kind: "unstability".
+  std::optional<std::vector<double>> viewpoint_values(const std::string& id,
+                                                      const std::string& kind);
+  /// kind: "guided" or "exploratory"; the viewpoint ids in tour order.
+  std::optional<std::vector<std::uint32_t>> tour(const std::string& id, const std::string& kind);
 
   // Jobs.
   /// A new pending job holding the upload.

@@ -1,9 +1,14 @@
 // Handlers through the router, without sockets, on :memory: databases with real (small) ingestion.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "mesh/procedural.h"
 #include "server_fixture.h"
+#include "sphere/viewpoint_sphere.h"
+#include "store/database.h"
+#include "support/test_paths.h"
 
 namespace vp::server::test {
 namespace {
@@ -64,6 +69,25 @@ TEST(Routes, UploadIngestQueryDelete) {
     EXPECT_LE(views["views"][i]["vmi_merged"].get<double>(),
               views["views"][i - 1]["vmi_merged"].get<double>() + 1e-12);
   }
+  // Tours step between sphere neighbours, never revisit a viewpoint; the guided one starts at the
+  // best view.
+  const ViewpointSphere sphere = make_viewpoint_sphere(level_for_viewpoint_count(162));
+  ASSERT_TRUE(views.contains("tours"));
+  for (const char* kind : {"guided", "exploratory"}) {
+    const auto path = views["tours"][kind].get<std::vector<std::uint32_t>>();
+    ASSERT_FALSE(path.empty()) << kind;
+    EXPECT_EQ(std::set<std::uint32_t>(path.begin(), path.end()).size(), path.size()) << kind;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      ASSERT_LT(path[k], sphere.size());
+      const auto& around = sphere.neighbours[path[k - 1]];
+      EXPECT_NE(std::find(around.begin(), around.end(), path[k]), around.end())
+          << kind << " step " << k;
+    }
+  }
+  EXPECT_EQ(views["tours"]["guided"][0], views["views"][0]["viewpoint"]);
+  // Unstability U(v) (3.10): one mean of divergences per viewpoint, so none negative.
+  ASSERT_EQ(descriptor["unstability"].size(), 162u);
+  for (const auto& value : descriptor["unstability"]) EXPECT_GE(value.get<double>(), 0.0);
   const Response thumbnail = server.request("GET", "/api/models/" + id + "/thumbnail.png");
   EXPECT_EQ(thumbnail.content_type, "image/png");
   EXPECT_EQ(thumbnail.body.substr(1, 3), "PNG");
@@ -74,6 +98,12 @@ TEST(Routes, UploadIngestQueryDelete) {
     EXPECT_GE(value.get<double>(), 0.0);
     EXPECT_LE(value.get<double>(), 1.0);
   }
+  // PMI I(o,V) at the vertices: a KL divergence per polygon, area-averaged, so never negative;
+  // a torus seen from around is not seen the same from everywhere, so the values differ.
+  const auto pmi = ao["pmi"].get<std::vector<double>>();
+  ASSERT_EQ(pmi.size(), model["mesh"]["vertices"].get<std::size_t>());
+  for (const double value : pmi) EXPECT_GE(value, 0.0);
+  EXPECT_GT(*std::max_element(pmi.begin(), pmi.end()), *std::min_element(pmi.begin(), pmi.end()));
   EXPECT_EQ(server.request("GET", "/api/models/" + id + "/mesh").body, torus);
   EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 1u);
 
@@ -131,6 +161,27 @@ TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
       server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=html");
   EXPECT_NE(html.body.find("data:image/png;base64,"), std::string::npos);  // thumbnails embedded
   EXPECT_EQ(body(server.request("GET", "/api/reports/dissimilarity?ids=all"))["models"].size(), 4u);
+}
+
+TEST(Routes, ModelsStoredWithoutToursUnstabilityOrPmiStillAnswer) {
+  const auto path = (vp::test::temporary_directory("routes") / "older.db").string();
+  ServerFixture server(small_settings(), path);
+  const std::string id = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
+  {
+    // What a model stored before migration 002 has: none of its rows.
+    Database other(path);
+    other.execute("DELETE FROM tours; DELETE FROM viewpoint_values;");
+    other.execute("DELETE FROM vertex_values WHERE kind = 'pmi'");
+  }
+  const json views = body(server.request("GET", "/api/models/" + id + "/views"));
+  EXPECT_FALSE(views["views"].empty());
+  EXPECT_FALSE(views.contains("tours"));
+  const json descriptor = body(server.request("GET", "/api/models/" + id + "/descriptor"));
+  EXPECT_EQ(descriptor["vmi"].size(), 162u);
+  EXPECT_FALSE(descriptor.contains("unstability"));
+  const json ao = body(server.request("GET", "/api/models/" + id + "/ao"));
+  EXPECT_FALSE(ao["values"].empty());
+  EXPECT_FALSE(ao.contains("pmi"));
 }
 
 TEST(Routes, SameContentTwiceReturnsTheExistingModel) {

@@ -25,6 +25,10 @@ ModelAnalysis small_analysis(std::size_t viewpoints) {
   a.thumbnail_png = {0x89, 'P', 'N', 'G'};
   a.vertex_saliency = std::vector<double>(8, 0.5);
   a.vertex_ao = std::vector<double>(8, 0.25);
+  a.vertex_pmi = std::vector<double>(8, 0.125);
+  a.unstability_sphere = std::vector<double>(viewpoints, 0.75);
+  a.guided_tour = {3, 1, 7};
+  a.exploratory_tour = {3, 4};
   return a;
 }
 
@@ -51,6 +55,30 @@ TEST(Migrations, AFailingMigrationLeavesNoTrace) {
   EXPECT_THROW(apply_migrations(db, broken), Error);
   EXPECT_EQ(schema_version(db), 1);
   EXPECT_THROW(db.prepare("SELECT * FROM b"), Error);  // rolled back with its migration
+}
+
+TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
+  const auto path = (vp::test::temporary_directory("store") / "v1.db").string();
+  {
+    Database db(path);
+    EXPECT_EQ(apply_migrations(db, embedded_migrations().first(1)), 1);
+    db.execute(
+        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
+        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
+        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
+        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    db.prepare("INSERT INTO vertex_values (model_id, kind, vals) VALUES (?, 'ao', ?)")
+        .bind(1, std::string_view("0123456789abcdef"))
+        .bind_blob(2, doubles_to_blob(std::vector<double>(8, 0.25)))
+        .run();
+  }
+  Store store(path);  // applies 002, which rebuilds vertex_values
+  EXPECT_EQ(*store.vertex_values("0123456789abcdef", "ao"), std::vector<double>(8, 0.25));
+  EXPECT_FALSE(store.vertex_values("0123456789abcdef", "pmi"));
+  EXPECT_FALSE(store.viewpoint_values("0123456789abcdef", "unstability"));
+  EXPECT_FALSE(store.tour("0123456789abcdef", "guided"));
+  EXPECT_TRUE(store.delete_model("0123456789abcdef"));  // the rebuilt table still cascades
+  EXPECT_FALSE(store.vertex_values("0123456789abcdef", "ao"));
 }
 
 TEST(Transaction, RollsBackUnlessCommitted) {
@@ -113,6 +141,10 @@ TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
   EXPECT_EQ(store.thumbnail(model->id)->size(), 4u);
   EXPECT_EQ(*store.original_file(model->id), file);
   EXPECT_EQ(*store.vertex_values(model->id, "ao"), analysis.vertex_ao);
+  EXPECT_EQ(*store.vertex_values(model->id, "pmi"), analysis.vertex_pmi);
+  EXPECT_EQ(*store.viewpoint_values(model->id, "unstability"), analysis.unstability_sphere);
+  EXPECT_EQ(*store.tour(model->id, "guided"), analysis.guided_tour);
+  EXPECT_EQ(*store.tour(model->id, "exploratory"), analysis.exploratory_tour);
   const auto done = store.find_job(job.id);
   EXPECT_EQ(done->state, JobState::done);
   EXPECT_EQ(done->progress, 1.0);
@@ -160,6 +192,9 @@ TEST(Store, DeleteRemovesEveryRow) {
   EXPECT_FALSE(store.thumbnail("0123456789abcdef"));
   EXPECT_FALSE(store.original_file("0123456789abcdef"));
   EXPECT_FALSE(store.vertex_values("0123456789abcdef", "saliency"));
+  EXPECT_FALSE(store.vertex_values("0123456789abcdef", "pmi"));
+  EXPECT_FALSE(store.viewpoint_values("0123456789abcdef", "unstability"));
+  EXPECT_FALSE(store.tour("0123456789abcdef", "guided"));
   EXPECT_TRUE(store.best_views("0123456789abcdef").empty());
   EXPECT_TRUE(store.all_features().empty());
 }
