@@ -276,12 +276,11 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
       await page.click('#tour-stop');
       await page.locator('#viewer[data-tour="best-stopped"]').waitFor();
     }
-    // The thesis's guided and exploratory tours, when the server gives them.
+    // The thesis's guided and exploratory tours: the server computes both at ingestion.
     for (const name of ['guided', 'exploratory']) {
-      if (await page.locator(`#tour-${name}`).isEnabled()) {
-        await page.click(`#tour-${name}`);
-        await page.locator(`#viewer[data-tour="${name}-done"]`).waitFor({ timeout: 120000 });
-      }
+      assert.ok(await page.locator(`#tour-${name}`).isEnabled(), `the ${name} tour is offered`);
+      await page.click(`#tour-${name}`);
+      await page.locator(`#viewer[data-tour="${name}-done"]`).waitFor({ timeout: 120000 });
     }
   });
 
