@@ -50,23 +50,6 @@ std::size_t model_count(const ServerProcess& server) {
   return models.is_array() ? models.size() : 0;
 }
 
-// The answer to raw bytes sent on a fresh connection, read until the server closes it.
-std::string raw_exchange(unsigned short port, const std::string& bytes) {
-  asio::io_context io;
-  asio::ip::tcp::socket socket(io);
-  socket.connect({asio::ip::make_address("127.0.0.1"), port});
-  asio::write(socket, asio::buffer(bytes));
-  std::string answer;
-  boost::system::error_code ec;
-  char buffer[4096];
-  for (;;) {
-    const std::size_t n = socket.read_some(asio::buffer(buffer), ec);
-    if (ec) break;
-    answer.append(buffer, n);
-  }
-  return answer;
-}
-
 // Rows of every table of the database (read while the server runs: it uses WAL), and the jobs
 // that still hold an upload.
 std::map<std::string, long> table_rows(const std::string& path) {

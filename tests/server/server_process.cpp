@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <boost/asio.hpp>
 #include <cstdio>
 #include <stdexcept>
 
@@ -86,6 +87,23 @@ vp::cli::HttpReply ServerProcess::del(const std::string& target, const std::stri
   auto call = vp::cli::make_call("DELETE", target);
   call.api_key = api_key;
   return vp::cli::http_request(address(), call);
+}
+
+std::string raw_exchange(unsigned short port, const std::string& bytes) {
+  namespace asio = boost::asio;
+  asio::io_context io;
+  asio::ip::tcp::socket socket(io);
+  socket.connect({asio::ip::make_address("127.0.0.1"), port});
+  asio::write(socket, asio::buffer(bytes));
+  std::string answer;
+  boost::system::error_code ec;
+  char buffer[4096];
+  for (;;) {
+    const std::size_t n = socket.read_some(asio::buffer(buffer), ec);
+    if (ec) break;
+    answer.append(buffer, n);
+  }
+  return answer;
 }
 
 }  // namespace vp::server::test

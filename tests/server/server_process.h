@@ -39,4 +39,8 @@ class ServerProcess {
 /// Settings that keep ingestion fast in tests.
 std::vector<std::string> small_server_args(const std::string& database);
 
+/// Sends raw bytes on a fresh loopback connection to `port` and returns whatever the server answers
+/// until it closes the connection.
+std::string raw_exchange(unsigned short port, const std::string& bytes);
+
 }  // namespace vp::server::test

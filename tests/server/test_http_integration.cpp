@@ -45,23 +45,6 @@ std::string upload(const ServerProcess& server, const std::string& obj, const st
   return accepted["id"];
 }
 
-/// Sends raw bytes on a fresh connection and returns whatever the server answers until it closes.
-std::string raw_exchange(unsigned short port, const std::string& bytes) {
-  asio::io_context io;
-  asio::ip::tcp::socket socket(io);
-  socket.connect({asio::ip::make_address("127.0.0.1"), port});
-  asio::write(socket, asio::buffer(bytes));
-  std::string answer;
-  boost::system::error_code ec;
-  char buffer[4096];
-  for (;;) {
-    const std::size_t n = socket.read_some(asio::buffer(buffer), ec);
-    if (ec) break;
-    answer.append(buffer, n);
-  }
-  return answer;
-}
-
 std::string temp_db(const std::string& tag) {
   return (vp::test::temporary_directory(tag) / "viewpoint.db").string();
 }
