@@ -14,14 +14,12 @@ std::vector<double> normalize_rows(ProjectedAreas& rows) {
   const std::size_t n = rows.viewpoint_count();
   std::vector<double> totals(n, 0.0);
   for (std::size_t v = 0; v < n; ++v) {
+    const std::span<float> areas = rows.mutable_row_areas(v);
     double total = 0;
-    for (std::uint64_t k = rows.row_offsets[v]; k < rows.row_offsets[v + 1]; ++k)
-      total += rows.areas[k];
+    for (const float a : areas) total += a;
     totals[v] = total;
     if (total > 0) {
-      for (std::uint64_t k = rows.row_offsets[v]; k < rows.row_offsets[v + 1]; ++k) {
-        rows.areas[k] = static_cast<float>(rows.areas[k] / total);
-      }
+      for (float& a : areas) a = static_cast<float>(a / total);
     }
   }
   return totals;
@@ -58,8 +56,7 @@ ViewpointChannel build(ProjectedAreas areas, std::span<const double> importance,
   channel.view_area = normalize_rows(areas);
   channel.visible_count.resize(areas.viewpoint_count());
   for (std::size_t v = 0; v < areas.viewpoint_count(); ++v) {
-    channel.visible_count[v] =
-        static_cast<std::uint32_t>(areas.row_offsets[v + 1] - areas.row_offsets[v]);
+    channel.visible_count[v] = static_cast<std::uint32_t>(areas.row_size(v));
   }
   const double seen = std::accumulate(channel.view_area.begin(), channel.view_area.end(), 0.0);
   if (!(seen > 0)) throw Error(ErrorCode::bad_input, "no viewpoint sees the mesh");

@@ -1,1 +1,1 @@
-vp_stage(common SOURCES error.cpp)
+vp_stage(common SOURCES error.cpp huge_pages.cpp)

@@ -11,15 +11,23 @@
 
 namespace vp {
 
-/// Dense per-thread accumulator over triangles, reused across viewpoints. Rows are read out by one
-/// sequential scan, which is cheaper than keeping and sorting a list of touched ids (measured: the
-/// sort cost ~13% of the channel time at 60k triangles) and keeps the hot array half the size in
-/// float.
+/// Dense per-thread accumulator over triangles, reused across viewpoints. A flag per cache line of
+/// `area` marks the lines a viewpoint touched, so reading a row out scans only those (a view of a
+/// 1M-triangle mesh touches about a tenth of them) instead of the whole array; float halves the
+/// hot array.
 struct RowAccumulator {
-  std::vector<float> area;  ///< #F projected areas of the current viewpoint
+  static constexpr unsigned kLineShift = 4;  ///< 16 floats: one 64-byte cache line
+  std::vector<float> area;                   ///< #F projected areas of the current viewpoint
+  std::vector<std::uint8_t> touched;         ///< one flag per line of `area`
+  std::size_t additions = 0;                 ///< bounds the row's size
 
-  explicit RowAccumulator(std::size_t triangle_count) : area(triangle_count, 0.0f) {}
-  void add(std::uint32_t triangle, double value) { area[triangle] += static_cast<float>(value); }
+  explicit RowAccumulator(std::size_t triangle_count)
+      : area(triangle_count, 0.0f), touched((triangle_count >> kLineShift) + 1, 0) {}
+  void add(std::uint32_t triangle, double value) {
+    area[triangle] += static_cast<float>(value);
+    touched[triangle >> kLineShift] = 1;
+    ++additions;
+  }
 };
 
 /// Image estimator: every hit pixel adds its solid angle (`pixel_omega`, row-major) to its

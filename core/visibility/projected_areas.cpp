@@ -4,13 +4,38 @@
 
 namespace vp {
 
-void append_row(ProjectedAreas& matrix, std::span<const std::uint32_t> triangles,
-                std::span<const float> areas) {
+ProjectedAreas::ProjectedAreas(std::size_t triangles, std::vector<RowSlice> rows,
+                               std::vector<RowArena> storage)
+    : triangle_count(triangles), rows_(std::move(rows)), storage_(std::move(storage)) {}
+
+ProjectedAreas::ProjectedAreas(const ProjectedAreas& other)
+    : triangle_count(other.triangle_count), view_solid_angle(other.view_solid_angle) {
+  storage_.emplace_back();
+  rows_.reserve(other.rows_.size());
+  for (const RowSlice& row : other.rows_) {
+    rows_.push_back(storage_.back().append(row.triangles, row.areas, row.size));
+  }
+}
+
+ProjectedAreas& ProjectedAreas::operator=(const ProjectedAreas& other) {
+  if (this != &other) *this = ProjectedAreas(other);
+  return *this;
+}
+
+std::size_t ProjectedAreas::nonzero_count() const {
+  std::size_t total = 0;
+  for (const RowSlice& row : rows_) total += row.size;
+  return total;
+}
+
+void ProjectedAreas::append_row(std::span<const std::uint32_t> triangles,
+                                std::span<const float> areas) {
   VP_CHECK(triangles.size() == areas.size());
-  if (matrix.row_offsets.empty()) matrix.row_offsets.push_back(0);
-  matrix.triangles.insert(matrix.triangles.end(), triangles.begin(), triangles.end());
-  matrix.areas.insert(matrix.areas.end(), areas.begin(), areas.end());
-  matrix.row_offsets.push_back(matrix.triangles.size());
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    VP_CHECK(triangles[k] < triangle_count && (k == 0 || triangles[k - 1] < triangles[k]));
+  }
+  if (storage_.empty()) storage_.emplace_back();
+  rows_.push_back(storage_.back().append(triangles.data(), areas.data(), triangles.size()));
 }
 
 }  // namespace vp

@@ -11,35 +11,35 @@
 #include "visibility/camera.h"
 #include "visibility/embree_scene.h"
 #include "visibility/estimators.h"
+#include "visibility/row_arena.h"
 
 namespace vp {
 
 namespace {
 
-struct SparseRow {
-  std::vector<std::uint32_t> triangles;
-  std::vector<float> areas;
-};
-
-// Moves the accumulator's nonzero entries, in triangle order, into a sparse row and clears it.
-SparseRow take_row(RowAccumulator& acc) {
+// Moves the accumulator's nonzero entries, in triangle order, into the arena and clears it. One
+// pass over the touched lines, written straight into room that bounds the row's size.
+RowSlice take_row(RowAccumulator& acc, RowArena& arena) {
+  const std::size_t capacity = std::min(acc.additions, acc.area.size());
+  const RowSlice out = arena.reserve(capacity);
   float* area = acc.area.data();
-  const auto n = static_cast<std::uint32_t>(acc.area.size());
-  std::size_t count = 0;
-  for (std::uint32_t t = 0; t < n; ++t) count += area[t] > 0.0f;
-  SparseRow row;  // sized exactly: growing it would copy (page faults showed in profiles)
-  row.triangles.resize(count);
-  row.areas.resize(count);
+  const std::size_t n = acc.area.size();
   std::size_t k = 0;
-  for (std::uint32_t t = 0; t < n && k < count; ++t) {
-    if (area[t] > 0.0f) {
-      row.triangles[k] = t;
-      row.areas[k] = area[t];
+  for (std::size_t line = 0; line < acc.touched.size(); ++line) {
+    if (!acc.touched[line]) continue;
+    acc.touched[line] = 0;
+    const std::size_t end = std::min(n, (line + 1) << RowAccumulator::kLineShift);
+    for (std::size_t t = line << RowAccumulator::kLineShift; t < end; ++t) {
+      if (area[t] > 0.0f) {
+        out.triangles[k] = static_cast<std::uint32_t>(t);
+        out.areas[k] = area[t];
+        ++k;
+      }
       area[t] = 0.0f;
-      ++k;
     }
   }
-  return row;
+  acc.additions = 0;
+  return arena.commit(k);
 }
 
 void validate_settings(const VisibilitySettings& s) {
@@ -72,12 +72,14 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
 
   tbb::enumerable_thread_specific<RowAccumulator> accumulators(
       [&] { return RowAccumulator(mesh.triangles.size()); });
-  std::vector<SparseRow> rows(n);
+  tbb::enumerable_thread_specific<RowArena> arenas;
+  std::vector<RowSlice> rows(n);
   std::atomic<std::size_t> done{0};
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         set_flush_denormals();
         auto& acc = accumulators.local();
+        auto& arena = arenas.local();
         for (std::size_t v = r.begin(); v < r.end(); ++v) {
           if (settings.estimator == Estimator::image) {
             const Camera camera =
@@ -86,23 +88,16 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
           } else {
             accumulate_object_row(scene.scene(), mesh, order, sphere.positions[v], grid, acc);
           }
-          rows[v] = take_row(acc);
+          rows[v] = take_row(acc, arena);
           const std::size_t finished = ++done;
           if (progress) progress(finished, n);
         }
       });
 
-  ProjectedAreas out;
-  out.triangle_count = mesh.triangles.size();
+  std::vector<RowArena> storage;
+  for (auto& arena : arenas) storage.push_back(std::move(arena));
+  ProjectedAreas out(mesh.triangles.size(), std::move(rows), std::move(storage));
   out.view_solid_angle = image_solid_angle(reference);
-  std::size_t total = 0;
-  for (const auto& row : rows) total += row.triangles.size();
-  out.triangles.reserve(total);
-  out.areas.reserve(total);
-  for (auto& row : rows) {
-    append_row(out, row.triangles, row.areas);
-    row = SparseRow{};  // free as we go: peak memory stays near one copy
-  }
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "bench_support.h"
 
+#include <time.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -9,6 +11,12 @@ namespace vp::bench {
 double now_seconds() {
   using clock = std::chrono::steady_clock;
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double peak_memory_mib() {

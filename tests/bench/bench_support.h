@@ -9,6 +9,8 @@ namespace vp::bench {
 
 /// Seconds since an arbitrary start (steady clock).
 double now_seconds();
+/// CPU seconds used by every thread of this process so far (user + system).
+double process_cpu_seconds();
 /// Peak resident set size of this process so far, in MiB (VmHWM).
 double peak_memory_mib();
 /// Resets the peak RSS counter where the kernel allows it (writes /proc/self/clear_refs); false if

@@ -140,7 +140,7 @@ void million_triangles(const std::string& name, const Mesh& mesh) {
       "  image 640x480, 642 viewpoints: channel %.1f s, per-vertex IT AO %.2f s (%zu values), "
       "mesh saliency %.2f s, peak memory %.0f MiB (%zu nonzeros)\n",
       channel_seconds, ao_seconds, vertex_ao.size(), saliency_seconds, bench::peak_memory_mib(),
-      analysis.channel.conditional.triangles.size());
+      analysis.channel.conditional.nonzero_count());
   const EmbreeScene scene(mesh);
   HemisphereSettings hemisphere;
   hemisphere.rays_per_triangle = 16;

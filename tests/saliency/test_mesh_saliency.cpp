@@ -55,17 +55,18 @@ TEST(PolygonalDissimilarity, IsSymmetricAndZeroForProportionalColumns) {
   ProjectedAreas areas;
   areas.triangle_count = 3;
   areas.view_solid_angle = 1;
-  areas.row_offsets = {0};
   const float rows[4][3] = {
       {0.2f, 0.1f, 0.3f}, {0.4f, 0.2f, 0.0f}, {0.0f, 0.0f, 0.5f}, {0.6f, 0.3f, 0.1f}};
   for (const auto& row : rows) {
+    std::vector<std::uint32_t> triangles;
+    std::vector<float> values;
     for (std::uint32_t o = 0; o < 3; ++o) {
       if (row[o] > 0) {
-        areas.triangles.push_back(o);
-        areas.areas.push_back(row[o]);
+        triangles.push_back(o);
+        values.push_back(row[o]);
       }
     }
-    areas.row_offsets.push_back(areas.triangles.size());
+    areas.append_row(triangles, values);
   }
   const ViewpointChannel channel = make_channel(areas, InputDistribution::uniform);
   EXPECT_NEAR(polygonal_dissimilarity_js(channel, 0, 1), 0.0, 1e-7);

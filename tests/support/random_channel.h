@@ -3,6 +3,7 @@
 // a random subset of the triangles with random solid angles.
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "visibility/projected_areas.h"
 
@@ -17,16 +18,19 @@ inline ProjectedAreas random_projected_areas(std::size_t viewpoints, std::size_t
   ProjectedAreas areas;
   areas.triangle_count = triangles;
   areas.view_solid_angle = 1.0;
-  areas.row_offsets.push_back(0);
+  std::vector<std::uint32_t> row_triangles;
+  std::vector<float> row_areas;
   for (std::size_t v = 0; v < viewpoints; ++v) {
+    row_triangles.clear();
+    row_areas.clear();
     const std::size_t forced =
         static_cast<std::size_t>(unit(random) * static_cast<double>(triangles));
     for (std::size_t o = 0; o < triangles; ++o) {
       if (o != forced && unit(random) >= density) continue;
-      areas.triangles.push_back(static_cast<std::uint32_t>(o));
-      areas.areas.push_back(static_cast<float>(0.001 + 0.099 * unit(random)));
+      row_triangles.push_back(static_cast<std::uint32_t>(o));
+      row_areas.push_back(static_cast<float>(0.001 + 0.099 * unit(random)));
     }
-    areas.row_offsets.push_back(areas.triangles.size());
+    areas.append_row(row_triangles, row_areas);
   }
   return areas;
 }
