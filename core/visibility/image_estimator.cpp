@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
 #include "visibility/estimators.h"
@@ -13,6 +14,11 @@ void accumulate_image_row(RTCScene scene, const Camera& camera,
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[16];
   int pixel_of_lane[16];
+  // The hits of one packet are added while the next packet is traced: their accumulator lines are
+  // prefetched first, so the misses overlap Embree's traversal instead of stalling on each add.
+  std::uint32_t pending_triangle[16];
+  float pending_value[16];
+  int pending = 0;
   const float ox = static_cast<float>(camera.eye.x), oy = static_cast<float>(camera.eye.y),
               oz = static_cast<float>(camera.eye.z);
   // 4x4 pixel tiles: one coherent packet each.
@@ -40,13 +46,25 @@ void accumulate_image_row(RTCScene scene, const Camera& camera,
         packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
       }
       rtcIntersect16(valid, scene, &context, &packet);
+      for (int k = 0; k < pending; ++k) row.add(pending_triangle[k], pending_value[k]);
+      pending = 0;
       for (int lane = 0; lane < 16; ++lane) {
         if (valid[lane] && packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) {
-          row.add(packet.hit.primID[lane], pixel_omega[pixel_of_lane[lane]]);
+          const std::uint32_t triangle = packet.hit.primID[lane];
+          const float value = pixel_omega[pixel_of_lane[lane]];
+          if (pending > 0 && pending_triangle[pending - 1] == triangle) {
+            pending_value[pending - 1] += value;  // neighbouring pixels often share a triangle
+            continue;
+          }
+          __builtin_prefetch(row.area.data() + triangle, 1);
+          pending_triangle[pending] = triangle;
+          pending_value[pending] = value;
+          ++pending;
         }
       }
     }
   }
+  for (int k = 0; k < pending; ++k) row.add(pending_triangle[k], pending_value[k]);
 }
 
 }  // namespace vp
