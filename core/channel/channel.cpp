@@ -1,5 +1,9 @@
 #include "channel/channel.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -13,7 +17,7 @@ namespace {
 std::vector<double> normalize_rows(ProjectedAreas& rows) {
   const std::size_t n = rows.viewpoint_count();
   std::vector<double> totals(n, 0.0);
-  for (std::size_t v = 0; v < n; ++v) {
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
     const std::span<float> areas = rows.mutable_row_areas(v);
     double total = 0;
     for (const float a : areas) total += a;
@@ -21,7 +25,7 @@ std::vector<double> normalize_rows(ProjectedAreas& rows) {
     if (total > 0) {
       for (float& a : areas) a = static_cast<float>(a / total);
     }
-  }
+  });
   return totals;
 }
 
@@ -73,12 +77,23 @@ std::vector<double> output_distribution(const ProjectedAreas& conditional,
                                         std::span<const double> p_v) {
   VP_CHECK(p_v.size() == conditional.viewpoint_count());
   std::vector<double> p_o(conditional.triangle_count, 0.0);
-  for (std::size_t v = 0; v < p_v.size(); ++v) {
-    if (p_v[v] == 0) continue;
-    const auto tris = conditional.row_triangles(v);
-    const auto probs = conditional.row_areas(v);
-    for (std::size_t k = 0; k < tris.size(); ++k) p_o[tris[k]] += p_v[v] * probs[k];  // eq. (3.1)
-  }
+  // In parallel over ranges of triangles, each summing over viewpoints in order: the same sums,
+  // in the same order, as one serial pass (results do not depend on the thread count).
+  constexpr std::size_t kTrianglesPerTask = 16384;
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, conditional.triangle_count, kTrianglesPerTask),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t v = 0; v < p_v.size(); ++v) {
+          if (p_v[v] == 0) continue;
+          const auto tris = conditional.row_triangles(v);
+          const auto probs = conditional.row_areas(v);
+          const auto first = std::lower_bound(tris.begin(), tris.end(), range.begin());
+          for (auto k = static_cast<std::size_t>(first - tris.begin());
+               k < tris.size() && tris[k] < range.end(); ++k) {
+            p_o[tris[k]] += p_v[v] * probs[k];  // eq. (3.1)
+          }
+        }
+      });
   return p_o;
 }
 
