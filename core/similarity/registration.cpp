@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <numeric>
 
 #include "common/error.h"
 
@@ -23,9 +25,12 @@ constexpr double refine_start_degrees = 4;
 constexpr double refine_end_degrees = 0.5;
 constexpr int moves_per_step = 3;
 // Every rotation is first scored on the 42 viewpoints of the level-1 sphere (a lower bound of its
-// full distance); rotations are then finished in order of that bound, and the search stops once the
-// bound reaches the best distance found: exact, but most rotations cost 42 lookups.
+// full distance). The rotations with the smallest bounds are finished first, which gives a tight
+// best distance early; the rest are then swept in memory order (their maps stream through the
+// cache), skipping any whose bound already reaches the best and giving up on the others once their
+// partial sum does: exact, and most rotations cost a fraction of their lookups.
 constexpr std::size_t prefix_viewpoints = 42;
+constexpr std::size_t seed_rotations = 16;
 
 // Keeps the k smallest (value, index) pairs; its worst value bounds the early exit.
 class BestFew {
@@ -47,18 +52,30 @@ class BestFew {
   std::vector<std::pair<float, std::size_t>> entries_;
 };
 
-// The k best grid rotations by `finish(r, bound, prefix_sum)` (the exact cost, or >= bound), found
-// in order of the prefix lower bound `prefix(r)`; both on the same monotone scale.
+// The k best grid rotations by `finish(r, bound, prefix_sum)` (the exact cost, or >= bound), with
+// `prefix(r)` a lower bound of the cost on the same monotone scale: the seeds with the smallest
+// bounds first, then every other rotation in order.
 template <class Prefix, class Finish>
 BestFew search_grid(std::size_t rotations, std::size_t k, const Prefix& prefix,
                     const Finish& finish) {
-  std::vector<std::pair<float, std::size_t>> bounds(rotations);
-  for (std::size_t r = 0; r < rotations; ++r) bounds[r] = {prefix(r), r};
-  std::sort(bounds.begin(), bounds.end());
+  std::vector<float> bounds(rotations);
+  for (std::size_t r = 0; r < rotations; ++r) bounds[r] = prefix(r);
+  std::vector<std::uint32_t> order(rotations);
+  std::iota(order.begin(), order.end(), 0u);
+  const std::size_t seeds = std::min(rotations, std::max(k, seed_rotations));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(seeds), order.end(),
+                    [&](std::uint32_t a, std::uint32_t b) {
+                      return bounds[a] < bounds[b] || (bounds[a] == bounds[b] && a < b);
+                    });
+  constexpr float done = std::numeric_limits<float>::infinity();
   BestFew best(k);
-  for (const auto& [bound, r] : bounds) {
-    if (bound >= best.bound()) break;
-    best.offer(finish(r, best.bound(), bound), r);
+  for (std::size_t s = 0; s < seeds; ++s) {
+    const std::uint32_t r = order[s];
+    best.offer(finish(r, best.bound(), bounds[r]), r);
+    bounds[r] = done;
+  }
+  for (std::size_t r = 0; r < rotations; ++r) {
+    if (bounds[r] < best.bound()) best.offer(finish(r, best.bound(), bounds[r]), r);
   }
   return best;
 }

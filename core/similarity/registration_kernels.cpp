@@ -66,22 +66,46 @@ __attribute__((target("avx2,fma"))) __m256i load_indices(const std::uint16_t* p)
   return _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
 
+// g[indices] for eight indices. The gather instruction merges into its destination, so a compiler
+// that gives every gather the same destination chains each gather to the previous one (measured:
+// 1.6x slower); zeroing the destination first, inside the same asm, makes every gather independent.
+__attribute__((target("avx2,fma"))) __m256 gather(const float* g, __m256i indices) {
+  __m256 values;
+  __m256i mask = _mm256_set1_epi32(-1);
+  asm("vxorps %[values], %[values], %[values]\n\t"
+      "vgatherdps %[mask], (%[base], %[indices], 4), %[values]"
+      : [values] "=&x"(values), [mask] "+&x"(mask)
+      : [base] "r"(g), [indices] "x"(indices)
+      : "memory");
+  return values;
+}
+
+// Eight squared differences f[i] - g[map[i]], i in [j, j + 8).
+__attribute__((target("avx2,fma"))) __m256 nearest_squares(const float* f, const float* g,
+                                                           const std::uint16_t* map,
+                                                           std::size_t j) {
+  const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(f + j), gather(g, load_indices(map + j)));
+  return _mm256_mul_ps(d, d);
+}
+
 __attribute__((target("avx2,fma"))) float nearest_avx2(const float* f, const float* g,
                                                        const std::uint16_t* map, std::size_t first,
                                                        std::size_t last, float sum,
                                                        float give_up_at) {
   std::size_t i = first;
   while (i + block <= last) {
-    __m256 acc = _mm256_setzero_ps();
-    for (std::size_t k = 0; k < block; k += 8) {
-      const __m256 values = _mm256_i32gather_ps(g, load_indices(map + i + k), 4);
-      const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(f + i + k), values);
-      acc = _mm256_fmadd_ps(d, d, acc);
+    // Two independent accumulators keep two gathers in flight.
+    __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps();
+    for (std::size_t k = 0; k < block; k += 16) {
+      acc0 = _mm256_add_ps(acc0, nearest_squares(f, g, map, i + k));
+      acc1 = _mm256_add_ps(acc1, nearest_squares(f, g, map, i + k + 8));
     }
-    sum += horizontal_sum(acc);
+    sum += horizontal_sum(_mm256_add_ps(acc0, acc1));
     i += block;
     if (sum >= give_up_at) return sum;
   }
+  // The tail (and short prefixes) eight at a time, then one at a time.
+  for (; i + 8 <= last; i += 8) sum += horizontal_sum(nearest_squares(f, g, map, i));
   return nearest_scalar(f, g, map, i, last, sum, give_up_at);
 }
 
@@ -95,12 +119,11 @@ __attribute__((target("avx2,fma"))) float barycentric_avx2(const float* f, const
     __m256 acc = _mm256_setzero_ps();
     for (std::size_t k = 0; k < block; k += 8) {
       const std::size_t j = i + k;
-      __m256 value =
-          _mm256_mul_ps(_mm256_loadu_ps(w + j), _mm256_i32gather_ps(g, load_indices(map + j), 4));
+      __m256 value = _mm256_mul_ps(_mm256_loadu_ps(w + j), gather(g, load_indices(map + j)));
       value = _mm256_fmadd_ps(_mm256_loadu_ps(w + stride + j),
-                              _mm256_i32gather_ps(g, load_indices(map + stride + j), 4), value);
+                              gather(g, load_indices(map + stride + j)), value);
       value = _mm256_fmadd_ps(_mm256_loadu_ps(w + 2 * stride + j),
-                              _mm256_i32gather_ps(g, load_indices(map + 2 * stride + j), 4), value);
+                              gather(g, load_indices(map + 2 * stride + j)), value);
       const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(f + j), value);
       acc = _mm256_fmadd_ps(d, d, acc);
     }

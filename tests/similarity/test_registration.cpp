@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "common/error.h"
 #include "similarity/registration.h"
@@ -145,6 +147,93 @@ TEST(Registration, SharedRotationAlignsBothDescriptors) {
   const auto unrelated_a = test::sample_sphere(sphere, test::random_bumps(3), rotation);
   EXPECT_LT(joint.distance_a, 0.1 * register_spheres(*plan, fa, unrelated_a, true).distance);
   EXPECT_LT(joint.distance_b, 0.1 * register_spheres(*plan, fb, unrelated_a, true).distance);
+}
+
+// The naive search the plan must reproduce: every grid rotation, every nearest viewpoint looked up
+// anew, the squared distances summed in double. The lookup is the interpolator's (it matches brute
+// force, and breaks the exact ties of symmetric rotations the same way as the plan).
+std::vector<double> naive_squared_distances(const SphereInterpolator& sphere,
+                                            const std::vector<GridRotation>& grid,
+                                            const std::vector<float>& fixed,
+                                            const std::vector<float>& floating) {
+  std::vector<double> out;
+  for (const auto& g : grid) {
+    double sum = 0;
+    for (std::size_t i = 0; i < sphere.size(); ++i) {
+      const Vec3 source = transpose(g.matrix) * sphere.directions()[i];
+      const double d = fixed[i] - floating[sphere.nearest(source)];
+      sum += d * d;
+    }
+    out.push_back(sum);
+  }
+  return out;
+}
+
+// Unrelated pairs: smooth functions (many rotations score close to the best, so pruning is hard)
+// and white noise, with the thesis grid and its mirror images.
+std::vector<std::pair<std::vector<float>, std::vector<float>>> random_pairs(
+    const ViewpointSphere& sphere) {
+  std::vector<std::pair<std::vector<float>, std::vector<float>>> pairs;
+  for (unsigned s = 0; s < 3; ++s) {
+    pairs.emplace_back(test::sample_sphere(sphere, test::random_bumps(500 + s)),
+                       test::sample_sphere(sphere, test::random_bumps(600 + s)));
+  }
+  std::mt19937 rng(7);
+  std::normal_distribution<float> normal;
+  std::vector<float> a(sphere.size()), b(sphere.size());
+  for (std::size_t i = 0; i < sphere.size(); ++i) a[i] = normal(rng), b[i] = normal(rng);
+  pairs.emplace_back(a, b);
+  return pairs;
+}
+
+TEST(Registration, ThesisGridFindsTheNaiveMinimum) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const SphereInterpolator interpolator(sphere);
+  for (bool mirror : {false, true}) {
+    RegistrationSettings settings;
+    settings.mirror = mirror;
+    const auto plan = make_registration_plan(3, settings);
+    const auto grid = thesis_rotation_grid(5, mirror);
+    for (const auto& [f, g] : random_pairs(sphere)) {
+      const auto naive = naive_squared_distances(interpolator, grid, f, g);
+      const auto best = std::min_element(naive.begin(), naive.end());
+      const Registration r = register_spheres(*plan, f, g, false);
+      EXPECT_NEAR(r.distance, std::sqrt(*best), 1e-6 * std::sqrt(*best));
+      // The rotation reported scores the minimum too (another one only in a tie).
+      const auto chosen = static_cast<std::size_t>(
+          std::find_if(grid.begin(), grid.end(),
+                       [&](const GridRotation& q) {
+                         return q.theta_degrees == r.nearest.theta_degrees &&
+                                q.phi_degrees == r.nearest.phi_degrees &&
+                                q.mirrored == r.nearest.mirrored;
+                       }) -
+          grid.begin());
+      ASSERT_LT(chosen, grid.size());
+      EXPECT_NEAR(naive[chosen], *best, 1e-6 * *best);
+    }
+  }
+}
+
+TEST(Registration, SharedRotationFindsTheNaiveMinimum) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const SphereInterpolator interpolator(sphere);
+  const auto plan = make_registration_plan(3, {});
+  const auto grid = thesis_rotation_grid(5, false);
+  const auto pairs = random_pairs(sphere);
+  for (double alpha : {0.5, 0.2}) {
+    for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
+      const auto& [fa, ga] = pairs[k];
+      const auto& [fb, gb] = pairs[k + 1];
+      const auto na = naive_squared_distances(interpolator, grid, fa, ga);
+      const auto nb = naive_squared_distances(interpolator, grid, fb, gb);
+      double best = 1e300;
+      for (std::size_t r = 0; r < grid.size(); ++r) {
+        best = std::min(best, alpha * std::sqrt(na[r]) + (1 - alpha) * std::sqrt(nb[r]));
+      }
+      const JointRegistration j = register_jointly(*plan, fa, ga, fb, gb, alpha, false);
+      EXPECT_NEAR(alpha * j.distance_a + (1 - alpha) * j.distance_b, best, 1e-6 * best);
+    }
+  }
 }
 
 TEST(Registration, RejectsMismatchedSizes) {
