@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include "common/error.h"
 
@@ -84,8 +85,7 @@ Dissimilarity Comparer::compare(const Descriptor& fixed, const Descriptor& float
     result.vmi = {joint.distance_a * scale_vmi, joint.rotation, joint.nearest};
     result.saliency = {joint.distance_b * scale_saliency, joint.rotation, joint.nearest};
   } else {
-    result.vmi = register_spheres(*plan_, fv, gv, refine);
-    result.saliency = register_spheres(*plan_, fs, gs, refine);
+    std::tie(result.vmi, result.saliency) = register_each(*plan_, fv, gv, fs, gs, refine);
   }
   result.d_vmi = result.vmi.distance;
   result.d_saliency = result.saliency.distance;

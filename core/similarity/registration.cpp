@@ -4,9 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <utility>
 
 #include "common/error.h"
 
@@ -52,28 +54,33 @@ class BestFew {
   std::vector<std::pair<float, std::size_t>> entries_;
 };
 
-// The k best grid rotations by `finish(r, bound, prefix_sum)` (the exact cost, or >= bound), with
-// `prefix(r)` a lower bound of the cost on the same monotone scale: the seeds with the smallest
-// bounds first, then every other rotation in order.
+// Finishes the `seed_rotations` (at least k) rotations of smallest `bounds` into `best` with
+// `finish(r, bound, prefix_sum)` (the exact cost, or >= bound), and marks them done.
+template <class Finish>
+void finish_seeds(std::vector<float>& bounds, BestFew& best, std::size_t k, const Finish& finish) {
+  std::vector<std::uint32_t> order(bounds.size());
+  std::iota(order.begin(), order.end(), 0u);
+  const std::size_t seeds = std::min(bounds.size(), std::max(k, seed_rotations));
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(seeds), order.end(),
+                    [&](std::uint32_t a, std::uint32_t b) {
+                      return bounds[a] < bounds[b] || (bounds[a] == bounds[b] && a < b);
+                    });
+  for (std::size_t s = 0; s < seeds; ++s) {
+    const std::uint32_t r = order[s];
+    best.offer(finish(r, best.bound(), bounds[r]), r);
+    bounds[r] = std::numeric_limits<float>::infinity();
+  }
+}
+
+// The k best grid rotations by `finish`, with `prefix(r)` a lower bound of the cost on the same
+// monotone scale: the seeds first, then every other rotation in order.
 template <class Prefix, class Finish>
 BestFew search_grid(std::size_t rotations, std::size_t k, const Prefix& prefix,
                     const Finish& finish) {
   std::vector<float> bounds(rotations);
   for (std::size_t r = 0; r < rotations; ++r) bounds[r] = prefix(r);
-  std::vector<std::uint32_t> order(rotations);
-  std::iota(order.begin(), order.end(), 0u);
-  const std::size_t seeds = std::min(rotations, std::max(k, seed_rotations));
-  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(seeds), order.end(),
-                    [&](std::uint32_t a, std::uint32_t b) {
-                      return bounds[a] < bounds[b] || (bounds[a] == bounds[b] && a < b);
-                    });
-  constexpr float done = std::numeric_limits<float>::infinity();
   BestFew best(k);
-  for (std::size_t s = 0; s < seeds; ++s) {
-    const std::uint32_t r = order[s];
-    best.offer(finish(r, best.bound(), bounds[r]), r);
-    bounds[r] = done;
-  }
+  finish_seeds(bounds, best, k, finish);
   for (std::size_t r = 0; r < rotations; ++r) {
     if (bounds[r] < best.bound()) best.offer(finish(r, best.bound(), bounds[r]), r);
   }
@@ -139,22 +146,22 @@ std::shared_ptr<const RegistrationPlan> make_registration_plan(
   return std::make_shared<const RegistrationPlan>(sphere, std::move(grid), settings.interpolation);
 }
 
-Registration register_spheres(const RegistrationPlan& plan, std::span<const float> fixed,
-                              std::span<const float> floating, bool refine) {
-  const std::size_t n = plan.viewpoint_count();
-  if (fixed.size() != n || floating.size() != n) {
-    throw Error(ErrorCode::invalid_argument, "registration: sphere sizes do not match the plan");
+namespace {
+
+void check_sizes(const RegistrationPlan& plan,
+                 std::initializer_list<std::span<const float>> spheres) {
+  for (const auto& s : spheres) {
+    if (s.size() != plan.viewpoint_count()) {
+      throw Error(ErrorCode::invalid_argument, "registration: sphere sizes do not match the plan");
+    }
   }
-  const std::size_t prefix = std::min(prefix_viewpoints, n);
-  const BestFew best = search_grid(
-      plan.rotation_count(), refine ? kept_grid_rotations : 1,
-      [&](std::size_t r) {
-        return plan.squared_distance(r, fixed, floating, std::numeric_limits<float>::infinity(), 0,
-                                     prefix);
-      },
-      [&](std::size_t r, float bound, float prefix_sum) {
-        return plan.squared_distance(r, fixed, floating, bound, prefix, n, prefix_sum);
-      });
+}
+
+// The registration of the best grid rotations found for one pair of spheres, refined locally
+// from the best few basins when asked.
+Registration registration_from(const RegistrationPlan& plan, const BestFew& best,
+                               std::span<const float> fixed, std::span<const float> floating,
+                               bool refine) {
   const auto& [best_squared, best_index] = best.entries().front();
   Registration result;
   result.distance = std::sqrt(static_cast<double>(best_squared));
@@ -176,6 +183,98 @@ Registration register_spheres(const RegistrationPlan& plan, std::span<const floa
     }
   }
   return result;
+}
+
+// The grid search of register_spheres for one pair of spheres.
+BestFew search_one(const RegistrationPlan& plan, std::span<const float> fixed,
+                   std::span<const float> floating, std::size_t k) {
+  const std::size_t n = plan.viewpoint_count();
+  const std::size_t prefix = std::min(prefix_viewpoints, n);
+  return search_grid(
+      plan.rotation_count(), k,
+      [&](std::size_t r) {
+        return plan.squared_distance(r, fixed, floating, std::numeric_limits<float>::infinity(), 0,
+                                     prefix);
+      },
+      [&](std::size_t r, float bound, float prefix_sum) {
+        return plan.squared_distance(r, fixed, floating, bound, prefix, n, prefix_sum);
+      });
+}
+
+std::vector<float> interleaved(std::span<const float> a, std::span<const float> b) {
+  std::vector<float> out(2 * a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[2 * i] = a[i], out[2 * i + 1] = b[i];
+  return out;
+}
+
+// The grid searches of two pairs of spheres in one sweep (nearest interpolation): the prefixes of
+// both come from one pass over the maps, and a rotation that both still need is summed for both
+// with one lookup per viewpoint until one gives up; the other then goes on alone. The results are
+// those of two separate searches.
+std::pair<BestFew, BestFew> search_each(const RegistrationPlan& plan,
+                                        std::span<const float> fixed_a,
+                                        std::span<const float> floating_a,
+                                        std::span<const float> fixed_b,
+                                        std::span<const float> floating_b, std::size_t k) {
+  const std::size_t n = plan.viewpoint_count(), rotations = plan.rotation_count();
+  const std::size_t prefix = std::min(prefix_viewpoints, n);
+  constexpr float infinity = std::numeric_limits<float>::infinity();
+  const std::vector<float> fixed_pairs = interleaved(fixed_a, fixed_b);
+  const std::vector<float> floating_pairs = interleaved(floating_a, floating_b);
+  std::vector<float> bounds_a(rotations), bounds_b(rotations);
+  for (std::size_t r = 0; r < rotations; ++r) {
+    float sa = 0, sb = 0;
+    plan.squared_distances(r, fixed_pairs, floating_pairs, sa, sb, infinity, infinity, 0, prefix);
+    bounds_a[r] = sa;
+    bounds_b[r] = sb;
+  }
+  BestFew best_a(k), best_b(k);
+  finish_seeds(bounds_a, best_a, k, [&](std::size_t r, float bound, float prefix_sum) {
+    return plan.squared_distance(r, fixed_a, floating_a, bound, prefix, n, prefix_sum);
+  });
+  finish_seeds(bounds_b, best_b, k, [&](std::size_t r, float bound, float prefix_sum) {
+    return plan.squared_distance(r, fixed_b, floating_b, bound, prefix, n, prefix_sum);
+  });
+  for (std::size_t r = 0; r < rotations; ++r) {
+    const float limit_a = best_a.bound(), limit_b = best_b.bound();
+    float sa = bounds_a[r], sb = bounds_b[r];
+    std::size_t from = prefix;
+    const bool need_a = sa < limit_a, need_b = sb < limit_b;
+    if (need_a && need_b) {
+      from = plan.squared_distances(r, fixed_pairs, floating_pairs, sa, sb, limit_a, limit_b,
+                                    prefix, n);
+    }
+    if (need_a && sa < limit_a) {
+      best_a.offer(plan.squared_distance(r, fixed_a, floating_a, limit_a, from, n, sa), r);
+    }
+    if (need_b && sb < limit_b) {
+      best_b.offer(plan.squared_distance(r, fixed_b, floating_b, limit_b, from, n, sb), r);
+    }
+  }
+  return {std::move(best_a), std::move(best_b)};
+}
+
+}  // namespace
+
+Registration register_spheres(const RegistrationPlan& plan, std::span<const float> fixed,
+                              std::span<const float> floating, bool refine) {
+  check_sizes(plan, {fixed, floating});
+  const BestFew best = search_one(plan, fixed, floating, refine ? kept_grid_rotations : 1);
+  return registration_from(plan, best, fixed, floating, refine);
+}
+
+std::pair<Registration, Registration> register_each(
+    const RegistrationPlan& plan, std::span<const float> fixed_a, std::span<const float> floating_a,
+    std::span<const float> fixed_b, std::span<const float> floating_b, bool refine) {
+  check_sizes(plan, {fixed_a, floating_a, fixed_b, floating_b});
+  if (plan.interpolation() != Interpolation::nearest) {
+    return {register_spheres(plan, fixed_a, floating_a, refine),
+            register_spheres(plan, fixed_b, floating_b, refine)};
+  }
+  const auto [best_a, best_b] =
+      search_each(plan, fixed_a, floating_a, fixed_b, floating_b, refine ? kept_grid_rotations : 1);
+  return {registration_from(plan, best_a, fixed_a, floating_a, refine),
+          registration_from(plan, best_b, fixed_b, floating_b, refine)};
 }
 
 JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const float> fixed_a,

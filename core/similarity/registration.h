@@ -4,6 +4,7 @@
 // spheres.
 #include <memory>
 #include <span>
+#include <utility>
 
 #include "similarity/registration_plan.h"
 
@@ -35,6 +36,15 @@ struct Registration {
 /// rotations are refined by a local search down to a fraction of a degree.
 Registration register_spheres(const RegistrationPlan& plan, std::span<const float> fixed,
                               std::span<const float> floating, bool refine);
+
+/// Two descriptors, each registered on its own (as the thesis): the same results as
+/// register_spheres(fixed_a, floating_a) and register_spheres(fixed_b, floating_b), with the grid
+/// maps read once for both when the interpolation is nearest.
+std::pair<Registration, Registration> register_each(const RegistrationPlan& plan,
+                                                    std::span<const float> fixed_a,
+                                                    std::span<const float> floating_a,
+                                                    std::span<const float> fixed_b,
+                                                    std::span<const float> floating_b, bool refine);
 
 struct JointRegistration {
   double distance_a = 0;  ///< ||fixed_a - R floating_a||

@@ -36,6 +36,23 @@ float nearest_scalar(const float* f, const float* g, const std::uint16_t* map, s
   return sum;
 }
 
+std::size_t pair_scalar(const float* fab, const float* gab, const std::uint16_t* map,
+                        std::size_t first, std::size_t last, float& sum_a, float& sum_b,
+                        float give_up_a, float give_up_b) {
+  std::size_t i = first;
+  while (i < last) {
+    const std::size_t end = std::min(last, i + block);
+    for (; i < end; ++i) {
+      const float da = fab[2 * i] - gab[2 * map[i]];
+      const float db = fab[2 * i + 1] - gab[2 * map[i] + 1];
+      sum_a += da * da;
+      sum_b += db * db;
+    }
+    if (sum_a >= give_up_a || sum_b >= give_up_b) break;
+  }
+  return i;
+}
+
 float barycentric_scalar(const float* f, const float* g, const std::uint16_t* map, const float* w,
                          std::size_t stride, std::size_t first, std::size_t last, float sum,
                          float give_up_at) {
@@ -109,6 +126,56 @@ __attribute__((target("avx2,fma"))) float nearest_avx2(const float* f, const flo
   return nearest_scalar(f, g, map, i, last, sum, give_up_at);
 }
 
+// gab[2 j], gab[2 j + 1] for four indices j: one 64-bit gather fetches both values of a pair
+// (destination zeroed first, as above).
+__attribute__((target("avx2,fma"))) __m256 gather_pairs(const float* gab, __m128i indices) {
+  __m256d values;
+  __m256i mask = _mm256_set1_epi64x(-1);
+  asm("vxorpd %[values], %[values], %[values]\n\t"
+      "vgatherdpd %[mask], (%[base], %[indices], 8), %[values]"
+      : [values] "=&x"(values), [mask] "+&x"(mask)
+      : [base] "r"(gab), [indices] "x"(indices)
+      : "memory");
+  return _mm256_castpd_ps(values);
+}
+
+// Squared differences of the four pairs at viewpoints [j, j + 4): a, b, a, b, ...
+__attribute__((target("avx2,fma"))) __m256 pair_squares(const float* fab, const float* gab,
+                                                        const std::uint16_t* map, std::size_t j) {
+  const __m128i indices =
+      _mm_cvtepu16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(map + j)));
+  const __m256 d = _mm256_sub_ps(_mm256_loadu_ps(fab + 2 * j), gather_pairs(gab, indices));
+  return _mm256_mul_ps(d, d);
+}
+
+// Adds the a lanes (even) and the b lanes (odd) of `v` to the two sums.
+__attribute__((target("avx2,fma"))) void add_pair_lanes(__m256 v, float& sum_a, float& sum_b) {
+  __m128 s = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+  s = _mm_add_ps(s, _mm_movehl_ps(s, s));
+  sum_a += _mm_cvtss_f32(s);
+  sum_b += _mm_cvtss_f32(_mm_shuffle_ps(s, s, 1));
+}
+
+__attribute__((target("avx2,fma"))) std::size_t pair_avx2(const float* fab, const float* gab,
+                                                          const std::uint16_t* map,
+                                                          std::size_t first, std::size_t last,
+                                                          float& sum_a, float& sum_b,
+                                                          float give_up_a, float give_up_b) {
+  std::size_t i = first;
+  while (i + block <= last) {
+    __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps();
+    for (std::size_t k = 0; k < block; k += 8) {
+      acc0 = _mm256_add_ps(acc0, pair_squares(fab, gab, map, i + k));
+      acc1 = _mm256_add_ps(acc1, pair_squares(fab, gab, map, i + k + 4));
+    }
+    add_pair_lanes(_mm256_add_ps(acc0, acc1), sum_a, sum_b);
+    i += block;
+    if (sum_a >= give_up_a || sum_b >= give_up_b) return i;
+  }
+  for (; i + 4 <= last; i += 4) add_pair_lanes(pair_squares(fab, gab, map, i), sum_a, sum_b);
+  return pair_scalar(fab, gab, map, i, last, sum_a, sum_b, give_up_a, give_up_b);
+}
+
 __attribute__((target("avx2,fma"))) float barycentric_avx2(const float* f, const float* g,
                                                            const std::uint16_t* map, const float* w,
                                                            std::size_t stride, std::size_t first,
@@ -146,6 +213,18 @@ float nearest_squared_distance(const float* f, const float* g, const std::uint16
   if (cpu_has_avx2) return nearest_avx2(f, g, map, first, last, sum, give_up_at);
 #endif
   return nearest_scalar(f, g, map, first, last, sum, give_up_at);
+}
+
+std::size_t nearest_squared_distances_pair(const float* fab, const float* gab,
+                                           const std::uint16_t* map, std::size_t first,
+                                           std::size_t last, float& sum_a, float& sum_b,
+                                           float give_up_a, float give_up_b) {
+#ifdef VP_HAVE_AVX2_KERNELS
+  if (cpu_has_avx2) {
+    return pair_avx2(fab, gab, map, first, last, sum_a, sum_b, give_up_a, give_up_b);
+  }
+#endif
+  return pair_scalar(fab, gab, map, first, last, sum_a, sum_b, give_up_a, give_up_b);
 }
 
 float barycentric_squared_distance(const float* f, const float* g, const std::uint16_t* map,

@@ -119,6 +119,18 @@ float RegistrationPlan::squared_distance(std::size_t r, std::span<const float> f
       first, last, sum, give_up_at);
 }
 
+std::size_t RegistrationPlan::squared_distances(std::size_t r, std::span<const float> fixed_pairs,
+                                                std::span<const float> floating_pairs, float& sum_a,
+                                                float& sum_b, float give_up_a, float give_up_b,
+                                                std::size_t first, std::size_t last) const {
+  const std::size_t n = viewpoint_count();
+  VP_CHECK(interpolation_ == Interpolation::nearest && fixed_pairs.size() == 2 * n &&
+           floating_pairs.size() == 2 * n && r < rotations_.size());
+  return kernels::nearest_squared_distances_pair(fixed_pairs.data(), floating_pairs.data(),
+                                                 indices_.data() + r * n, first, std::min(last, n),
+                                                 sum_a, sum_b, give_up_a, give_up_b);
+}
+
 float RegistrationPlan::squared_distance(const Matrix3& rotation, std::span<const float> fixed,
                                          std::span<const float> floating, float give_up_at) const {
   const std::size_t n = viewpoint_count();

@@ -56,6 +56,15 @@ class RegistrationPlan {
                          std::span<const float> floating, float give_up_at, std::size_t first = 0,
                          std::size_t last = SIZE_MAX, float sum = 0) const;
 
+  /// Both squared distances of two spheres at once (nearest interpolation only): `fixed_pairs` and
+  /// `floating_pairs` hold the (a, b) values of each viewpoint interleaved, so one map index reads
+  /// both. Adds over viewpoints [first, last) to sum_a and sum_b and stops early once either
+  /// reaches its bound; returns the viewpoint it stopped at (`last` when it did not stop).
+  std::size_t squared_distances(std::size_t r, std::span<const float> fixed_pairs,
+                                std::span<const float> floating_pairs, float& sum_a, float& sum_b,
+                                float give_up_a, float give_up_b, std::size_t first,
+                                std::size_t last) const;
+
   /// The squared distance for any rotation matrix, interpolating on the fly (for local
   /// refinement); stops early as above.
   float squared_distance(const Matrix3& rotation, std::span<const float> fixed,

@@ -214,6 +214,25 @@ TEST(Registration, ThesisGridFindsTheNaiveMinimum) {
   }
 }
 
+TEST(Registration, BothDescriptorsInOneSweepFindTheirNaiveMinima) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const SphereInterpolator interpolator(sphere);
+  const auto plan = make_registration_plan(3, {});
+  const auto grid = thesis_rotation_grid(5, false);
+  const auto pairs = random_pairs(sphere);
+  for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
+    const auto& [fa, ga] = pairs[k];
+    const auto& [fb, gb] = pairs[k + 1];
+    const auto na = naive_squared_distances(interpolator, grid, fa, ga);
+    const auto nb = naive_squared_distances(interpolator, grid, fb, gb);
+    const double best_a = std::sqrt(*std::min_element(na.begin(), na.end()));
+    const double best_b = std::sqrt(*std::min_element(nb.begin(), nb.end()));
+    const auto [ra, rb] = register_each(*plan, fa, ga, fb, gb, false);
+    EXPECT_NEAR(ra.distance, best_a, 1e-6 * best_a);
+    EXPECT_NEAR(rb.distance, best_b, 1e-6 * best_b);
+  }
+}
+
 TEST(Registration, SharedRotationFindsTheNaiveMinimum) {
   const ViewpointSphere sphere = make_viewpoint_sphere(3);
   const SphereInterpolator interpolator(sphere);
