@@ -33,6 +33,8 @@ constexpr int moves_per_step = 3;
 // partial sum does: exact, and most rotations cost a fraction of their lookups.
 constexpr std::size_t prefix_viewpoints = 42;
 constexpr std::size_t seed_rotations = 16;
+// A shared rotation checks its combined cost (7.3) against the bound this often.
+constexpr std::size_t joint_chunk = 64;
 
 // Keeps the k smallest (value, index) pairs; its worst value bounds the early exit.
 class BestFew {
@@ -282,10 +284,7 @@ JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const
                                    std::span<const float> fixed_b,
                                    std::span<const float> floating_b, double alpha, bool refine) {
   const std::size_t n = plan.viewpoint_count();
-  if (fixed_a.size() != n || floating_a.size() != n || fixed_b.size() != n ||
-      floating_b.size() != n) {
-    throw Error(ErrorCode::invalid_argument, "registration: sphere sizes do not match the plan");
-  }
+  check_sizes(plan, {fixed_a, floating_a, fixed_b, floating_b});
   if (!(alpha >= 0 && alpha <= 1))
     throw Error(ErrorCode::invalid_argument, "alpha must be in [0, 1]");
   const float a = static_cast<float>(alpha), b = static_cast<float>(1 - alpha);
@@ -303,10 +302,30 @@ JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const
     if (sb >= limit_b) return infinity;
     return a * std::sqrt(sa) + b * std::sqrt(sb);
   };
+  // With nearest interpolation both sums come from one pass over the map (interleaved pairs), the
+  // combined cost checked against the bound every `joint_chunk` viewpoints.
+  const bool nearest = plan.interpolation() == Interpolation::nearest;
+  const std::vector<float> fixed_pairs =
+      nearest ? interleaved(fixed_a, fixed_b) : std::vector<float>{};
+  const std::vector<float> floating_pairs =
+      nearest ? interleaved(floating_a, floating_b) : std::vector<float>{};
+  auto pair_cost = [&](std::size_t r, float bound, std::size_t first, std::size_t last) {
+    float sa = 0, sb = 0, cost = 0;
+    for (std::size_t start = first; start < last; start += joint_chunk) {
+      plan.squared_distances(r, fixed_pairs, floating_pairs, sa, sb, infinity, infinity, start,
+                             std::min(last, start + joint_chunk));
+      cost = a * std::sqrt(sa) + b * std::sqrt(sb);
+      if (cost >= bound) return infinity;
+    }
+    return cost;
+  };
+  auto cost_of = [&](std::size_t r, float bound, std::size_t first, std::size_t last) {
+    return nearest ? pair_cost(r, bound, first, last) : grid_cost(r, bound, first, last);
+  };
   const BestFew best = search_grid(
       plan.rotation_count(), refine ? kept_grid_rotations : 1,
-      [&](std::size_t r) { return grid_cost(r, infinity, 0, prefix); },
-      [&](std::size_t r, float bound, float) { return grid_cost(r, bound, 0, n); });
+      [&](std::size_t r) { return cost_of(r, infinity, 0, prefix); },
+      [&](std::size_t r, float bound, float) { return cost_of(r, bound, 0, n); });
 
   auto split = [&](const Matrix3& rotation) {
     return std::pair{
