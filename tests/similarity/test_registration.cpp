@@ -214,7 +214,8 @@ TEST(Registration, ThesisGridFindsTheNaiveMinimum) {
   }
 }
 
-TEST(Registration, BothDescriptorsInOneSweepFindTheirNaiveMinima) {
+// Two descriptors, each registered on its own in one sweep, and with one shared rotation (7.3).
+TEST(Registration, TwoDescriptorsFindTheNaiveMinima) {
   const ViewpointSphere sphere = make_viewpoint_sphere(3);
   const SphereInterpolator interpolator(sphere);
   const auto plan = make_registration_plan(3, {});
@@ -230,21 +231,7 @@ TEST(Registration, BothDescriptorsInOneSweepFindTheirNaiveMinima) {
     const auto [ra, rb] = register_each(*plan, fa, ga, fb, gb, false);
     EXPECT_NEAR(ra.distance, best_a, 1e-6 * best_a);
     EXPECT_NEAR(rb.distance, best_b, 1e-6 * best_b);
-  }
-}
-
-TEST(Registration, SharedRotationFindsTheNaiveMinimum) {
-  const ViewpointSphere sphere = make_viewpoint_sphere(3);
-  const SphereInterpolator interpolator(sphere);
-  const auto plan = make_registration_plan(3, {});
-  const auto grid = thesis_rotation_grid(5, false);
-  const auto pairs = random_pairs(sphere);
-  for (double alpha : {0.5, 0.2}) {
-    for (std::size_t k = 0; k + 1 < pairs.size(); ++k) {
-      const auto& [fa, ga] = pairs[k];
-      const auto& [fb, gb] = pairs[k + 1];
-      const auto na = naive_squared_distances(interpolator, grid, fa, ga);
-      const auto nb = naive_squared_distances(interpolator, grid, fb, gb);
+    for (double alpha : {0.5, 0.2}) {
       double best = 1e300;
       for (std::size_t r = 0; r < grid.size(); ++r) {
         best = std::min(best, alpha * std::sqrt(na[r]) + (1 - alpha) * std::sqrt(nb[r]));
