@@ -1,6 +1,7 @@
 #include "similarity/registration_kernels.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -39,17 +40,21 @@ float nearest_scalar(const float* f, const float* g, const std::uint16_t* map, s
 std::size_t pair_scalar(const float* fab, const float* gab, const std::uint16_t* map,
                         std::size_t first, std::size_t last, float& sum_a, float& sum_b,
                         float give_up_a, float give_up_b) {
+  // Local sums: the references could alias the values, which would keep the sums in memory.
+  float a = sum_a, b = sum_b;
   std::size_t i = first;
   while (i < last) {
     const std::size_t end = std::min(last, i + block);
     for (; i < end; ++i) {
-      const float da = fab[2 * i] - gab[2 * map[i]];
-      const float db = fab[2 * i + 1] - gab[2 * map[i] + 1];
-      sum_a += da * da;
-      sum_b += db * db;
+      const float* g = gab + 2 * map[i];
+      const float da = fab[2 * i] - g[0], db = fab[2 * i + 1] - g[1];
+      a += da * da;
+      b += db * db;
     }
-    if (sum_a >= give_up_a || sum_b >= give_up_b) break;
+    if (a >= give_up_a || b >= give_up_b) break;
   }
+  sum_a = a;
+  sum_b = b;
   return i;
 }
 
@@ -201,7 +206,10 @@ __attribute__((target("avx2,fma"))) float barycentric_avx2(const float* f, const
   return barycentric_scalar(f, g, map, w, stride, i, last, sum, give_up_at);
 }
 
-const bool cpu_has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+// VP_SCALAR_KERNELS (set to anything) selects the scalar twins, so that tests check them on any
+// CPU.
+const bool cpu_has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                          std::getenv("VP_SCALAR_KERNELS") == nullptr;
 
 #endif
 
