@@ -196,6 +196,23 @@ Mesh mesh_from_scene(const aiScene& scene, const LoadOptions& options) {
   return mesh;
 }
 
+// Primitive flags of every mesh from its faces' sizes (1 point, 2 line, 3 triangle, more polygon).
+void recount_primitive_types(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    aiMesh* mesh = scene.mMeshes[m];
+    if (!mesh || !mesh->mFaces) continue;  // validation reports it
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const unsigned n = mesh->mFaces[f].mNumIndices;
+      types |= n == 1   ? aiPrimitiveType_POINT
+               : n == 2 ? aiPrimitiveType_LINE
+               : n == 3 ? aiPrimitiveType_TRIANGLE
+                        : aiPrimitiveType_POLYGON;
+    }
+    mesh->mPrimitiveTypes = types;
+  }
+}
+
 LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
                   const LoadOptions& options, std::optional<std::filesystem::path> sibling_dir) {
   check_declared_counts(bytes, format, options.max_triangles);
@@ -231,7 +248,19 @@ LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
   // Validation first: the later steps index without checking, and hostile files carry bad indices.
   const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                          aiProcess_PreTransformVertices | aiProcess_SortByPType;
-  const aiScene* scene = importer.ReadFile(main_name, flags);
+  const aiScene* scene = nullptr;
+  if (format == "obj") {
+    // assimp 5.2's OBJ reader keeps two-vertex faces (`f a b`, common in real models) in a mesh
+    // whose flags claim polygons only, and its own validation then refuses the file. Import,
+    // recount the flags from the faces, and only then validate and post-process.
+    scene = importer.ReadFile(main_name, 0);
+    if (scene) {
+      recount_primitive_types(*importer.GetScene());
+      scene = importer.ApplyPostProcessing(flags);
+    }
+  } else {
+    scene = importer.ReadFile(main_name, flags);
+  }
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no geometry";

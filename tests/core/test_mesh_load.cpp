@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include "common/error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
@@ -89,6 +88,18 @@ TEST(MeshLoad, QuadsAreTriangulated) {
   const auto loaded = load_mesh_file(dir / "quad.obj");
   EXPECT_EQ(loaded.mesh.triangles.size(), 2u);
   EXPECT_NEAR(surface_area(loaded.mesh), 1.0, 1e-12);
+}
+
+TEST(MeshLoad, ObjTwoVertexFacesAmongFacesAreIgnored) {
+  // Real models (e.g. furniture lamps) have `f a b` edges among their polygons; assimp 5.2 files
+  // them without the line flag, which its own validation then refuses.
+  const auto dir = test::temporary_directory("obj-lines");
+  test::write_text(dir / "mixed.obj",
+                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n"
+                   "g part\nf 1 2 3 4\nf 1 2 6 5\nf 2 3 6\nf 1 5\nf 3 5\n");
+  const auto loaded = load_mesh_file(dir / "mixed.obj");
+  EXPECT_EQ(loaded.mesh.triangles.size(), 5u);  // two quads and a triangle; the edges dropped
+  EXPECT_NEAR(surface_area(loaded.mesh), 2.5, 1e-12);
 }
 
 TEST(MeshLoad, DegenerateTrianglesAreDroppedAndCounted) {
