@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+
 #include "common/error.h"
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
