@@ -2,9 +2,12 @@
 // identities hold.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "channel/reversed_channel.h"
 #include "channel/viewpoint_measures.h"
 #include "channel_fixtures.h"
+#include "common/error.h"
 #include "mesh/load_mesh.h"
 #include "support/test_paths.h"
 
@@ -35,6 +38,23 @@ INSTANTIATE_TEST_SUITE_P(Classic, RealMesh,
                            }
                            return name;
                          });
+
+// Every model of the labelled retrieval set loads: `viewpoint eval` stops at the first that does
+// not (real files hold what procedural ones do not, e.g. two-vertex OBJ faces among polygons).
+TEST(RealMeshCollection, EveryFurnitureModelLoads) {
+  VP_SHARED_DATA_OR_SKIP(root, "furniture");
+  std::size_t models = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".obj") continue;
+    ++models;
+    try {
+      EXPECT_GT(load_mesh_file(entry.path()).mesh.triangles.size(), 0u) << entry.path();
+    } catch (const Error& e) {
+      ADD_FAILURE() << entry.path() << ": " << e.what();
+    }
+  }
+  EXPECT_GE(models, 99u);
+}
 
 }  // namespace
 }  // namespace vp
