@@ -83,10 +83,15 @@ TEST_F(MeshFormats, SniffedFromContentWithoutExtension) {
   EXPECT_EQ(sniff_mesh_format({reinterpret_cast<const std::byte*>(glb.data()), glb.size()}), "glb");
 }
 
+// Loads OBJ text through a file (the path every user takes).
+LoadedMesh load_obj_text(const std::string& name, const std::string& text) {
+  const auto dir = test::temporary_directory(name);
+  test::write_text(dir / (name + ".obj"), text);
+  return load_mesh_file(dir / (name + ".obj"));
+}
+
 TEST(MeshLoad, QuadsAreTriangulated) {
-  const auto dir = test::temporary_directory("quads");
-  test::write_text(dir / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
-  const auto loaded = load_mesh_file(dir / "quad.obj");
+  const auto loaded = load_obj_text("quads", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   EXPECT_EQ(loaded.mesh.triangles.size(), 2u);
   EXPECT_NEAR(surface_area(loaded.mesh), 1.0, 1e-12);
 }
@@ -94,22 +99,18 @@ TEST(MeshLoad, QuadsAreTriangulated) {
 TEST(MeshLoad, ObjTwoVertexFacesAmongFacesAreIgnored) {
   // Real models (e.g. furniture lamps) have `f a b` edges among their polygons; assimp 5.2 files
   // them without the line flag, which its own validation then refuses.
-  const auto dir = test::temporary_directory("obj-lines");
-  test::write_text(dir / "mixed.obj",
-                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n"
-                   "g part\nf 1 2 3 4\nf 1 2 6 5\nf 2 3 6\nf 1 5\nf 3 5\n");
-  const auto loaded = load_mesh_file(dir / "mixed.obj");
+  const auto loaded = load_obj_text("obj-lines",
+                                    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\n"
+                                    "g part\nf 1 2 3 4\nf 1 2 6 5\nf 2 3 6\nf 1 5\nf 3 5\n");
   EXPECT_EQ(loaded.mesh.triangles.size(), 5u);  // two quads and a triangle; the edges dropped
   EXPECT_NEAR(surface_area(loaded.mesh), 2.5, 1e-12);
 }
 
 TEST(MeshLoad, DegenerateTrianglesAreDroppedAndCounted) {
-  const auto dir = test::temporary_directory("degenerate");
   // Two good triangles, one with a repeated vertex, one with three collinear vertices.
-  test::write_text(dir / "d.obj",
-                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n"
-                   "f 1 2 3\nf 1 3 4\nf 1 2 2\nf 1 2 5\n");
-  const auto loaded = load_mesh_file(dir / "d.obj");
+  const auto loaded = load_obj_text("degenerate",
+                                    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\n"
+                                    "f 1 2 3\nf 1 3 4\nf 1 2 2\nf 1 2 5\n");
   EXPECT_EQ(loaded.input_triangles, 4u);
   EXPECT_EQ(loaded.degenerate_dropped, 2u);
   EXPECT_EQ(loaded.mesh.triangles.size(), 2u);
