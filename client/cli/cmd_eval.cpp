@@ -89,11 +89,12 @@ int run(const std::vector<std::string>& raw) {
 
   const struct {
     const char* name;
+    const char* legend;
     const DistanceMatrix& d;
     Rgb8 color;
-  } rows[] = {{"vmi", m.d_vmi, {40, 90, 220}},
-              {"saliency", m.d_saliency, {30, 160, 60}},
-              {"combined", m.d, {220, 40, 40}}};
+  } rows[] = {{"vmi", "VMI", m.d_vmi, {40, 90, 220}},
+              {"saliency", "saliency", m.d_saliency, {30, 160, 60}},
+              {"combined", "combined", m.d, {220, 40, 40}}};
   nlohmann::json scores, curves;
   std::vector<PrecisionRecallSeries> series;
   for (const auto& row : rows) {
@@ -101,7 +102,7 @@ int run(const std::vector<std::string>& raw) {
     const auto curve = precision_recall_curve(row.d, files.labels);
     scores[row.name] = scores_json(s);
     curves[row.name] = curve_json(curve);
-    series.push_back({curve, row.color});
+    series.push_back({curve, row.color, row.legend});
   }
   if (const auto plot = args.value("plot")) write_png(precision_recall_plot(series), *plot);
 

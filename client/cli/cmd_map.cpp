@@ -63,6 +63,7 @@ int run(const std::vector<std::string>& raw) {
   const DissimilarityMatrices m =
       dissimilarity_matrices(comparer, descriptors, 0, terminal_progress("registration"));
 
+  const std::string title = "Combined dissimilarity (VMI and saliency)";
   for (const auto& out : outputs) {
     const auto ext = std::filesystem::path(out).extension();
     if (ext == ".json") {
@@ -70,11 +71,10 @@ int run(const std::vector<std::string>& raw) {
     } else if (ext == ".csv") {
       write_text(out, dissimilarity_csv(names, m.d));
     } else if (ext == ".svg") {
-      write_text(out,
-                 dissimilarity_map_svg(names, m.d, "Combined dissimilarity (VMI and saliency)"));
+      write_text(out, dissimilarity_map_svg(names, m.d, title));
     } else if (ext == ".png") {
-      write_png(dissimilarity_map_image(m.d, std::max(4, 512 / static_cast<int>(names.size()))),
-                out);
+      const int cell = std::max(4, 512 / static_cast<int>(names.size()));
+      write_png(dissimilarity_map_image(names, m.d, title, cell).image, out);
     } else {
       std::vector<ReportModel> models;
       for (std::size_t i = 0; i < paths.size(); ++i) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "render/bitmap_font.h"
 #include "render/color_map.h"
 
 namespace vp {
@@ -86,22 +87,63 @@ std::string escape_xml(const std::string& text) {
   return out;
 }
 
-Image dissimilarity_map_image(const DistanceMatrix& d, int cell) {
-  check_square(nullptr, d);
+DissimilarityMapImage dissimilarity_map_image(const std::vector<std::string>& names,
+                                              const DistanceMatrix& d, const std::string& title,
+                                              int cell) {
+  check_square(&names, d);
   if (d.empty() || cell < 1) throw Error(ErrorCode::invalid_argument, "map: nothing to draw");
   const auto [low, high] = value_range(d);
   const int n = static_cast<int>(d.size());
-  Image image(n * cell, n * cell);
+  // Text grows with the cells (up to 3x) so that a map of few models stays readable.
+  const int scale = std::clamp(cell / 16, 1, 3), line = text_height(scale);
+  cell = std::max(cell, line + 2);
+  const int pad = 4 * scale, gap = 3 * scale;
+  std::vector<std::string> labels;
+  int label_extent = 0;
+  for (const auto& name : names) {
+    labels.push_back(truncate_text(name, max_label_length));
+    label_extent = std::max(label_extent, text_width(labels.back(), scale));
+  }
+  const std::string high_text = number(high), low_text = number(low);
+
+  DissimilarityMapImage map;
+  map.cell = cell;
+  map.matrix_x = pad + label_extent + gap;
+  map.matrix_y = pad + line + pad + label_extent + gap;
+  const int size = n * cell, bar_x = map.matrix_x + size + 4 * gap, bar_width = 12 * scale;
+  const int bar_height = std::max(size, 64);
+  const int width = std::max(
+      bar_x + std::max({bar_width, text_width(high_text, scale), text_width(low_text, scale)}),
+      map.matrix_x + text_width(title, scale));
+  map.image = Image(width + pad, map.matrix_y + bar_height + gap + line + pad);
+  Image& image = map.image;
+
+  const Rgb8 ink{25, 25, 25};
+  draw_text(image, map.matrix_x, pad, title, ink, scale);
   for (int i = 0; i < n; ++i) {
+    const std::string& label = labels[static_cast<std::size_t>(i)];
+    const int along = text_width(label, scale), centre = (cell - line) / 2;
+    draw_text(image, map.matrix_x - gap - along, map.matrix_y + i * cell + centre, label, ink,
+              scale);
+    draw_text_vertical(image, map.matrix_x + i * cell + centre, map.matrix_y - gap - along, label,
+                       ink, scale);
     for (int j = 0; j < n; ++j) {
       const Rgb8 c = dissimilarity_color(
           d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], low, high);
       for (int y = 0; y < cell; ++y) {
-        for (int x = 0; x < cell; ++x) image.set(j * cell + x, i * cell + y, c);
+        for (int x = 0; x < cell; ++x)
+          image.set(map.matrix_x + j * cell + x, map.matrix_y + i * cell + y, c);
       }
     }
   }
-  return image;
+  // Colour scale: blue (similar, low) at the bottom, red (dissimilar, high) at the top.
+  for (int y = 0; y < bar_height; ++y) {
+    const Rgb8 c = map_color(ColorMap::rainbow, 1.0 - (y + 0.5) / bar_height);
+    for (int x = 0; x < bar_width; ++x) image.set(bar_x + x, map.matrix_y + y, c);
+  }
+  draw_text(image, bar_x, map.matrix_y - gap - line, high_text, ink, scale);
+  draw_text(image, bar_x, map.matrix_y + bar_height + gap, low_text, ink, scale);
+  return map;
 }
 
 std::string dissimilarity_map_svg(const std::vector<std::string>& names, const DistanceMatrix& d,

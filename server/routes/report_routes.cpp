@@ -67,12 +67,12 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   if (format == "csv") {
     return binary_response("text/csv; charset=utf-8", dissimilarity_csv(names, matrices.d));
   }
+  const std::string title = "Dissimilarity D, eq. (7.3)";
   if (format == "svg") {
-    return binary_response("image/svg+xml",
-                           dissimilarity_map_svg(names, matrices.d, "Dissimilarity D, eq. (7.3)"));
+    return binary_response("image/svg+xml", dissimilarity_map_svg(names, matrices.d, title));
   }
   if (format == "png") {
-    const auto png = encode_png(dissimilarity_map_image(matrices.d));
+    const auto png = encode_png(dissimilarity_map_image(names, matrices.d, title).image);
     return binary_response("image/png", std::string(png.begin(), png.end()));
   }
   if (format == "html") {
