@@ -5,6 +5,7 @@
 #include <set>
 
 #include "mesh/procedural.h"
+#include "render/png.h"
 #include "server_fixture.h"
 #include "sphere/viewpoint_sphere.h"
 #include "store/database.h"
@@ -157,6 +158,17 @@ TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
   const Response png =
       server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=png");
   EXPECT_EQ(png.body.substr(1, 3), "PNG");
+  // Labelled: the model names and the title are dark text, which no colour of the map is.
+  const Image map =
+      decode_png({reinterpret_cast<const std::uint8_t*>(png.body.data()), png.body.size()});
+  std::size_t dark = 0;
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      const Rgb8 pixel = map.at(x, y);
+      dark += pixel[0] < 100 && pixel[1] < 100 && pixel[2] < 100;
+    }
+  }
+  EXPECT_GT(dark, 200u);
   const Response html =
       server.request("GET", "/api/reports/dissimilarity?ids=" + a + "," + b + "&format=html");
   EXPECT_NE(html.body.find("data:image/png;base64,"), std::string::npos);  // thumbnails embedded

@@ -12,5 +12,5 @@ vp_test(test_similarity_descriptor
   LIBS vp_similarity LABELS unit)
 find_package(nlohmann_json 3 REQUIRED)
 vp_test(test_similarity_cli SOURCES test_similarity_cli.cpp
-  LIBS vp_similarity nlohmann_json::nlohmann_json LABELS integration)
+  LIBS vp_similarity vp_render nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(test_similarity_cli viewpoint)

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "mesh/write_mesh.h"
+#include "render/png.h"
 #include "similarity/shape_families.h"
 #include "support/run_viewpoint.h"
 #include "support/test_paths.h"
@@ -59,6 +61,17 @@ TEST_F(SimilarityCli, EvalScoresFamiliesAndTheCacheGivesTheSameScores) {
   EXPECT_EQ(j["scores"]["combined"]["NN"], 100.0);
   EXPECT_GE(j["scores"]["combined"]["FT"].get<double>(), 90.0);
   EXPECT_TRUE(std::filesystem::file_size(*dir_ / "pr.png") > 100);
+  // The plot shows all three descriptors in their colours (curves and legend) and carries text.
+  const Image plot = read_png(*dir_ / "pr.png");
+  std::map<std::array<std::uint8_t, 3>, std::size_t> colours;
+  for (int y = 0; y < plot.height; ++y) {
+    for (int x = 0; x < plot.width; ++x) ++colours[plot.at(x, y)];
+  }
+  for (const Rgb8 series : {Rgb8{40, 90, 220}, Rgb8{30, 160, 60}, Rgb8{220, 40, 40}}) {
+    EXPECT_GT(colours[series], 20u);
+  }
+  const Rgb8 ink{25, 25, 25};
+  EXPECT_GT(colours[ink], 200u);  // axis names, tick values, legend names
   ASSERT_TRUE(std::filesystem::exists(cache));
 
   const test::CommandResult second = test::run_viewpoint("eval " + (*dir_ / "families").string() +
