@@ -1,6 +1,7 @@
 #include "render/bitmap_font.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace vp {
 
@@ -225,14 +226,21 @@ void draw_text_vertical(Image& image, int x, int y, std::string_view text, Rgb8 
 }
 
 std::string truncate_text(std::string_view text, int max_length) {
-  if (text_length(text) <= max_length) return std::string(text);
+  std::vector<std::size_t> starts;  // byte offset of each code point
+  char32_t code_point = 0;
+  for (std::size_t i = 0; i < text.size(); i += decode(text, i, code_point)) starts.push_back(i);
+  const int length = static_cast<int>(starts.size());
+  if (length <= max_length) return std::string(text);
   const std::string_view ellipsis = "...";
   const int keep = std::max(0, max_length - static_cast<int>(ellipsis.size()));
-  std::size_t end = 0;
-  char32_t code_point = 0;
-  for (int n = 0; n < keep; ++n) end += decode(text, end, code_point);
-  return std::string(text.substr(0, end)) +
-         std::string(ellipsis.substr(0, static_cast<std::size_t>(std::max(0, max_length))));
+  if (keep == 0)
+    return std::string(ellipsis.substr(0, static_cast<std::size_t>(std::max(0, max_length))));
+  // Both ends stay: names that share a long start (paths, series of one family) remain distinct.
+  const int head = keep / 2, tail = keep - head;
+  const std::size_t head_end = starts[static_cast<std::size_t>(head)];
+  const std::size_t tail_start = starts[static_cast<std::size_t>(length - tail)];
+  return std::string(text.substr(0, head_end)) + std::string(ellipsis) +
+         std::string(text.substr(tail_start));
 }
 
 }  // namespace vp

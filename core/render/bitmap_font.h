@@ -39,8 +39,8 @@ void draw_text(Image& image, int x, int y, std::string_view text, Rgb8 color, in
 void draw_text_vertical(Image& image, int x, int y, std::string_view text, Rgb8 color,
                         int scale = 1);
 
-/// `text` cut to at most `max_length` glyphs, its end replaced by "..." when cut; never splits a
-/// UTF-8 sequence.
+/// `text` cut to at most `max_length` glyphs by replacing its middle with "...", keeping its start
+/// and its end; never splits a UTF-8 sequence.
 std::string truncate_text(std::string_view text, int max_length);
 
 }  // namespace vp

@@ -24,8 +24,9 @@ struct DissimilarityMapImage {
 
 /// The map as a raster, like the SVG: the title on top, column labels above the matrix (rotated,
 /// reading upwards), row labels on its left, and a colour scale with its low and high values on
-/// its right. Names longer than `max_label_length` characters end in "...". Cells are `cell`
-/// pixels, or as many as a line of label text needs so that labels never overlap.
+/// its right. Names longer than `max_label_length` characters are shortened with "..." in their
+/// middle. Cells are `cell` pixels, or as many as a line of label text needs so that labels never
+/// overlap.
 DissimilarityMapImage dissimilarity_map_image(const std::vector<std::string>& names,
                                               const DistanceMatrix& d, const std::string& title,
                                               int cell = 16);

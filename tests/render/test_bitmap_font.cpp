@@ -154,14 +154,24 @@ TEST(BitmapFont, DrawingOverTheBorderIsClippedAndWritesNothingOutside) {
   draw_text_vertical(empty, 0, 0, "abc", ink);
 }
 
-TEST(BitmapFont, TruncationEndsInAnEllipsisAndKeepsWholeCodePoints) {
+TEST(BitmapFont, TruncationKeepsBothEndsAndWholeCodePoints) {
   EXPECT_EQ(truncate_text("chair", 5), "chair");
-  EXPECT_EQ(truncate_text("armchair", 6), "arm...");
-  const std::string accented = "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9";  // six é
+  EXPECT_EQ(truncate_text("armchair", 6), "a...ir");
+  EXPECT_EQ(truncate_text("/models/classic/cow.obj", 13), "/mode...w.obj");
+  const std::string accented = "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa8";  // é x5, è
   const std::string cut = truncate_text(accented, 5);
-  EXPECT_EQ(cut, "\xc3\xa9\xc3\xa9...");
+  EXPECT_EQ(cut, "\xc3\xa9...\xc3\xa8");
   EXPECT_EQ(text_length(cut), 5);
-  for (int n = 0; n < 12; ++n) EXPECT_LE(text_length(truncate_text("a long model name", n)), n);
+  for (int n = 0; n < 20; ++n) {
+    const std::string name = "a long model name";
+    const std::string t = truncate_text(name, n);
+    EXPECT_EQ(text_length(t), std::min(n, text_length(name)));
+    if (n >= 5 && t != name) {
+      EXPECT_EQ(t.front(), name.front());
+      EXPECT_EQ(t.back(), name.back());
+      EXPECT_NE(t.find("..."), std::string::npos);
+    }
+  }
 }
 
 }  // namespace

@@ -112,12 +112,16 @@ TEST(DissimilarityMap, DifferentNamesDrawDifferentLabelsOnlyInTheirRowAndColumn)
 }
 
 TEST(DissimilarityMap, ImageTruncatesLongNamesAndShowsTheColourScale) {
-  const std::string prefix(30, 'W');
+  const std::string start(30, 'W'), end(30, 'M');
   const DissimilarityMapImage a =
-      dissimilarity_map_image({prefix + "-one", "b", "c"}, three_models(), "", 20);
-  const DissimilarityMapImage b =
-      dissimilarity_map_image({prefix + "-other-and-longer", "b", "c"}, three_models(), "", 20);
+      dissimilarity_map_image({start + "-one-" + end, "b", "c"}, three_models(), "", 20);
+  const DissimilarityMapImage b = dissimilarity_map_image(
+      {start + "-other-and-longer-" + end, "b", "c"}, three_models(), "", 20);
   EXPECT_EQ(a.image.rgb, b.image.rgb);  // both cut to the same 24 characters
+  // Names alike up to their last characters stay distinguishable.
+  const DissimilarityMapImage c =
+      dissimilarity_map_image({start + "-one-" + end + "1", "b", "c"}, three_models(), "", 20);
+  EXPECT_NE(a.image.rgb, c.image.rgb);
   EXPECT_LE(a.matrix_x, text_width(std::string(max_label_length, 'W')) + 20);
   // The colour scale right of the matrix: red at its top, blue at its bottom; values around it.
   const int right = a.matrix_x + 3 * 20;
