@@ -87,6 +87,13 @@ TEST(DissimilarityMap, ImageLabelsEachRowOnTheLeftAndEachColumnOnTop) {
     }
   }
   EXPECT_GT(differing, 10u);
+  // Cells too small for a line of text grow, so that every row keeps a label of its own.
+  const DissimilarityMapImage small = dissimilarity_map_image(three_names, three_models(), "", 2);
+  ASSERT_GE(small.cell, text_height());
+  for (int k = 0; k < 3; ++k) {
+    const int band = small.matrix_y + k * small.cell;
+    EXPECT_GT(pixels_in(small.image, 0, band, small.matrix_x, band + small.cell, dark), 5u);
+  }
 }
 
 TEST(DissimilarityMap, DifferentNamesDrawDifferentLabelsOnlyInTheirRowAndColumn) {
