@@ -20,6 +20,7 @@
 #include "mesh/subdivide.h"
 #include "visibility/camera.h"
 #include "visibility/embree_scene.h"
+#include "visibility/tile_packet.h"
 
 namespace {
 
@@ -33,43 +34,29 @@ struct Timing {
   }
 };
 
-// The same primary rays as the image estimator, counting hits only (scene build included, as in the
-// channel's time).
+// The image estimator's primary rays (the same tiles and packets), counting hits only (scene build
+// included, as in the channel's time).
 void bare_embree_loop(const Mesh& mesh, const ViewpointSphere& sphere, int width, int height) {
   const EmbreeScene scene(mesh);
   tbb::enumerable_thread_specific<unsigned long long> hits(0ull);
-  tbb::parallel_for(std::size_t{0}, sphere.size(), [&](std::size_t v) {
+  // Scheduled as the channel schedules its viewpoints: one per task.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sphere.size(), 1), [&](const auto& range) {
     set_flush_denormals();
-    const Camera camera = make_viewpoint_camera(sphere.positions[v], width, height);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    alignas(64) RTCRayHit16 packet;
-    alignas(64) int valid[16];
-    unsigned long long& local = hits.local();
-    for (int row = 0; row < height; row += 4) {
-      for (int col = 0; col < width; col += 4) {
-        for (int lane = 0; lane < 16; ++lane) {
-          const int r = row + lane / 4, c = col + lane % 4;
-          valid[lane] = (r < height && c < width) ? -1 : 0;
-          const Vec3 d = pixel_direction(camera, c, r);
-          packet.ray.org_x[lane] = static_cast<float>(camera.eye.x);
-          packet.ray.org_y[lane] = static_cast<float>(camera.eye.y);
-          packet.ray.org_z[lane] = static_cast<float>(camera.eye.z);
-          packet.ray.dir_x[lane] = static_cast<float>(d.x);
-          packet.ray.dir_y[lane] = static_cast<float>(d.y);
-          packet.ray.dir_z[lane] = static_cast<float>(d.z);
-          packet.ray.tnear[lane] = 0;
-          packet.ray.tfar[lane] = 1e30f;
-          packet.ray.time[lane] = 0;
-          packet.ray.mask[lane] = ~0u;
-          packet.ray.id[lane] = 0;
-          packet.ray.flags[lane] = 0;
-          packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
+    for (std::size_t v = range.begin(); v < range.end(); ++v) {
+      const Camera camera = make_viewpoint_camera(sphere.positions[v], width, height);
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+      alignas(64) RTCRayHit16 packet;
+      alignas(64) int valid[16];
+      unsigned long long& local = hits.local();
+      for (int row = 0; row < height; row += kTileSide) {
+        for (int col = 0; col < width; col += kTileSide) {
+          fill_tile_packet(camera, col, row, packet, valid);
+          rtcIntersect16(valid, scene.scene(), &context, &packet);
+          for (int lane = 0; lane < 16; ++lane)
+            local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
         }
-        rtcIntersect16(valid, scene.scene(), &context, &packet);
-        for (int lane = 0; lane < 16; ++lane)
-          local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
       }
     }
   });
