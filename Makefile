@@ -29,22 +29,32 @@ test: build
 bench: build
 	@tests/bench/run.sh $(BUILD)
 
-# ASan+UBSan build of the tests (what .ci/run runs besides `make test`).
-sanitize: deps
-	cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVP_SANITIZE=address,undefined -DVP_BENCH=OFF
-	cmake --build build-asan -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 ctest --test-dir build-asan --output-on-failure -j $(JOBS) -L unit
+# The sanitizer and fuzzing builds: line tables only (-g1 keeps file:line in reports; full debug
+# information of the template-heavy server and test code dominated their build time), no
+# benchmarks, and only the targets their tests run (vp_tests_LABEL, see tests/CMakeLists.txt).
+SANITIZER_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DVP_BENCH=OFF
 
+# ASan+UBSan build of the unit tests and the server tests over loopback HTTP (label sanitize).
+sanitize: deps
+	cmake -S . -B build-asan $(SANITIZER_CMAKE) -DVP_SANITIZE=address,undefined
+	cmake --build build-asan -j $(JOBS) --target vp_tests_unit vp_tests_sanitize
+	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	  ctest --test-dir build-asan --output-on-failure -j $(JOBS) -L 'unit|sanitize' -E '^web_unit$$'
+
+# ThreadSanitizer build of the server tests (label tsan), with clang: GCC 12 reports false
+# -Wstringop-overflow warnings on TSan-instrumented code. A race stops the process at once.
 tsan: deps
-	cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVP_SANITIZE=thread -DVP_BENCH=OFF
-	cmake --build build-tsan -j $(JOBS)
-	ctest --test-dir build-tsan --output-on-failure -j $(JOBS) -L tsan
+	cmake -S . -B build-tsan $(SANITIZER_CMAKE) -DCMAKE_CXX_COMPILER=clang++ -DVP_SANITIZE=thread
+	cmake --build build-tsan -j $(JOBS) --target vp_tests_tsan
+	TSAN_OPTIONS=halt_on_error=1:suppressions=$(CURDIR)/tests/tsan.supp \
+	  ctest --test-dir build-tsan --output-on-failure -j $(JOBS) -L tsan
 
 # libFuzzer targets (clang, ASan+UBSan) for the mesh loader, each run for FUZZ_SECONDS.
 FUZZ_SECONDS ?= 10
 fuzz: deps
-	cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -DVP_SANITIZE=address,undefined -DVP_FUZZ=ON -DVP_BENCH=OFF
+	cmake -S . -B build-fuzz $(SANITIZER_CMAKE) -DCMAKE_CXX_COMPILER=clang++ \
+	  -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -DVP_SANITIZE=address,undefined -DVP_FUZZ=ON
 	cmake --build build-fuzz -j $(JOBS) --target vp_fuzz_targets
 	tests/fuzz/run.sh build-fuzz $(FUZZ_SECONDS)
 

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "common/error.h"
+#include "common/thread_sanitizer.h"
 
 #include "http/http_server.h"
 #include "jobs/ingestion_job.h"
@@ -60,6 +61,7 @@ int serve(const ServerSettings& settings) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  vp::serialize_tbb_under_thread_sanitizer();
   const std::vector<std::string> args(argv + 1, argv + argc);
   for (const auto& arg : args) {
     if (arg == "--help" || arg == "-h") {

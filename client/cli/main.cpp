@@ -8,6 +8,7 @@
 #include "arguments.h"
 #include "command.h"
 #include "common/error.h"
+#include "common/thread_sanitizer.h"
 
 namespace {
 
@@ -21,6 +22,7 @@ void print_help(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  vp::serialize_tbb_under_thread_sanitizer();
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     print_help(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;

@@ -1,5 +1,6 @@
-// Mesh input through assimp, from a sandboxed I/O system: the importer sees the file's bytes and,
-// for a glTF read from disk, only sibling files of the same folder (no absolute paths, no "..").
+// Mesh input: OFF, PLY and STL through our own readers; OBJ and glTF/GLB through assimp, from a
+// sandboxed I/O system: the importer sees the file's bytes and, for a glTF read from disk, only
+// sibling files of the same folder (no absolute paths, no "..").
 #include "mesh/load_mesh.h"
 
 #include <assimp/BaseImporter.h>
@@ -18,13 +19,14 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "common/error.h"
 #include "mesh/mesh_header_checks.h"
 #include "mesh/printable_text.h"
 #include "mesh/read_off.h"
 #include "mesh/read_ply.h"
+#include "mesh/read_stl.h"
+#include "mesh/weld_vertices.h"
 
 namespace vp {
 
@@ -156,26 +158,12 @@ Mesh mesh_from_scene(const aiScene& scene, const LoadOptions& options) {
                                           std::to_string(options.max_triangles));
   }
   Mesh mesh;
-  struct BitsHash {
-    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
-      return std::hash<std::uint64_t>{}(k[0] * 0x9E3779B97F4A7C15ull ^
-                                        k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2]);
-    }
-  };
-  std::unordered_map<std::array<std::uint64_t, 3>, std::uint32_t, BitsHash> welded;
+  VertexWelder welder(mesh);
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
     const aiMesh& in = *scene.mMeshes[m];
     std::vector<std::uint32_t> index_of(in.mNumVertices);
     for (unsigned v = 0; v < in.mNumVertices; ++v) {
-      const Vec3 p{in.mVertices[v].x, in.mVertices[v].y, in.mVertices[v].z};
-      std::array<std::uint64_t, 3> key{};
-      // +0.0 for -0.0 so the two weld; NaN is rejected later by validation anyway.
-      const double c[3] = {p.x + 0.0, p.y + 0.0, p.z + 0.0};
-      std::memcpy(key.data(), c, sizeof c);
-      auto [it, inserted] =
-          welded.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
-      if (inserted) mesh.vertices.push_back(p);
-      index_of[v] = it->second;
+      index_of[v] = welder.index_of({in.mVertices[v].x, in.mVertices[v].y, in.mVertices[v].z});
     }
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
       const aiFace& face = in.mFaces[f];
@@ -199,11 +187,12 @@ Mesh mesh_from_scene(const aiScene& scene, const LoadOptions& options) {
 LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
                   const LoadOptions& options, std::optional<std::filesystem::path> sibling_dir) {
   check_declared_counts(bytes, format, options.max_triangles);
-  if (format == "off" || format == "ply") {
-    LoadedMesh loaded = validate_mesh(
-        format == "off" ? read_off({reinterpret_cast<const char*>(bytes.data()), bytes.size()})
-                        : read_ply(bytes),
-        options);
+  if (format == "off" || format == "ply" || format == "stl") {
+    Mesh mesh = format == "off"
+                    ? read_off({reinterpret_cast<const char*>(bytes.data()), bytes.size()})
+                : format == "ply" ? read_ply(bytes)
+                                  : read_stl(bytes);
+    LoadedMesh loaded = validate_mesh(std::move(mesh), options);
     loaded.format = format;
     return loaded;
   }

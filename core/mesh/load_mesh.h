@@ -1,6 +1,6 @@
 #pragma once
-// Reading meshes from files or memory (OBJ, OFF, PLY ascii/binary, STL ascii/binary, glTF/GLB)
-// through assimp, triangulated and validated as hostile input. Throws vp::Error (bad_input,
+// Reading meshes from files or memory (OBJ, OFF, PLY ascii/binary, STL ascii/binary, glTF/GLB),
+// triangulated and validated as hostile input. Throws vp::Error (bad_input,
 // unsupported_format, too_large) with a one-line reason.
 #include <cstddef>
 #include <filesystem>

@@ -6,6 +6,8 @@
 #include <string_view>
 
 #include "common/error.h"
+#include "mesh/read_ply.h"
+#include "mesh/read_stl.h"
 
 namespace vp {
 
@@ -33,36 +35,21 @@ std::string_view as_text(std::span<const std::byte> bytes, std::size_t max) {
 }
 
 void check_ply(std::span<const std::byte> bytes, std::size_t max_triangles) {
-  const std::string_view text = as_text(bytes, 64 * 1024);
-  const auto end = text.find("end_header");
-  if (end == std::string_view::npos)
-    throw Error(ErrorCode::bad_input, "PLY header has no end_header");
-  std::istringstream header{std::string(text.substr(0, end))};
-  std::string line;
-  bool binary = false;
-  std::uint64_t vertices = 0, faces = 0;
-  while (std::getline(header, line)) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    words >> keyword;
-    if (keyword == "format") {
-      words >> name;
-      binary = name != "ascii";
-    } else if (keyword == "element") {
-      long long count = -1;
-      words >> name >> count;
-      if (!words || count < 0)
-        throw Error(ErrorCode::bad_input, "PLY header: bad element line '" + line + "'");
-      if (name == "vertex") vertices = static_cast<std::uint64_t>(count);
-      if (name == "face") faces = static_cast<std::uint64_t>(count);
-    }
+  const auto extents = ply_element_extents(bytes);
+  for (const PlyElementExtent& e : extents) {
+    if (e.name == "face" || e.name == "tristrips") check_face_limit(e.count, max_triangles);
   }
-  const std::size_t body = bytes.size() - end;
-  check_face_limit(faces, max_triangles);
-  // Smallest records: binary vertex 3 floats, face a count byte + 3 bytes; ascii "0 0 0\n", "3 0 0
-  // 0\n".
-  check_fits(vertices, binary ? 12 : 6, body, "vertices");
-  check_fits(faces, binary ? 4 : 8, body, "faces");
+  // Each element's items must fit in what the elements before it left of the file. (The header's
+  // own bytes count too: a loose bound that also covers the last ASCII value's missing separator.)
+  std::uint64_t left = bytes.size();
+  for (const PlyElementExtent& e : extents) {
+    if (e.min_bytes == 0) continue;  // no properties: its items take no bytes
+    const std::string what = e.name == "vertex" ? "vertices"
+                             : e.name == "face" ? "faces"
+                                                : "'" + e.name + "' items";
+    check_fits(e.count, e.min_bytes, left, what.c_str());
+    left -= e.count * e.min_bytes;
+  }
 }
 
 void check_off(std::span<const std::byte> bytes, std::size_t max_triangles) {
@@ -89,9 +76,7 @@ void check_off(std::span<const std::byte> bytes, std::size_t max_triangles) {
 }
 
 void check_stl(std::span<const std::byte> bytes, std::size_t max_triangles) {
-  const std::string_view text = as_text(bytes, 1024);
-  const bool ascii = text.substr(0, 5) == "solid" && text.find("facet") != std::string_view::npos;
-  if (ascii) return;
+  if (stl_is_ascii(bytes)) return;
   if (bytes.size() < 84)
     throw Error(ErrorCode::bad_input, "binary STL shorter than its 84-byte header");
   std::uint32_t count = 0;

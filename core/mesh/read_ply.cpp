@@ -221,6 +221,20 @@ void add_strip(const std::vector<std::int64_t>& strip, Mesh& mesh) {
 
 }  // namespace
 
+std::vector<PlyElementExtent> ply_element_extents(std::span<const std::byte> bytes) {
+  const Header header = parse_header(bytes);
+  std::vector<PlyElementExtent> extents;
+  for (const Element& e : header.elements) {
+    PlyElementExtent extent{e.name, e.count, 0};
+    for (const Property& p : e.properties) {
+      const Scalar first = p.is_list ? p.count_type : p.type;  // a list may be empty
+      extent.min_bytes += header.encoding == Encoding::ascii ? 2 : size_of(first);
+    }
+    extents.push_back(extent);
+  }
+  return extents;
+}
+
 Mesh read_ply(std::span<const std::byte> bytes) {
   const Header header = parse_header(bytes);
   BodyReader reader(bytes.subspan(header.body_offset), header.encoding);

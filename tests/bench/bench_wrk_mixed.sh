@@ -1,34 +1,37 @@
 #!/usr/bin/env bash
 # A bounded wrk run mixing reads, queries and uploads at 64 connections on loopback: starts
 # viewpoint-server on a temporary database and port, ingests the sample shapes, then for a fixed
-# duration sends 90% GET /api/models/{id}/similar, 5% POST /api/query and 5% POST /api/models (each
-# upload a new shape, so the ingestion queue fills and answers 503 with Retry-After: a limit's own
-# answer). Prints requests/s, answers by class, socket errors and the server's resident memory
-# before and after (expected: no other errors, memory flat).
+# duration sends 90% GET /api/models/{id}/similar, 5% POST /api/query and 5% POST /api/models. The
+# uploads cycle through 16 shapes: the first of each queues an ingestion (503 with Retry-After
+# while the queue is full: a limit's own answer), the repeats answer 200 with the stored id, so the
+# server reaches a steady state. After the run it waits for the ingestion queue to drain. Prints
+# requests/s, answers by status during the run, socket errors, and the server's resident memory at
+# the start, every 5 s during the run, at its end and after the drain (expected: no errors other
+# than the limits' own, memory flat once the 16 shapes are stored).
 # Usage: tests/bench/bench_wrk_mixed.sh [build] [seconds] [connections]
 set -euo pipefail
 build=${1:-build}
 seconds=${2:-10}
 connections=${3:-64}
-command -v wrk >/dev/null || { echo "wrk not installed: skipped"; exit 0; }
-work=$(mktemp -d)
-"$build/bin/viewpoint-server" --listen 127.0.0.1:0 --db "$work/db" --viewpoints 162 \
-  --resolution 160x120 --queue-capacity 8 --log-level warn > "$work/out" 2> "$work/log" &
-server=$!
-trap 'kill -TERM $server 2>/dev/null; wait $server 2>/dev/null; rm -rf "$work"' EXIT
-for _ in $(seq 1 100); do grep -q "listening on" "$work/out" 2>/dev/null && break; sleep 0.1; done
-url="http://$(sed -n 's/^listening on //p' "$work/out")"
-"$build/bin/viewpoint-samples" "$work/samples" > /dev/null
-"$build/bin/viewpoint" upload "$work"/samples/*.obj --server "$url" > /dev/null
-id=$(curl -fsS "$url/api/models" | sed -n 's/.*"id":"\([0-9a-f]\{16\}\)".*/\1/p' | head -1)
+source "$(dirname "$0")/wrk_server.sh"
+start_server "$build" --queue-capacity 8
 rss() { awk '/VmRSS/ {print $2}' "/proc/$server/status"; }
-# Warm-up run so the "before" figure includes caches and thread stacks.
+# Answers by status so far, from the server's own metrics: "status count" lines.
+statuses() {
+  curl -fsS "$url/metrics" | sed -n 's/^viewpoint_http_requests_total{.*status="\([0-9]*\)"} \([0-9]*\)$/\1 \2/p' |
+    awk '{c[$1]+=$2} END {for (s in c) print s, c[s]}' | sort
+}
+# Jobs not finished yet (pending or running), from the metrics' job gauge.
+unfinished_jobs() {
+  curl -fsS "$url/metrics" | awk -F'[ "]' '/^viewpoint_jobs\{state="(pending|running)"\}/ {n+=$NF} END {print n+0}'
+}
+# Warm-up run so the "start" figure includes caches and thread stacks.
 wrk -t2 -c"$connections" -d2s "$url/api/models/$id/similar?k=10" > /dev/null
-before=$(rss)
+statuses > "$work/before"
+start=$(rss)
 cat > "$work/mixed.lua" <<LUA
 local id = "$id"
 local n = 0
-local classes = {}
 local cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n" ..
   "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n"
 request = function()
@@ -37,27 +40,40 @@ request = function()
   if r == 0 then
     return wrk.format("POST", "/api/query?k=5", {["Content-Type"] = "text/plain"}, cube)
   elseif r == 10 then
-    -- A fresh shape each time: a box stretched by a counter, so every upload is new content.
-    local body = cube:gsub("v (%d) (%d) 1", "v %1 %2 " .. (1 + n % 997) .. "." .. math.random(1, 999999))
-    return wrk.format("POST", "/api/models?name=load" .. n, {["Content-Type"] = "text/plain"}, body)
+    -- One of 16 boxes, stretched in z by 2 + shape/8: repeats are the same content.
+    local shape = math.floor(n / 20) % 16
+    local body = cube:gsub("v (%d) (%d) 1", "v %1 %2 " .. string.format("%.3f", 2 + shape / 8))
+    return wrk.format("POST", "/api/models?name=load" .. shape, {["Content-Type"] = "text/plain"}, body)
   end
   return wrk.format("GET", "/api/models/" .. id .. "/similar?k=10")
-end
-response = function(status, headers, body)
-  local class = tostring(status)
-  classes[class] = (classes[class] or 0) + 1
 end
 done = function(summary, latency, requests)
   local e = summary.errors
   io.write(string.format("wrk mixed: %.0f requests/s, p50 %.2f ms, p99 %.2f ms, %d requests, " ..
-    "non-2xx-3xx %d, socket errors %d\n", summary.requests / (summary.duration / 1e6),
-    latency:percentile(50) / 1000, latency:percentile(99) / 1000, summary.requests, e.status,
-    e.connect + e.read + e.write + e.timeout))
+    "non-2xx-3xx %d, socket errors %d (connect %d, read %d, write %d, timeout %d)\n",
+    summary.requests / (summary.duration / 1e6), latency:percentile(50) / 1000,
+    latency:percentile(99) / 1000, summary.requests, e.status,
+    e.connect + e.read + e.write + e.timeout, e.connect, e.read, e.write, e.timeout))
 end
 LUA
-wrk -t2 -c"$connections" -d"${seconds}s" -s "$work/mixed.lua" "$url" | tail -1
-after=$(rss)
-echo "server resident memory: ${before} KiB before, ${after} KiB after"
-# Answers by status from the server's own metrics (the limits' 503s are expected).
-curl -fsS "$url/metrics" | grep -E '^[a-z_]*requests_total' | sed -n 's/.*status="\([0-9]*\)".* \([0-9]*\)$/\1 \2/p' |
-  awk '{c[$1]+=$2} END {for (s in c) printf "status %s: %d\n", s, c[s]}' | sort
+wrk -t2 -c"$connections" -d"${seconds}s" -s "$work/mixed.lua" "$url" > "$work/wrk" &
+load=$!
+during=()
+for ((t = 5; t < seconds; t += 5)); do
+  sleep 5
+  during+=("$(rss)")
+done
+wait $load
+tail -1 "$work/wrk"
+end=$(rss)
+statuses > "$work/after"
+echo "answers during the run by status (503: the ingestion queue's limit):"
+join -a2 -e0 -o 0,1.2,2.2 "$work/before" "$work/after" | awk '$3 > $2 {printf "  status %s: %d\n", $1, $3 - $2}'
+waited=0
+while [ "$(unfinished_jobs)" -gt 0 ] && [ $waited -lt 600 ]; do
+  sleep 1
+  waited=$((waited + 1))
+done
+drained=$(rss)
+echo "ingestion queue drained ${waited} s after the run ($(curl -fsS "$url/healthz"))"
+echo "server resident memory (KiB): start ${start}, during ${during[*]:-none}, end ${end}, after the drain ${drained}"

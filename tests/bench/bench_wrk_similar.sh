@@ -7,17 +7,8 @@ set -euo pipefail
 build=${1:-build}
 seconds=${2:-10}
 connections=${3:-16}
-command -v wrk >/dev/null || { echo "wrk not installed: skipped"; exit 0; }
-work=$(mktemp -d)
-"$build/bin/viewpoint-server" --listen 127.0.0.1:0 --db "$work/db" --viewpoints 162 \
-  --resolution 160x120 --log-level warn > "$work/out" 2> "$work/log" &
-server=$!
-trap 'kill -TERM $server 2>/dev/null; wait $server 2>/dev/null; rm -rf "$work"' EXIT
-for _ in $(seq 1 100); do grep -q "listening on" "$work/out" 2>/dev/null && break; sleep 0.1; done
-url="http://$(sed -n 's/^listening on //p' "$work/out")"
-"$build/bin/viewpoint-samples" "$work/samples" > /dev/null
-"$build/bin/viewpoint" upload "$work"/samples/*.obj --server "$url" > /dev/null
-id=$(curl -fsS "$url/api/models" | sed -n 's/.*"id":"\([0-9a-f]\{16\}\)".*/\1/p' | head -1)
+source "$(dirname "$0")/wrk_server.sh"
+start_server "$build"
 cat > "$work/report.lua" <<'LUA'
 done = function(summary, latency, requests)
   local e = summary.errors

@@ -59,9 +59,10 @@ inline std::string stl_ascii_text(const Mesh& m) {
 
 template <typename T>
 void append_pod(std::vector<char>& out, T value) {
-  char b[sizeof(T)];
-  std::memcpy(b, &value, sizeof(T));
-  out.insert(out.end(), b, b + sizeof(T));
+  // resize + memcpy rather than insert: GCC 12 at -O3 misreads the inlined insert as out of bounds.
+  const std::size_t at = out.size();
+  out.resize(at + sizeof(T));
+  std::memcpy(out.data() + at, &value, sizeof(T));
 }
 
 inline std::vector<char> stl_binary_bytes(const Mesh& m) {

@@ -12,9 +12,9 @@ endif()
 # The server under hostile clients, over real HTTP on loopback (needs the server build).
 if(TARGET vp_server)
   vp_test(test_server_hostile SOURCES test_server_hostile.cpp bad_corpus.cpp
-          LIBS vp_server_test_support LABELS integration TIMEOUT 900)
+          LIBS vp_server_test_support LABELS integration sanitize tsan TIMEOUT 900)
   add_dependencies(test_server_hostile viewpoint-server)
   vp_test(test_server_concurrency SOURCES test_server_concurrency.cpp bad_corpus.cpp
-          LIBS vp_server_test_support LABELS integration tsan TIMEOUT 900)
+          LIBS vp_server_test_support LABELS integration sanitize tsan TIMEOUT 900)
   add_dependencies(test_server_concurrency viewpoint-server)
 endif()

@@ -14,6 +14,6 @@ vp_test(test_server_routes SOURCES test_routes.cpp LIBS vp_server_test_support L
 vp_test(test_server_parsing SOURCES test_request_parsing.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_http SOURCES test_http_integration.cpp LIBS vp_server_test_support
-        LABELS integration TIMEOUT 900)
+        LABELS integration sanitize tsan TIMEOUT 900)
 add_dependencies(test_server_http viewpoint-server viewpoint)
 vp_test(test_dockerfile SOURCES test_dockerfile.cpp LABELS unit)
