@@ -29,18 +29,22 @@ test: build
 bench: build
 	@tests/bench/run.sh $(BUILD)
 
-# The sanitizer and fuzzing builds: line tables only (-g1 keeps file:line in reports; full debug
-# information of the template-heavy server and test code dominated their build time), no
-# benchmarks, and only the targets their tests run (vp_tests_LABEL, see tests/CMakeLists.txt).
-SANITIZER_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DVP_BENCH=OFF
+# The sanitizer and fuzzing builds: line tables only (-g1 keeps file:line in reports at half the
+# object size), no benchmarks, and only the targets their tests run (vp_tests_LABEL, see
+# tests/CMakeLists.txt). The sanitizer builds compile at -O1, as the sanitizers' authors advise:
+# instrumented -O2 of the Beast and JSON templates took twice as long; the fuzzers keep -O2 for
+# executions per second.
+SANITIZER_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  -DVP_BENCH=OFF
+FUZZ_CMAKE = -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+  -DVP_BENCH=OFF
 
-# ASan+UBSan build of the unit tests and the server tests over loopback HTTP (label sanitize).
+# ASan+UBSan build of the unit tests and the server tests over loopback HTTP (label sanitize),
+# with no leak suppressed.
 sanitize: deps
 	cmake -S . -B build-asan $(SANITIZER_CMAKE) -DVP_SANITIZE=address,undefined
 	cmake --build build-asan -j $(JOBS) --target vp_tests_unit vp_tests_sanitize
-	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
-	  ctest --test-dir build-asan --output-on-failure -j $(JOBS) -L 'unit|sanitize' -E '^web_unit$$'
+	ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j $(JOBS) -L 'unit|sanitize' -E '^web_unit$$'
 
 # ThreadSanitizer build of the server tests (label tsan), with clang: GCC 12 reports false
 # -Wstringop-overflow warnings on TSan-instrumented code. A race stops the process at once.
@@ -53,7 +57,7 @@ tsan: deps
 # libFuzzer targets (clang, ASan+UBSan) for the mesh loader, each run for FUZZ_SECONDS.
 FUZZ_SECONDS ?= 10
 fuzz: deps
-	cmake -S . -B build-fuzz $(SANITIZER_CMAKE) -DCMAKE_CXX_COMPILER=clang++ \
+	cmake -S . -B build-fuzz $(FUZZ_CMAKE) -DCMAKE_CXX_COMPILER=clang++ \
 	  -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link -DVP_SANITIZE=address,undefined -DVP_FUZZ=ON
 	cmake --build build-fuzz -j $(JOBS) --target vp_fuzz_targets
 	tests/fuzz/run.sh build-fuzz $(FUZZ_SECONDS)

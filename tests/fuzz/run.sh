@@ -21,10 +21,13 @@ for target in "$bin"/fuzz_*; do
   extra=()
   [ -d "$root/tests/data/bad" ] && extra+=("$root/tests/data/bad")
   [ -d "$root/tests/fuzz/corpus/$name" ] && extra+=("$root/tests/fuzz/corpus/$name")
+  # assimp's own glTF leak is suppressed for the targets that can reach its glTF reader only.
+  suppressions=/dev/null
+  case "$name" in fuzz_load_gltf | fuzz_load_sniff) suppressions=$root/tests/fuzz/lsan.supp ;; esac
   echo "fuzz: $name for ${seconds}s" >&2
   # -malloc_limit_mb: one allocation over 512 MiB is a bug (a header believed before checking).
   if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \
-      LSAN_OPTIONS=suppressions=$root/tests/lsan.supp \
+      LSAN_OPTIONS=suppressions=$suppressions:print_suppressions=0 \
       "$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=512 \
       -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$name-" \
       "$corpus" "$seeds" "${extra[@]}" >"$build/$name.log" 2>&1; then
