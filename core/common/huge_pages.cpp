@@ -2,7 +2,6 @@
 
 #include <sys/mman.h>
 
-#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -12,20 +11,15 @@ namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-}  // namespace
-
-void advise_huge_pages(void* data, std::size_t bytes) {
+// Asks the kernel to back [data, data + bytes) (huge-page aligned) with huge pages. Advice only:
+// where the kernel declines or lacks it, the memory is simply backed by small pages.
+void advise_huge_pages([[maybe_unused]] void* data, [[maybe_unused]] std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
-  const auto begin = reinterpret_cast<std::uintptr_t>(data);
-  const std::uintptr_t first = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHugePage - 1);
-  // Advice only: where the kernel declines, the memory is simply backed by small pages.
-  if (last > first) (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
+  (void)::madvise(data, bytes, MADV_HUGEPAGE);
 #endif
 }
+
+}  // namespace
 
 void FreeDeleter::operator()(void* p) const {
   std::free(p);

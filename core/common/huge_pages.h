@@ -7,10 +7,6 @@
 
 namespace vp {
 
-/// Asks the kernel to back the 2 MiB-aligned interior of [data, data + bytes) with huge pages.
-/// Call before the memory is first touched; a no-op where unsupported.
-void advise_huge_pages(void* data, std::size_t bytes);
-
 struct FreeDeleter {
   void operator()(void* p) const;
 };

@@ -10,10 +10,9 @@ ProjectedAreas::ProjectedAreas(std::size_t triangles, std::vector<RowSlice> rows
 
 ProjectedAreas::ProjectedAreas(const ProjectedAreas& other)
     : triangle_count(other.triangle_count), view_solid_angle(other.view_solid_angle) {
-  storage_.emplace_back();
   rows_.reserve(other.rows_.size());
-  for (const RowSlice& row : other.rows_) {
-    rows_.push_back(storage_.back().append(row.triangles, row.areas, row.size));
+  for (std::size_t v = 0; v < other.viewpoint_count(); ++v) {
+    append_row(other.row_triangles(v), other.row_areas(v));
   }
 }
 
