@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "common/error.h"
+#include "mesh/parse_number.h"
 
 namespace vp {
 
@@ -119,12 +121,11 @@ class BodyReader {
     if (position_ >= body_.size()) fail("file ends inside the data (truncated)");
     std::size_t end = position_;
     while (end < body_.size() && !std::isspace(static_cast<unsigned char>(data[end]))) ++end;
-    const std::string token(data + position_, end - position_);
+    const std::string_view token(data + position_, end - position_);
     position_ = end;
-    char* parsed_end = nullptr;
-    const double value = std::strtod(token.c_str(), &parsed_end);
-    if (parsed_end != token.c_str() + token.size()) fail("'" + token + "' is not a number");
-    return value;
+    const std::optional<double> value = parse_number(token);
+    if (!value) fail("'" + std::string(token) + "' is not a number");
+    return *value;
   }
 
   std::span<const std::byte> body_;

@@ -4,11 +4,13 @@
 #include <bit>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "common/error.h"
+#include "mesh/parse_number.h"
 #include "mesh/weld_vertices.h"
 
 namespace vp {
@@ -107,11 +109,9 @@ class AsciiParser {
 
   double number() {
     const std::string_view word = words_.next();
-    const std::string token(word);
-    char* end = nullptr;
-    const double x = std::strtod(token.c_str(), &end);
-    if (token.empty() || end != token.c_str() + token.size()) fail("expected a number", word);
-    return x;  // NaN and infinity parse: validation refuses them with the vertex named
+    const std::optional<double> x = parse_number(word);
+    if (!x) fail("expected a number", word);
+    return *x;
   }
 
   Vec3 point() {
