@@ -48,39 +48,36 @@ TEST(ServerConcurrency, MixedRequestsFromManyThreads) {
       ++malformed;
     }
   };
-  std::vector<std::thread> threads;
-  for (int t = 0; t < 6; ++t) {
-    threads.emplace_back([&, t] {
-      for (int i = 0; i < 12; ++i) {
-        const std::string& id = ids[static_cast<std::size_t>(i + t) % ids.size()];
-        switch ((i + t) % 6) {
-          case 0:
-            check(server.post("/api/models?name=t" + std::to_string(t * 100 + i),
-                              obj_text(make_torus(1.0, 0.1 + 0.01 * (t * 12 + i), 12, 6))));
-            break;
-          case 1:
-            check(server.post("/api/query?k=3", obj_text(make_cube())));
-            break;
-          case 2:
-            check(server.get("/api/models/" + id + "/similar?k=3"));
-            break;
-          case 3:
-            check(server.get("/api/models"));
-            break;
-          case 4:
-            if (t == 0)
-              check(server.del("/api/models/" + id));
-            else
-              check(server.get("/api/models/" + id + "/views"));
-            break;
-          default:
-            check(server.post("/api/models", "garbage\x01\x02"));
-            break;
-        }
+  run_in_threads(6, [&](std::size_t thread) {
+    const int t = static_cast<int>(thread);
+    for (int i = 0; i < 12; ++i) {
+      const std::string& id = ids[static_cast<std::size_t>(i + t) % ids.size()];
+      switch ((i + t) % 6) {
+        case 0:
+          check(server.post("/api/models?name=t" + std::to_string(t * 100 + i),
+                            obj_text(make_torus(1.0, 0.1 + 0.01 * (t * 12 + i), 12, 6))));
+          break;
+        case 1:
+          check(server.post("/api/query?k=3", obj_text(make_cube())));
+          break;
+        case 2:
+          check(server.get("/api/models/" + id + "/similar?k=3"));
+          break;
+        case 3:
+          check(server.get("/api/models"));
+          break;
+        case 4:
+          if (t == 0)
+            check(server.del("/api/models/" + id));
+          else
+            check(server.get("/api/models/" + id + "/views"));
+          break;
+        default:
+          check(server.post("/api/models", "garbage\x01\x02"));
+          break;
       }
-    });
-  }
-  for (auto& thread : threads) thread.join();
+    }
+  });
   EXPECT_EQ(answered.load(), 6 * 12);
   EXPECT_EQ(server_errors.load(), 0);
   EXPECT_EQ(malformed.load(), 0);

@@ -8,8 +8,12 @@
 
 #include <boost/asio.hpp>
 #include <cstdio>
+#include <deque>
+#include <fstream>
 #include <stdexcept>
+#include <thread>
 
+#include "common/error.h"
 #include "support/test_paths.h"
 
 namespace vp::server::test {
@@ -19,7 +23,7 @@ std::vector<std::string> small_server_args(const std::string& database) {
           "160x120", "--thumbnail-size", "64",           "--log-level", "warn"};
 }
 
-ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) {
+ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) : log_(log) {
   const std::string binary = (vp::test::binary_dir() / "bin" / "viewpoint-server").string();
   args.insert(args.begin(), {"--listen", "127.0.0.1:0"});
   int out[2];
@@ -52,7 +56,14 @@ ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) {
 }
 
 ServerProcess::~ServerProcess() {
-  if (pid_ > 0) kill();
+  if (pid_ <= 0) return;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) == pid_) {
+    pid_ = -1;
+    ADD_FAILURE() << "viewpoint-server exited by itself (status " << status << ")\n" << log_tail();
+    return;
+  }
+  kill();
 }
 
 int ServerProcess::stop() {
@@ -73,20 +84,55 @@ void ServerProcess::kill() {
 }
 
 vp::cli::HttpReply ServerProcess::get(const std::string& target) const {
-  return vp::cli::http_request(address(), vp::cli::make_call("GET", target));
+  return exchange(vp::cli::make_call("GET", target));
 }
 
 vp::cli::HttpReply ServerProcess::post(const std::string& target, const std::string& body,
                                        const std::string& api_key) const {
   auto call = vp::cli::make_call("POST", target, body, "application/octet-stream");
   call.api_key = api_key;
-  return vp::cli::http_request(address(), call);
+  return exchange(call);
 }
 
 vp::cli::HttpReply ServerProcess::del(const std::string& target, const std::string& api_key) const {
   auto call = vp::cli::make_call("DELETE", target);
   call.api_key = api_key;
-  return vp::cli::http_request(address(), call);
+  return exchange(call);
+}
+
+vp::cli::HttpReply ServerProcess::exchange(const vp::cli::HttpCall& call) const {
+  try {
+    return vp::cli::http_request(address(), call);
+  } catch (const vp::Error& e) {
+    // Most often the server died (a sanitizer report, a crash): say so with what it last logged.
+    throw std::runtime_error(std::string(e.what()) + "\n" + log_tail());
+  }
+}
+
+std::string ServerProcess::log_tail() const {
+  std::ifstream in(log_);
+  std::deque<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    lines.push_back(line);
+    if (lines.size() > 40) lines.pop_front();
+  }
+  std::string tail = "server log " + log_ + " ends with:\n";
+  for (const auto& line : lines) tail += "  | " + line + "\n";
+  return tail;
+}
+
+void run_in_threads(std::size_t count, const std::function<void(std::size_t)>& body) {
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < count; ++i) {
+    threads.emplace_back([&body, i] {
+      try {
+        body(i);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "thread " << i << ": " << e.what();
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
 }
 
 std::string raw_exchange(unsigned short port, const std::string& bytes) {

@@ -3,6 +3,8 @@
 // HTTP: started with --listen 127.0.0.1:0, its port read from the line it prints.
 #include <sys/types.h>
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,7 +15,7 @@ namespace vp::server::test {
 class ServerProcess {
  public:
   /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to
-  /// `log`.
+  /// `log`. A server that exits by itself before the test stops it fails the test with its log.
   ServerProcess(std::vector<std::string> args, std::string log);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
@@ -32,12 +34,22 @@ class ServerProcess {
   vp::cli::HttpReply del(const std::string& target, const std::string& api_key = "") const;
 
  private:
+  /// Performs a call; when the server cannot be reached, throws std::runtime_error with the end of
+  /// its log (the reason it died, if it did).
+  vp::cli::HttpReply exchange(const vp::cli::HttpCall& call) const;
+  std::string log_tail() const;
+
+  std::string log_;
   pid_t pid_ = -1;
   unsigned short port_ = 0;
 };
 
 /// Settings that keep ingestion fast in tests.
 std::vector<std::string> small_server_args(const std::string& database);
+
+/// Runs body(0) .. body(count - 1) on `count` threads and joins them. An exception thrown by a
+/// body fails the test with its message instead of terminating the test process.
+void run_in_threads(std::size_t count, const std::function<void(std::size_t)>& body);
 
 /// Sends raw bytes on a fresh loopback connection to `port` and returns whatever the server answers
 /// until it closes the connection.

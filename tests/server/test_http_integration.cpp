@@ -88,22 +88,17 @@ TEST(HttpIntegration, ConcurrentUploadsAllLand) {
       make_cube(),       make_torus(1.0, 0.3, 16, 8), make_cylinder(0.5, 2, 16),
       make_icosphere(1), make_box(1, 0.5, 0.2, 1),    make_cup(1, 1, 0.1, 16)};
   std::vector<std::string> ids(meshes.size());
-  std::vector<std::thread> threads;
-  for (std::size_t i = 0; i < meshes.size(); ++i) {
+  run_in_threads(meshes.size(), [&](std::size_t i) {
     std::string name = "m";  // (not "m" + ...: GCC 12 misreports -Wrestrict there)
     name += std::to_string(i);
-    threads.emplace_back([&, i, name] { ids[i] = upload(server, obj_text(meshes[i]), name); });
-  }
-  for (auto& thread : threads) thread.join();
+    ids[i] = upload(server, obj_text(meshes[i]), name);
+  });
   EXPECT_EQ(parse(server.get("/api/models")).size(), meshes.size());
   for (const std::string& id : ids) {
     EXPECT_EQ(parse(server.get("/api/models/" + id + "/similar?k=1"))[0]["id"], id);
   }
   // The same file uploaded concurrently many times is stored once.
-  std::vector<std::thread> again;
-  for (int i = 0; i < 4; ++i)
-    again.emplace_back([&] { upload(server, obj_text(meshes[0]), "dup"); });
-  for (auto& thread : again) thread.join();
+  run_in_threads(4, [&](std::size_t) { upload(server, obj_text(meshes[0]), "dup"); });
   EXPECT_EQ(parse(server.get("/api/models")).size(), meshes.size());
 }
 
