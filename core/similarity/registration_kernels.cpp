@@ -1,7 +1,8 @@
 #include "similarity/registration_kernels.h"
 
 #include <algorithm>
-#include <cstdlib>
+
+#include "common/cpu_features.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -206,10 +207,7 @@ __attribute__((target("avx2,fma"))) float barycentric_avx2(const float* f, const
   return barycentric_scalar(f, g, map, w, stride, i, last, sum, give_up_at);
 }
 
-// VP_SCALAR_KERNELS (set to anything) selects the scalar twins, so that tests check them on any
-// CPU.
-const bool cpu_has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
-                          std::getenv("VP_SCALAR_KERNELS") == nullptr;
+const bool cpu_has_avx2 = use_avx2_kernels();
 
 #endif
 

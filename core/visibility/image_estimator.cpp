@@ -14,33 +14,42 @@ void accumulate_image_row(RTCScene scene, const Camera& camera,
   alignas(64) int valid[16];
   // The hits of one packet are added while the next packet is traced: their accumulator lines are
   // prefetched first, so the misses overlap Embree's traversal instead of stalling on each add.
-  std::uint32_t pending_triangle[16];
-  float pending_value[16];
-  int pending = 0;
+  // Runs of lanes on one triangle (neighbouring pixels often share one) become one addition. The
+  // lane loop has no data-dependent branch: whether a lane starts a run is not predictable.
+  constexpr std::uint32_t kNone = RTC_INVALID_GEOMETRY_ID;
+  std::uint32_t run_triangle[17];  // [0] is a placeholder; runs are [1, runs)
+  float run_value[17];
+  std::size_t runs = 0;
   for (int tile_row = 0; tile_row < camera.height; tile_row += kTileSide) {
     for (int tile_col = 0; tile_col < camera.width; tile_col += kTileSide) {
       fill_tile_packet(camera, tile_col, tile_row, packet, valid);
       rtcIntersect16(valid, scene, &context, &packet);
-      for (int k = 0; k < pending; ++k) row.add(pending_triangle[k], pending_value[k]);
-      pending = 0;
+      for (std::size_t k = 1; k < runs; ++k) row.add(run_triangle[k], run_value[k]);
+      std::uint32_t current = kNone;
+      float sum = 0.0f;
+      runs = 0;
       for (int lane = 0; lane < 16; ++lane) {
-        if (!valid[lane] || packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-        const std::uint32_t triangle = packet.hit.primID[lane];
+        // Lanes that missed (and lanes outside the image, which are never hit) change nothing.
+        const bool hit = packet.hit.geomID[lane] != kNone;
+        const std::uint32_t triangle = hit ? packet.hit.primID[lane] : current;
         const int pixel =
-            (tile_row + lane / kTileSide) * camera.width + tile_col + lane % kTileSide;
-        const float value = pixel_omega[static_cast<std::size_t>(pixel)];
-        if (pending > 0 && pending_triangle[pending - 1] == triangle) {
-          pending_value[pending - 1] += value;  // neighbouring pixels often share a triangle
-          continue;
-        }
-        __builtin_prefetch(row.area.data() + triangle, 1);
-        pending_triangle[pending] = triangle;
-        pending_value[pending] = value;
-        ++pending;
+            hit ? (tile_row + lane / kTileSide) * camera.width + tile_col + lane % kTileSide : 0;
+        const float value = hit ? pixel_omega[static_cast<std::size_t>(pixel)] : 0.0f;
+        const bool starts_run = triangle != current;
+        run_triangle[runs] = current;  // the run so far, kept only if a new one starts
+        run_value[runs] = sum;
+        runs += starts_run;
+        sum = starts_run ? value : sum + value;
+        current = triangle;
       }
+      run_triangle[runs] = current;
+      run_value[runs] = sum;
+      runs += current != kNone;
+      for (std::size_t k = 1; k < runs; ++k)
+        __builtin_prefetch(row.area.data() + run_triangle[k], 1);
     }
   }
-  for (int k = 0; k < pending; ++k) row.add(pending_triangle[k], pending_value[k]);
+  for (std::size_t k = 1; k < runs; ++k) row.add(run_triangle[k], run_value[k]);
 }
 
 }  // namespace vp

@@ -12,31 +12,30 @@
 #include "visibility/embree_scene.h"
 #include "visibility/estimators.h"
 #include "visibility/row_arena.h"
+#include "visibility/row_compaction.h"
 
 namespace vp {
 
 namespace {
 
 // Moves the accumulator's nonzero entries, in triangle order, into the arena and clears it. One
-// pass over the touched lines, written straight into room that bounds the row's size.
+// pass over each run of touched lines, written straight into room that bounds the row's size.
 RowSlice take_row(RowAccumulator& acc, RowArena& arena) {
   const std::size_t capacity = std::min(acc.additions, acc.area.size());
-  const RowSlice out = arena.reserve(capacity);
-  float* area = acc.area.data();
+  const RowSlice out = arena.reserve(capacity + kCompactionSlack);
   const std::size_t n = acc.area.size();
+  const std::size_t lines = acc.touched.size();
   std::size_t k = 0;
-  for (std::size_t line = 0; line < acc.touched.size(); ++line) {
-    if (!acc.touched[line]) continue;
-    acc.touched[line] = 0;
-    const std::size_t end = std::min(n, (line + 1) << RowAccumulator::kLineShift);
-    for (std::size_t t = line << RowAccumulator::kLineShift; t < end; ++t) {
-      if (area[t] > 0.0f) {
-        out.triangles[k] = static_cast<std::uint32_t>(t);
-        out.areas[k] = area[t];
-        ++k;
-      }
-      area[t] = 0.0f;
+  for (std::size_t line = 0; line < lines;) {
+    if (!acc.touched[line]) {
+      ++line;
+      continue;
     }
+    const std::size_t first = line;
+    while (line < lines && acc.touched[line]) acc.touched[line++] = 0;
+    k += compact_nonzeros(acc.area.data(), first << RowAccumulator::kLineShift,
+                          std::min(n, line << RowAccumulator::kLineShift), out.triangles + k,
+                          out.areas + k);
   }
   acc.additions = 0;
   return arena.commit(k);

@@ -1,7 +1,11 @@
 vp_test(test_sphere SOURCES test_sphere.cpp LIBS vp_sphere LABELS unit)
 vp_test(test_mesh SOURCES test_mesh_load.cpp test_mesh_bad_input.cpp test_bounding_sphere.cpp
         test_mesh_ops.cpp test_read_stl.cpp test_ply_types.cpp LIBS vp_mesh LABELS unit)
-vp_test(test_visibility SOURCES test_visibility.cpp LIBS vp_visibility LABELS unit)
+vp_test(test_visibility SOURCES test_visibility.cpp test_row_compaction.cpp LIBS vp_visibility
+        LABELS unit)
+# The same tests through the scalar kernels (the twins of the vector ones the CPU would pick).
+add_test(NAME test_visibility_scalar COMMAND test_visibility)
+set_tests_properties(test_visibility_scalar PROPERTIES ENVIRONMENT VP_SCALAR_KERNELS=1 LABELS unit)
 vp_test(test_channel SOURCES test_channel_identities.cpp test_channel_analytic.cpp test_subdivision.cpp
         LIBS vp_channel LABELS unit)
 vp_test(test_real_meshes SOURCES test_real_meshes.cpp LIBS vp_channel LABELS unit)
