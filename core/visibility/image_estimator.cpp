@@ -12,6 +12,7 @@ void accumulate_image_row(RTCScene scene, const Camera& camera,
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[16];
+  const TileRays rays(camera);
   // The hits of one packet are added while the next packet is traced: their accumulator lines are
   // prefetched first, so the misses overlap Embree's traversal instead of stalling on each add.
   // Runs of lanes on one triangle (neighbouring pixels often share one) become one addition. The
@@ -22,7 +23,7 @@ void accumulate_image_row(RTCScene scene, const Camera& camera,
   std::size_t runs = 0;
   for (int tile_row = 0; tile_row < camera.height; tile_row += kTileSide) {
     for (int tile_col = 0; tile_col < camera.width; tile_col += kTileSide) {
-      fill_tile_packet(camera, tile_col, tile_row, packet, valid);
+      rays.fill(tile_col, tile_row, packet, valid);
       rtcIntersect16(valid, scene, &context, &packet);
       for (std::size_t k = 1; k < runs; ++k) row.add(run_triangle[k], run_value[k]);
       std::uint32_t current = kNone;

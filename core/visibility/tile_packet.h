@@ -3,6 +3,8 @@
 // the estimator and the benchmark's bare Embree loop, so both cast exactly the same rays.
 #include <embree3/rtcore.h>
 
+#include <vector>
+
 #include "visibility/camera.h"
 
 namespace vp {
@@ -10,10 +12,26 @@ namespace vp {
 /// Side of the square pixel tile traced as one packet.
 inline constexpr int kTileSide = 4;
 
-/// Fills `packet` with the rays through the tile whose top-left pixel is (column, row): lane k is
-/// pixel (column + k % 4, row + k / 4). `valid[k]` is -1 for pixels inside the image, 0 outside.
-/// Hits are reset to none.
-void fill_tile_packet(const Camera& camera, int column, int row, RTCRayHit16& packet,
-                      int valid[16]);
+/// A camera's pixel directions, which are separable: pixel_direction(camera, c, r) is
+/// (forward + right * x(c)) + up * y(r). Both terms are kept per column and per row, so that a
+/// ray's direction is one sum of table entries (the same doubles as pixel_direction).
+class TileRays {
+ public:
+  explicit TileRays(const Camera& camera);
+
+  /// Fills `packet` with the rays through the tile whose top-left pixel is (column, row): lane k
+  /// is pixel (column + k % 4, row + k / 4). `valid[k]` is -1 for pixels inside the image, 0
+  /// outside (those lanes get pixel (0, 0)'s ray). Hits are reset to none.
+  void fill(int column, int row, RTCRayHit16& packet, int valid[16]) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  float eye_[3];
+  int width_, height_;
+  std::vector<double> across_[3];  ///< forward + right * x(c), per column
+  std::vector<double> down_[3];    ///< up * y(r), per row
+};
 
 }  // namespace vp

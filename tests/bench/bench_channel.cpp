@@ -49,10 +49,11 @@ void bare_embree_loop(const Mesh& mesh, const ViewpointSphere& sphere, int width
       context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
       alignas(64) RTCRayHit16 packet;
       alignas(64) int valid[16];
+      const TileRays rays(camera);
       unsigned long long& local = hits.local();
       for (int row = 0; row < height; row += kTileSide) {
         for (int col = 0; col < width; col += kTileSide) {
-          fill_tile_packet(camera, col, row, packet, valid);
+          rays.fill(col, row, packet, valid);
           rtcIntersect16(valid, scene.scene(), &context, &packet);
           for (int lane = 0; lane < 16; ++lane)
             local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;

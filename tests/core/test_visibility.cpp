@@ -6,6 +6,7 @@
 #include "mesh/bounding_sphere.h"
 #include "mesh/procedural.h"
 #include "visibility/camera.h"
+#include "visibility/tile_packet.h"
 #include "visibility/visibility.h"
 
 namespace vp {
@@ -35,6 +36,37 @@ TEST(Camera, PixelSolidAnglesSumToTheImage) {
   EXPECT_NEAR(total, image_solid_angle(c), 1e-6);
   // The corner pixel is seen at a slant: smaller than the centre one.
   EXPECT_LT(omega.front(), omega[24 * 64 + 32]);
+}
+
+TEST(TilePacket, CastsEachPixelsOwnRayAndMasksPixelsOutsideTheImage) {
+  // 37x23 is not a multiple of the tile, so that edge tiles have lanes outside the image.
+  for (const auto& [w, h] : {std::pair{37, 23}, std::pair{16, 12}}) {
+    const Camera c = make_viewpoint_camera({0.5, -2, 2.2}, w, h);
+    alignas(64) RTCRayHit16 packet;
+    alignas(64) int valid[16];
+    const TileRays rays(c);
+    int inside = 0;
+    for (int row = 0; row < c.height; row += kTileSide) {
+      for (int column = 0; column < c.width; column += kTileSide) {
+        rays.fill(column, row, packet, valid);
+        for (int lane = 0; lane < 16; ++lane) {
+          const int r = row + lane / kTileSide, col = column + lane % kTileSide;
+          const bool in = r < c.height && col < c.width;
+          ASSERT_EQ(valid[lane], in ? -1 : 0);
+          inside += in;
+          const Vec3 d = pixel_direction(c, in ? col : 0, in ? r : 0);
+          EXPECT_EQ(packet.ray.dir_x[lane], static_cast<float>(d.x));
+          EXPECT_EQ(packet.ray.dir_y[lane], static_cast<float>(d.y));
+          EXPECT_EQ(packet.ray.dir_z[lane], static_cast<float>(d.z));
+          EXPECT_EQ(packet.ray.org_x[lane], static_cast<float>(c.eye.x));
+          EXPECT_EQ(packet.hit.geomID[lane], RTC_INVALID_GEOMETRY_ID);
+          EXPECT_EQ(packet.ray.tnear[lane], 0.0f);
+          EXPECT_TRUE(std::isinf(packet.ray.tfar[lane]));
+        }
+      }
+    }
+    EXPECT_EQ(inside, c.width * c.height);
+  }
 }
 
 TEST(SolidAngle, OctantIsAnEighthOfTheSphere) {
