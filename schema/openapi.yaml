@@ -472,6 +472,25 @@ paths:
                 format: binary
         "404":
           $ref: "#/components/responses/Error"
+  /api/models/{id}/geometry:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+    get:
+      summary: the mesh the server analysed, as binary little-endian PLY
+      description: >
+        Vertices (float x, y, z in the file's own coordinates) and triangles (uchar count, int
+        indices) in the order and numbering of the server's loader: welded vertices, degenerate
+        triangles dropped. Per-vertex values (/saliency, /ao) index these vertices.
+      responses:
+        "200":
+          description: a PLY file
+          content:
+            application/octet-stream:
+              schema:
+                type: string
+                format: binary
+        "404":
+          $ref: "#/components/responses/Error"
   /api/models/{id}/similar:
     parameters:
       - $ref: "#/components/parameters/ModelId"

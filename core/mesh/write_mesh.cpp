@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <ostream>
 
 #include "common/error.h"
 
@@ -16,7 +17,7 @@ std::ofstream open_for_writing(const std::filesystem::path& path) {
 }
 
 template <typename T>
-void put(std::ofstream& out, T value) {
+void put(std::ostream& out, T value) {
   char bytes[sizeof(T)];
   std::memcpy(bytes, &value, sizeof(T));  // the machines we build for are little-endian
   out.write(bytes, sizeof(T));
@@ -33,7 +34,7 @@ void write_obj(const Mesh& mesh, const std::filesystem::path& path) {
   if (!out) throw Error(ErrorCode::bad_input, "cannot write " + path.string());
 }
 
-void write_ply(const Mesh& mesh, const std::filesystem::path& path, std::span<const Rgb8> colors,
+void write_ply(const Mesh& mesh, std::ostream& out, std::span<const Rgb8> colors,
                std::span<const double> quality) {
   if (!colors.empty() && colors.size() != mesh.vertices.size()) {
     throw Error(ErrorCode::invalid_argument, "write_ply: one colour per vertex expected");
@@ -41,7 +42,6 @@ void write_ply(const Mesh& mesh, const std::filesystem::path& path, std::span<co
   if (!quality.empty() && quality.size() != mesh.vertices.size()) {
     throw Error(ErrorCode::invalid_argument, "write_ply: one quality per vertex expected");
   }
-  auto out = open_for_writing(path);
   out << "ply\nformat binary_little_endian 1.0\ncomment written by viewpoint\n"
       << "element vertex " << mesh.vertices.size()
       << "\nproperty float x\nproperty float y\nproperty float z\n";
@@ -60,6 +60,12 @@ void write_ply(const Mesh& mesh, const std::filesystem::path& path, std::span<co
     put(out, static_cast<std::uint8_t>(3));
     for (const auto i : t) put(out, static_cast<std::int32_t>(i));
   }
+}
+
+void write_ply(const Mesh& mesh, const std::filesystem::path& path, std::span<const Rgb8> colors,
+               std::span<const double> quality) {
+  auto out = open_for_writing(path);
+  write_ply(mesh, out, colors, quality);
   if (!out) throw Error(ErrorCode::bad_input, "cannot write " + path.string());
 }
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <span>
 
 #include "mesh/mesh.h"
@@ -17,5 +18,9 @@ void write_obj(const Mesh& mesh, const std::filesystem::path& path);
 /// quality.
 void write_ply(const Mesh& mesh, const std::filesystem::path& path,
                std::span<const Rgb8> colors = {}, std::span<const double> quality = {});
+
+/// The same PLY into a stream (vertices and triangles in the mesh's own order and numbering).
+void write_ply(const Mesh& mesh, std::ostream& out, std::span<const Rgb8> colors = {},
+               std::span<const double> quality = {});
 
 }  // namespace vp

@@ -15,6 +15,7 @@ Response get_thumbnail(const RouteCall& call, Services& services);
 Response get_saliency(const RouteCall& call, Services& services);
 Response get_ao(const RouteCall& call, Services& services);
 Response get_mesh(const RouteCall& call, Services& services);
+Response get_geometry(const RouteCall& call, Services& services);
 Response get_job(const RouteCall& call, Services& services);
 
 Response similar_models(const RouteCall& call, Services& services);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <sstream>
 
 #include "mesh/load_mesh.h"
+#include "mesh/write_mesh.h"
 #include "routes/handlers.h"
 #include "routes/model_json.h"
 #include "routes/multipart.h"
@@ -246,6 +248,20 @@ Response get_mesh(const RouteCall& call, Services& services) {
   Response response = binary_response(type, as_string(*file));
   response.headers.emplace_back("Content-Disposition",
                                 "attachment; filename=\"" + model.id + "." + model.format + "\"");
+  return response;
+}
+
+Response get_geometry(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  const auto file = services.store.original_file(model.id);
+  if (!file) throw HttpError(404, "not_found", "no file for " + model.id);
+  // Read again by the loader that ingestion used: the same vertices (welded, in its order) and
+  // triangles (degenerate ones dropped), so per-vertex values line up with no guessing.
+  const LoadedMesh loaded = load_mesh_memory(*file, model.format, services.settings.ingest.load);
+  std::ostringstream ply;
+  write_ply(loaded.mesh, ply);
+  Response response = binary_response("application/octet-stream", std::move(ply).str());
+  response.headers.emplace_back("Cache-Control", "max-age=86400");
   return response;
 }
 

@@ -132,12 +132,13 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
   const cube = list.find((m) => m.name === 'cube');
   assert.ok(bunny && cube, 'bunny and cube are stored');
 
-  await t.test('every format is numbered as the server numbers it, so per-vertex values line up', async () => {
-    // In the page: the bunny as read from its OBJ is written as binary PLY, binary STL, GLB and OFF,
-    // each is uploaded, and the viewer's reading of each stored file must give the same vertices in
-    // the same order while the server's saliency of each is the OBJ's, vertex for vertex.
+  await t.test('the viewer draws the mesh the server analysed, in every format, so per-vertex values line up', async () => {
+    // In the page: the bunny as the server analysed it (/geometry) is written as binary PLY, binary
+    // STL (a triangle soup), GLB and OFF, each is uploaded, and the viewer's reading of each one's
+    // /geometry must give the same vertices in the same order, as many as the server reports, while
+    // the server's saliency of each is the OBJ's, vertex for vertex.
     const report = await page.evaluate(async (obj_id) => {
-      const { parse_mesh } = await import('/js/mesh_loaders.js');
+      const { parse_analysed_mesh } = await import('/js/analysed_mesh.js');
       const { wait_for_job } = await import('/js/api.js');
       const { PLYExporter } = await import('/vendor/three/examples/jsm/exporters/PLYExporter.js');
       const { STLExporter } = await import('/vendor/three/examples/jsm/exporters/STLExporter.js');
@@ -148,7 +149,7 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
         if (!response.ok) throw new Error(`${url}: ${response.status} ${await response.text()}`);
         return as === 'json' ? response.json() : response.arrayBuffer();
       };
-      const reference = await parse_mesh(await get(`/api/models/${obj_id}/mesh`, 'buffer'));
+      const reference = parse_analysed_mesh(await get(`/api/models/${obj_id}/geometry`, 'buffer'));
       const reference_saliency = (await get(`/api/models/${obj_id}/saliency`)).values;
       const mesh = new THREE.Mesh(reference.geometry, new THREE.MeshBasicMaterial());
       const p = reference.geometry.attributes.position.array;
@@ -169,7 +170,7 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
         if (!upload.ok) throw new Error(`${format}: ${JSON.stringify(accepted)}`);
         await wait_for_job(accepted.job, () => {});
         const stored = await get(`/api/models/${accepted.id}`);
-        const parsed = await parse_mesh(await get(`/api/models/${accepted.id}/mesh`, 'buffer'));
+        const parsed = parse_analysed_mesh(await get(`/api/models/${accepted.id}/geometry`, 'buffer'));
         const saliency = (await get(`/api/models/${accepted.id}/saliency`)).values;
         const q = parsed.geometry.attributes.position.array;
         let same_positions = q.length === p.length;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
 #include "render/png.h"
 #include "server_fixture.h"
@@ -115,6 +116,55 @@ TEST(Routes, UploadIngestQueryDelete) {
   EXPECT_TRUE(body(server.request("GET", "/api/models")).empty());
 }
 
+TEST(Routes, GeometryIsTheMeshTheServerAnalysed) {
+  ServerFixture server;
+  // A triangle soup: every face lists its own corners (the loader welds them) plus one degenerate
+  // face (the loader drops it), so the file's numbering is not the analysed one.
+  const Mesh cube = make_cube();
+  std::string soup;
+  for (const auto& t : cube.triangles) {
+    for (const auto i : t) {
+      const Vec3& v = cube.vertices[i];
+      soup +=
+          "v " + std::to_string(v.x) + " " + std::to_string(v.y) + " " + std::to_string(v.z) + "\n";
+    }
+  }
+  soup += "v 0 0 0\nv 0 0 0\nv 1 1 1\n";
+  for (std::size_t f = 0; f <= cube.triangles.size(); ++f) {
+    soup += "f " + std::to_string(3 * f + 1) + " " + std::to_string(3 * f + 2) + " " +
+            std::to_string(3 * f + 3) + "\n";
+  }
+  const std::string id = server.ingest(soup, "soup.obj");
+  const json model = body(server.request("GET", "/api/models/" + id));
+  EXPECT_EQ(model["mesh"]["degenerate_dropped"], 1);
+
+  const Response reply = server.request("GET", "/api/models/" + id + "/geometry");
+  ASSERT_EQ(reply.status, 200) << reply.body;
+  const std::vector<std::byte> bytes(
+      reinterpret_cast<const std::byte*>(reply.body.data()),
+      reinterpret_cast<const std::byte*>(reply.body.data()) + reply.body.size());
+  const Mesh geometry = load_mesh_memory(bytes, "ply").mesh;
+  EXPECT_EQ(geometry.vertices.size(), model["mesh"]["vertices"].get<std::size_t>());
+  EXPECT_EQ(geometry.triangles.size(), model["mesh"]["triangles"].get<std::size_t>());
+  EXPECT_LT(geometry.vertices.size(), 3 * cube.triangles.size());  // welded
+  EXPECT_EQ(geometry.triangles.size(), cube.triangles.size());
+  // Vertex for vertex and face for face what the loader made of the upload (PLY keeps floats).
+  const std::vector<std::byte> original(
+      reinterpret_cast<const std::byte*>(soup.data()),
+      reinterpret_cast<const std::byte*>(soup.data()) + soup.size());
+  const Mesh analysed = load_mesh_memory(original, "obj").mesh;
+  ASSERT_EQ(geometry.vertices.size(), analysed.vertices.size());
+  for (std::size_t v = 0; v < analysed.vertices.size(); ++v) {
+    EXPECT_EQ(geometry.vertices[v].x, static_cast<float>(analysed.vertices[v].x));
+    EXPECT_EQ(geometry.vertices[v].y, static_cast<float>(analysed.vertices[v].y));
+    EXPECT_EQ(geometry.vertices[v].z, static_cast<float>(analysed.vertices[v].z));
+  }
+  EXPECT_EQ(geometry.triangles, analysed.triangles);
+  // The per-vertex values index these vertices.
+  const json saliency = body(server.request("GET", "/api/models/" + id + "/saliency"));
+  EXPECT_EQ(saliency["values"].size(), geometry.vertices.size());
+  EXPECT_EQ(server.request("GET", "/api/models/0123456789abcdef/geometry").status, 404);
+}
 TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
   ServerFixture server;
   const Mesh torus = make_torus(1.0, 0.35, 24, 12);

@@ -38,13 +38,13 @@ export function best_views_and_tours(doc) {
 }
 
 export async function fetch_model_page_data(id) {
-  const [model, descriptor, views, mesh] = await Promise.all([
+  const [model, descriptor, views, geometry] = await Promise.all([
     get_json(model_url(id)),
     get_json(model_url(id, 'descriptor')),
     get_json(model_url(id, 'views')),
-    get_array_buffer(model_url(id, 'mesh')),
+    get_array_buffer(model_url(id, 'geometry')),
   ]);
-  return { model, descriptor, views, mesh };
+  return { model, descriptor, views, geometry };
 }
 
 /// Per-vertex values for colouring the mesh, fetched once per endpoint: saliency ({values} of

@@ -1,7 +1,7 @@
 // Model: the three.js viewer with mesh colouring, the viewpoint sphere, tours, best-views gallery and
 // the channel figures.
 import { Viewer, HOME_POSITION } from '../viewer.js';
-import { parse_mesh } from '../mesh_loaders.js';
+import { parse_analysed_mesh } from '../analysed_mesh.js';
 import { gradient_css, value_range, quantile_range, viridis, grey } from '../colormap.js';
 import {
   fetch_model_page_data, vertex_value_source, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
@@ -202,7 +202,7 @@ export function show_model(id) {
       status.textContent = 'Reading the mesh…';
       const sphere = enclosing_sphere(model);
       if (!sphere) throw new Error('The server did not give the model\'s enclosing sphere');
-      const parsed = await parse_mesh(data.mesh);
+      const parsed = parse_analysed_mesh(data.geometry);
       if (disposed) return;
       viewer.set_mesh(parsed.geometry, sphere);
 
