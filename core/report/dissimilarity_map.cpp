@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "render/bitmap_font.h"
 #include "render/color_map.h"
+#include "report/model_labels.h"
 
 namespace vp {
 
@@ -98,11 +99,11 @@ DissimilarityMapImage dissimilarity_map_image(const std::vector<std::string>& na
   const int scale = std::clamp(cell / 16, 1, 3), line = text_height(scale);
   cell = std::max(cell, line + 2);
   const int pad = 4 * scale, gap = 3 * scale;
-  std::vector<std::string> labels;
+  std::vector<std::string> labels = model_labels(names);
   int label_extent = 0;
-  for (const auto& name : names) {
-    labels.push_back(truncate_text(name, max_label_length));
-    label_extent = std::max(label_extent, text_width(labels.back(), scale));
+  for (auto& label : labels) {
+    label = truncate_text(label, max_label_length);
+    label_extent = std::max(label_extent, text_width(label, scale));
   }
   const std::string high_text = number(high), low_text = number(low);
 
@@ -151,8 +152,9 @@ std::string dissimilarity_map_svg(const std::vector<std::string>& names, const D
   check_square(&names, d);
   const auto [low, high] = value_range(d);
   const int n = static_cast<int>(d.size());
+  const std::vector<std::string> labels = model_labels(names);  // full names in the cell titles
   std::size_t longest = 1;
-  for (const auto& name : names) longest = std::max(longest, name.size());
+  for (const auto& label : labels) longest = std::max(longest, label.size());
   const int cell = 18, label = static_cast<int>(std::min<std::size_t>(longest, 40) * 7 + 10);
   const int top = label + 30, left = label, scale_width = 16;
   const int width = left + n * cell + 60 + scale_width, height = top + n * cell + 20;
@@ -164,11 +166,11 @@ std::string dissimilarity_map_svg(const std::vector<std::string>& names, const D
   for (int j = 0; j < n; ++j) {
     const int x = left + j * cell + cell / 2 + 4, y = top - 6;
     svg << "<text transform=\"translate(" << x << "," << y << ") rotate(-90)\">"
-        << escape_xml(names[static_cast<std::size_t>(j)]) << "</text>\n";
+        << escape_xml(labels[static_cast<std::size_t>(j)]) << "</text>\n";
   }
   for (int i = 0; i < n; ++i) {
     svg << "<text x=\"" << left - 6 << "\" y=\"" << top + i * cell + cell - 5
-        << "\" text-anchor=\"end\">" << escape_xml(names[static_cast<std::size_t>(i)])
+        << "\" text-anchor=\"end\">" << escape_xml(labels[static_cast<std::size_t>(i)])
         << "</text>\n";
     for (int j = 0; j < n; ++j) {
       const double v = d[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];

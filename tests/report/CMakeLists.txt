@@ -1,1 +1,1 @@
-vp_test(test_report SOURCES test_report.cpp LIBS vp_report LABELS unit)
+vp_test(test_report SOURCES test_report.cpp test_model_labels.cpp LIBS vp_report LABELS unit)
