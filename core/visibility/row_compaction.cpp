@@ -56,8 +56,7 @@ __attribute__((target("avx512f"))) std::size_t compact_avx512(float* dense, std:
 std::size_t compact_nonzeros(float* dense, std::size_t begin, std::size_t end,
                              std::uint32_t* indices, float* values) {
 #ifdef VP_HAVE_AVX512_KERNELS
-  static const bool vector = use_avx512_kernels();
-  if (vector) return compact_avx512(dense, begin, end, indices, values);
+  if (use_avx512_kernels()) return compact_avx512(dense, begin, end, indices, values);
 #endif
   return compact_scalar(dense, begin, end, indices, values, 0);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The primary rays of the image estimator, one 4x4 pixel tile per coherent 16-ray packet. Shared by
-// the estimator and the benchmark's bare Embree loop, so both cast exactly the same rays.
+// The primary rays of the image estimator, one 4x4 pixel tile per coherent 16-ray packet. The
+// estimator and the benchmark's bare Embree loop both trace through trace_tiles, so both cast
+// exactly the same rays in the same order.
 #include <embree3/rtcore.h>
 
 #include <vector>
@@ -33,5 +34,23 @@ class TileRays {
   std::vector<double> across_[3];  ///< forward + right * x(c), per column
   std::vector<double> down_[3];    ///< up * y(r), per row
 };
+
+/// Traces the image tile by tile (row-major), one coherent packet per tile, and calls
+/// on_packet(packet, column, row) with each traced packet and its tile's top-left pixel.
+template <class OnPacket>
+void trace_tiles(RTCScene scene, const TileRays& rays, OnPacket&& on_packet) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) int valid[16];
+  for (int row = 0; row < rays.height(); row += kTileSide) {
+    for (int column = 0; column < rays.width(); column += kTileSide) {
+      rays.fill(column, row, packet, valid);
+      rtcIntersect16(valid, scene, &context, &packet);
+      on_packet(static_cast<const RTCRayHit16&>(packet), column, row);
+    }
+  }
+}
 
 }  // namespace vp

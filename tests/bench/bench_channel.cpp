@@ -44,21 +44,11 @@ void bare_embree_loop(const Mesh& mesh, const ViewpointSphere& sphere, int width
     set_flush_denormals();
     for (std::size_t v = range.begin(); v < range.end(); ++v) {
       const Camera camera = make_viewpoint_camera(sphere.positions[v], width, height);
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-      alignas(64) RTCRayHit16 packet;
-      alignas(64) int valid[16];
-      const TileRays rays(camera);
       unsigned long long& local = hits.local();
-      for (int row = 0; row < height; row += kTileSide) {
-        for (int col = 0; col < width; col += kTileSide) {
-          rays.fill(col, row, packet, valid);
-          rtcIntersect16(valid, scene.scene(), &context, &packet);
-          for (int lane = 0; lane < 16; ++lane)
-            local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
-        }
-      }
+      trace_tiles(scene.scene(), TileRays(camera), [&](const RTCRayHit16& packet, int, int) {
+        for (int lane = 0; lane < 16; ++lane)
+          local += packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID;
+      });
     }
   });
   unsigned long long total = 0;
