@@ -24,11 +24,13 @@ using namespace vp::server;
 int serve(const ServerSettings& settings) {
   Store store(settings.service.database);
   FeatureIndex index;
-  index.rebuild(store.all_features());
   Metrics metrics;
   SimilaritySearch search(vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints),
-                          settings.service.ingest.similarity, settings.service.prefilter_candidates,
-                          store, index);
+                          settings.service.similarity, settings.service.prefilter_candidates, store,
+                          index);
+  // Signatures of other settings made again, the index rebuilt, older models queued for their
+  // descriptor record (resumed below with the other pending jobs).
+  const std::size_t reanalyses = prepare_index(store, index, search.comparer()).size();
   Services services{settings.service, store, index, search, metrics, nullptr};
   WorkerPool workers(
       settings.service.workers, settings.service.queue_capacity, [&services](std::int64_t job) {
@@ -47,8 +49,10 @@ int serve(const ServerSettings& settings) {
       });
   http.start();
   spdlog::info(
-      "viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed)",
-      settings.http.host, http.port(), settings.service.database, index.size(), resumed);
+      "viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed, {} of "
+      "them reanalyses of models stored before the descriptor record)",
+      settings.http.host, http.port(), settings.service.database, index.size(), resumed,
+      reanalyses);
   // Scripts and tests read the bound port from this line (with --listen HOST:0).
   std::cout << "listening on " << settings.http.host << ":" << http.port() << std::endl;
   http.run_until_signal();

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "similarity/sphere_weights.h"
 #include "sphere/viewpoint_sphere.h"
 
 #ifndef VP_DEFAULT_WEB_ROOT
@@ -148,8 +149,19 @@ std::vector<Option> options() {
          s.service.prefilter_candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
        }},
-      {"--alpha", nullptr, true, "weight of D_VMI in the combined D (default 0.5)",
-       [](S& s, V v) { s.service.ingest.similarity.alpha = number("--alpha", v, 0, 1); }},
+      {"--weights", "VIEWPOINT_WEIGHTS", true,
+       "the descriptor's spheres and weights, e.g. vmi:0.5,vkl:0.5 (default: the cross-validated "
+       "fusion, README)",
+       [](S& s, V v) { s.service.similarity.weights = parse_sphere_weights(v); }},
+      {"--alpha", nullptr, true,
+       "the thesis's combination instead: alpha D_VMI + (1 - alpha) D_saliency",
+       [](S& s, V v) {
+         s.service.similarity.weights = thesis_weights(number("--alpha", v, 0, 1));
+       }},
+      {"--bands", nullptr, true, "spherical-harmonic bands of the SO(3) registration (default 12)",
+       [](S& s, V v) {
+         s.service.similarity.bands = static_cast<int>(integer("--bands", v, 1, 32));
+       }},
       {"--log-level", "VIEWPOINT_LOG_LEVEL", true, "trace, debug, info (default), warn, error, off",
        [](S& s, V v) {
          static const char* levels[] = {"trace", "debug", "info", "warn", "error", "off"};

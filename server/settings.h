@@ -21,6 +21,7 @@ struct ServiceSettings {
   std::size_t max_results = 1000;         ///< most results a query may ask for (?k=)
   std::size_t max_report_models = 64;     ///< most models in one dissimilarity report
   IngestSettings ingest;
+  SimilaritySettings similarity;  ///< how queries (and the signatures stored) compare models
 };
 
 struct ServerSettings {

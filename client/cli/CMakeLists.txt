@@ -3,7 +3,7 @@ add_library(vp_cli_support STATIC arguments.cpp channel_options.cpp json_output.
 target_include_directories(vp_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_cli_support PUBLIC vp_channel nlohmann_json::nlohmann_json PRIVATE vp_warnings)
 
-add_executable(viewpoint main.cpp commands.cpp ${vp_cli_commands})
+add_executable(viewpoint main.cpp commands.cpp similarity_cli.cpp ${vp_cli_commands})
 target_link_libraries(viewpoint PRIVATE vp_cli_support vp_warnings)
 # Every core stage the subcommands use.
 foreach(stage selection saliency occlusion render similarity report pipeline)

@@ -1,6 +1,4 @@
 // viewpoint analyze: the channel and every viewpoint measure of ch. 2-3.
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -15,22 +13,6 @@ namespace vp::cli {
 
 namespace {
 
-struct ViewpointRow {
-  double vmi, ve, vkl, hm, unstability;
-};
-
-std::vector<ViewpointRow> measure_viewpoints(const ChannelAnalysis& a, const Mesh& mesh) {
-  const auto areas = triangle_areas(mesh);
-  std::vector<ViewpointRow> rows(a.channel.viewpoint_count());
-  tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t v) {
-    rows[v] = {viewpoint_mutual_information(a.channel, v), viewpoint_entropy(a.channel, v),
-               viewpoint_kullback_leibler(a.channel, v, areas),
-               heuristic_measure(a.channel, v, a.view_solid_angle),
-               viewpoint_unstability(a.channel, a.sphere, v)};
-  });
-  return rows;
-}
-
 int run(const std::vector<std::string>& raw) {
   const Arguments args(raw, with_channel_options({}), {"json"});
   args.expect_positional(1, 1);
@@ -38,22 +20,24 @@ int run(const std::vector<std::string>& raw) {
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
   const ChannelTotals totals = channel_totals(analysis.channel);
-  const auto rows = measure_viewpoints(analysis, mesh.normalized);
+  const ViewpointMeasureSpheres rows =
+      measure_every_viewpoint(analysis.channel, analysis.sphere, triangle_areas(mesh.normalized),
+                              analysis.view_solid_angle);
   // Viewpoint saliency S(v,O) (5.7) from the mesh saliency over edge-adjacent triangles (5.6).
   const std::vector<double> saliency = viewpoint_saliency(
       analysis.channel, mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh.normalized)));
 
   if (args.has("json")) {
     nlohmann::json viewpoints = nlohmann::json::array();
-    for (std::size_t v = 0; v < rows.size(); ++v) {
+    for (std::size_t v = 0; v < rows.vmi.size(); ++v) {
       viewpoints.push_back({{"id", v},
                             {"position", vec3_json(analysis.sphere.positions[v])},
                             {"p", analysis.channel.p_v[v]},
-                            {"vmi", rows[v].vmi},
-                            {"ve", rows[v].ve},
-                            {"vkl", rows[v].vkl},
-                            {"hm", rows[v].hm},
-                            {"unstability", rows[v].unstability},
+                            {"vmi", rows.vmi[v]},
+                            {"ve", rows.entropy[v]},
+                            {"vkl", rows.kullback[v]},
+                            {"hm", rows.heuristic[v]},
+                            {"unstability", rows.unstability[v]},
                             {"saliency", saliency[v]}});
     }
     print_json({{"mesh", mesh_json(mesh)},
@@ -63,10 +47,8 @@ int run(const std::vector<std::string>& raw) {
                 {"viewpoints", viewpoints}});
     return 0;
   }
-  const auto best = std::min_element(rows.begin(), rows.end(),
-                                     [](const auto& a, const auto& b) { return a.vmi < b.vmi; });
-  const auto worst = std::max_element(rows.begin(), rows.end(),
-                                      [](const auto& a, const auto& b) { return a.vmi < b.vmi; });
+  const auto best = std::min_element(rows.vmi.begin(), rows.vmi.end());
+  const auto worst = std::max_element(rows.vmi.begin(), rows.vmi.end());
   std::printf("%s: %zu triangles, %zu vertices (%s", mesh.path.c_str(),
               mesh.loaded.mesh.triangles.size(), mesh.loaded.mesh.vertices.size(),
               mesh.loaded.format.c_str());
@@ -78,8 +60,8 @@ int run(const std::vector<std::string>& raw) {
   std::printf("H(O) = %.4f  H(O|V) = %.4f  I(V,O) = %.4f bits\n", totals.H_O, totals.H_O_given_V,
               totals.I_VO);
   std::printf("best viewpoint  %zu  VMI %.4f\nworst viewpoint %zu  VMI %.4f\n",
-              static_cast<std::size_t>(best - rows.begin()), best->vmi,
-              static_cast<std::size_t>(worst - rows.begin()), worst->vmi);
+              static_cast<std::size_t>(best - rows.vmi.begin()), *best,
+              static_cast<std::size_t>(worst - rows.vmi.begin()), *worst);
   return 0;
 }
 

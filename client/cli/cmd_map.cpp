@@ -30,8 +30,9 @@ std::vector<std::uint8_t> best_view_thumbnail(const std::filesystem::path& path,
   const PreparedMesh mesh = prepare_mesh(path, args);
   const ViewpointSphere sphere =
       make_viewpoint_sphere(descriptor.sphere_level(), descriptor.settings.sphere_radius);
-  const auto best = static_cast<std::size_t>(
-      std::min_element(descriptor.vmi.begin(), descriptor.vmi.end()) - descriptor.vmi.begin());
+  const auto vmi = descriptor.sphere(SphereKind::vmi);
+  const auto best =
+      static_cast<std::size_t>(std::min_element(vmi.begin(), vmi.end()) - vmi.begin());
   const EmbreeScene scene(mesh.normalized);
   const Camera camera =
       make_viewpoint_camera(sphere.positions[best], thumbnail_size, thumbnail_size);
@@ -40,7 +41,10 @@ std::vector<std::uint8_t> best_view_thumbnail(const std::filesystem::path& path,
 
 nlohmann::json matrices_json(const std::vector<std::string>& names,
                              const DissimilarityMatrices& m) {
-  return {{"names", names}, {"d", m.d}, {"d_vmi", m.d_vmi}, {"d_saliency", m.d_saliency}};
+  return {{"names", names},
+          {"d", m.d},
+          {"d_vmi", m.sphere(SphereKind::vmi)},
+          {"d_saliency", m.sphere(SphereKind::saliency)}};
 }
 
 int run(const std::vector<std::string>& raw) {
@@ -63,7 +67,8 @@ int run(const std::vector<std::string>& raw) {
   const DissimilarityMatrices m =
       dissimilarity_matrices(comparer, descriptors, 0, terminal_progress("registration"));
 
-  const std::string title = "Combined dissimilarity (VMI and saliency)";
+  const std::string title =
+      "Combined dissimilarity (" + sphere_weights_text(settings.weights) + ")";
   for (const auto& out : outputs) {
     const auto ext = std::filesystem::path(out).extension();
     if (ext == ".json") {
@@ -80,7 +85,8 @@ int run(const std::vector<std::string>& raw) {
       for (std::size_t i = 0; i < paths.size(); ++i) {
         models.push_back({names[i], best_view_thumbnail(paths[i], descriptors[i], args)});
       }
-      write_text(out, similarity_report_html(models, {m.d, m.d_vmi, m.d_saliency}));
+      write_text(out, similarity_report_html(models, {m.d, m.sphere(SphereKind::vmi),
+                                                      m.sphere(SphereKind::saliency)}));
     }
   }
   if (args.has("json")) {
@@ -104,7 +110,7 @@ int run(const std::vector<std::string>& raw) {
 extern const Command map_command{
     "map",
     "map MESH MESH... [--out report.html|.svg|.png|.json|.csv]... [--cache FILE] "
-    "[--search thesis|so3] [--normalization sphere_zscore] [--viewpoints 642] [--json]",
+    "[--search so3|thesis] [--weights vmi:0.5,...] [--viewpoints 642] [--json]",
     "dissimilarity map of several meshes (VMI, saliency, combined) with nearest models", run};
 
 }  // namespace vp::cli

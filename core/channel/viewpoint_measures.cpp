@@ -145,4 +145,24 @@ double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSph
   return sum / static_cast<double>(neighbours.size());  // eq. (3.10)
 }
 
+ViewpointMeasureSpheres measure_every_viewpoint(const ViewpointChannel& channel,
+                                                const ViewpointSphere& sphere,
+                                                std::span<const double> triangle_areas,
+                                                double view_solid_angle) {
+  const std::size_t n = channel.viewpoint_count();
+  VP_CHECK(sphere.size() == n);
+  ViewpointMeasureSpheres out;
+  for (auto* s : {&out.vmi, &out.entropy, &out.kullback, &out.heuristic, &out.unstability}) {
+    s->resize(n);
+  }
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
+    out.vmi[v] = viewpoint_mutual_information(channel, v);
+    out.entropy[v] = viewpoint_entropy(channel, v);
+    out.kullback[v] = viewpoint_kullback_leibler(channel, v, triangle_areas);
+    out.heuristic[v] = heuristic_measure(channel, v, view_solid_angle);
+    out.unstability[v] = viewpoint_unstability(channel, sphere, v);
+  });
+  return out;
+}
+
 }  // namespace vp

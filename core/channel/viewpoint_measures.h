@@ -35,6 +35,22 @@ double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double 
 /// I(v,O) of every viewpoint (#N), computed in parallel.
 std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& channel);
 
+/// Every viewpoint's measures, one #N sphere each (the viewpoint side of ch. 2-3).
+struct ViewpointMeasureSpheres {
+  std::vector<double> vmi;          ///< I(v,O), eq. (3.4)
+  std::vector<double> entropy;      ///< VE H(O|v), eq. (2.8)
+  std::vector<double> kullback;     ///< VKL, eq. (2.9)
+  std::vector<double> heuristic;    ///< HM, eq. (2.7)
+  std::vector<double> unstability;  ///< U(v), eq. (3.10)
+};
+
+/// All the measures of every viewpoint, in parallel. `triangle_areas` #F (for VKL),
+/// `view_solid_angle` the camera's (for HM).
+ViewpointMeasureSpheres measure_every_viewpoint(const ViewpointChannel& channel,
+                                                const ViewpointSphere& sphere,
+                                                std::span<const double> triangle_areas,
+                                                double view_solid_angle);
+
 /// Viewpoint dissimilarity D(vi,vj) by the merging form, eq. (3.8).
 double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, std::size_t vj);
 

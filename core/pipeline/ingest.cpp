@@ -10,16 +10,12 @@
 #include "saliency/mesh_saliency.h"
 #include "selection/best_views.h"
 #include "selection/tours.h"
-#include "similarity/prefilter_features.h"
+#include "similarity/compute_descriptor.h"
 #include "visibility/camera.h"
 #include "visibility/embree_scene.h"
 
 namespace vp {
 namespace {
-
-std::vector<float> to_floats(std::span<const double> values) {
-  return std::vector<float>(values.begin(), values.end());
-}
 
 void report(const IngestProgress& progress, double fraction) {
   if (progress) progress(fraction);
@@ -50,14 +46,6 @@ std::vector<BestView> best_views_of(const ChannelAnalysis& analysis,
   return views;
 }
 
-std::vector<double> unstability_of(const ChannelAnalysis& analysis) {
-  std::vector<double> unstability(analysis.sphere.size());
-  for (std::size_t v = 0; v < unstability.size(); ++v) {
-    unstability[v] = viewpoint_unstability(analysis.channel, analysis.sphere, v);
-  }
-  return unstability;
-}
-
 std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int size) {
   const EmbreeScene scene(mesh);
   const Camera camera = make_viewpoint_camera(eye, size, size);
@@ -66,20 +54,9 @@ std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int si
 
 }  // namespace
 
-std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
-                                    std::span<const double> saliency,
-                                    const SimilaritySettings& similarity) {
-  VP_CHECK(vmi.size() == sphere.size() && saliency.size() == sphere.size());
-  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
-  Descriptor descriptor;
-  descriptor.vmi = to_floats(vmi);
-  descriptor.saliency = to_floats(saliency);
-  const std::vector<float> features = prefilter_features(basis, descriptor, similarity);
-  return std::vector<double>(features.begin(), features.end());
-}
-
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
-                          const IngestSettings& settings, const IngestProgress& progress) {
+                          const IngestSettings& settings, const Comparer& comparer,
+                          const IngestProgress& progress) {
   // Load and normalize (smallest enclosing sphere to the unit sphere).
   const LoadedMesh loaded = load_mesh_memory(bytes, format_hint, settings.load);
   BoundingSphere original;
@@ -96,15 +73,15 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
   result.width = settings.channel.visibility.width;
   result.height = settings.channel.visibility.height;
   result.totals = channel_totals(analysis.channel);
-  result.vmi_sphere = all_viewpoint_mutual_information(analysis.channel);
   report(progress, 0.6);
 
-  // Polygon side: mesh saliency over edge-adjacent triangles (5.6), viewpoint saliency (5.7).
+  // Polygon side: mesh saliency over edge-adjacent triangles (5.6); the descriptor's spheres,
+  // viewpoint saliency (5.7) among them, and what queries compare.
   const std::vector<double> polygon_saliency =
       mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
-  result.saliency_sphere = viewpoint_saliency(analysis.channel, polygon_saliency);
-  result.features = sphere_features(analysis.sphere, result.vmi_sphere, result.saliency_sphere,
-                                    settings.similarity);
+  result.descriptor = descriptor_from_channel(mesh, analysis, settings.channel, polygon_saliency);
+  result.signature = comparer.signature(result.descriptor);
+  result.features = comparer.features(result.signature);
   report(progress, 0.75);
   if (settings.descriptors_only) return result;
 
@@ -118,7 +95,6 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
     exploratory.ratio_threshold = settings.best_view_ratio;
     result.exploratory_tour = exploratory_tour(analysis.channel, analysis.sphere, exploratory).path;
   }
-  result.unstability_sphere = unstability_of(analysis);
   report(progress, 0.8);
   if (!result.best_views.empty()) {
     result.thumbnail_png =

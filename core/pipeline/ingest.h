@@ -27,10 +27,7 @@ struct IngestSettings {
   int best_view_count = 6;  ///< at most this many best views
   /// Best views, and the exploratory tour, stop when I(v^,O)/I(V,O) falls below this.
   double best_view_ratio = 0.1;
-  int thumbnail_size = 256;  ///< thumbnail width = height, pixels
-  /// How queries compare descriptors; the prefilter features are normalized and weighted the same
-  /// way.
-  SimilaritySettings similarity;
+  int thumbnail_size = 256;       ///< thumbnail width = height, pixels
   bool descriptors_only = false;  ///< skip best views, thumbnail, tours and per-vertex values
 };
 
@@ -57,14 +54,13 @@ struct ModelAnalysis {
   int width = 0;
   int height = 0;
   ChannelTotals totals;
-  std::vector<double> vmi_sphere;       ///< #N I(v,O), eq. (3.4)
-  std::vector<double> saliency_sphere;  ///< #N viewpoint saliency S(v,O), eq. (5.7)
-  std::vector<double> features;         ///< prefilter features (similarity/prefilter_features.h)
+  Descriptor descriptor;        ///< every sphere of the channel (VMI, saliency, ..., unstability)
+  HarmonicSignature signature;  ///< what queries compare (the comparer's spheres and bands)
+  std::vector<float> features;  ///< the prefilter's lower-bound features of the signature
   std::vector<BestView> best_views;
   std::vector<std::uint8_t> thumbnail_png;
   std::vector<double> vertex_saliency;     ///< #V mesh saliency at the vertices (area-weighted)
   std::vector<double> vertex_ao;           ///< #V information-theoretic AO at the vertices
-  std::vector<double> unstability_sphere;  ///< #N viewpoint unstability U(v), eq. (3.10)
   std::vector<std::uint32_t> guided_tour;  ///< viewpoint ids of the guided tour (4.2.1)
   std::vector<std::uint32_t> exploratory_tour;  ///< viewpoint ids of the exploratory tour (4.2.2)
   std::vector<double> vertex_pmi;  ///< #V polygonal mutual information I(o,V) (5.2), area-weighted
@@ -74,14 +70,10 @@ struct ModelAnalysis {
 /// abandon the analysis (e.g. at shutdown).
 using IngestProgress = std::function<void(double)>;
 
-/// The prefilter features of two spheres (one value per viewpoint of `sphere`), as doubles.
-std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
-                                    std::span<const double> saliency,
-                                    const SimilaritySettings& similarity);
-
 /// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension
-/// or empty to sniff).
+/// or empty to sniff); `comparer` (the one queries use) makes the signature and features.
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
-                          const IngestSettings& settings, const IngestProgress& progress = {});
+                          const IngestSettings& settings, const Comparer& comparer,
+                          const IngestProgress& progress = {});
 
 }  // namespace vp

@@ -1,28 +1,55 @@
 #include "similarity/compute_descriptor.h"
 
+#include <numeric>
+
 #include "channel/viewpoint_measures.h"
+#include "common/error.h"
 #include "mesh/adjacency.h"
 #include "saliency/mesh_saliency.h"
 
 namespace vp {
 
-Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ViewpointChannel& channel,
-                                   const ChannelSettings& settings) {
+namespace {
+
+std::vector<float> to_floats(std::span<const double> values) {
+  return std::vector<float>(values.begin(), values.end());
+}
+
+}  // namespace
+
+Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAnalysis& analysis,
+                                   const ChannelSettings& settings,
+                                   std::span<const double> polygon_saliency) {
+  const ViewpointChannel& channel = analysis.channel;
+  VP_CHECK(channel.viewpoint_count() == settings.viewpoints);
+  std::vector<double> computed_saliency;
+  if (polygon_saliency.empty()) {
+    computed_saliency = mesh_saliency(channel, edge_adjacent_triangles(normalized_mesh));  // (5.6)
+    polygon_saliency = computed_saliency;
+  }
+  const ViewpointMeasureSpheres measures = measure_every_viewpoint(
+      channel, analysis.sphere, triangle_areas(normalized_mesh), analysis.view_solid_angle);
+  // The projected area a_t(v) as a distribution over viewpoints: independent of --input.
+  std::vector<double> area = channel.view_area;
+  const double total = std::accumulate(area.begin(), area.end(), 0.0);
+  for (auto& a : area) a = total > 0 ? a / total : 0.0;
+
   Descriptor d;
   d.settings = settings;
-  const std::vector<double> vmi = all_viewpoint_mutual_information(channel);  // eq. (3.4)
-  const std::vector<double> polygon_saliency =
-      mesh_saliency(channel, edge_adjacent_triangles(normalized_mesh));                // eq. (5.6)
-  const std::vector<double> saliency = viewpoint_saliency(channel, polygon_saliency);  // eq. (5.7)
-  d.vmi.assign(vmi.begin(), vmi.end());
-  d.saliency.assign(saliency.begin(), saliency.end());
+  d.set(SphereKind::vmi, to_floats(measures.vmi));  // eq. (3.4)
+  d.set(SphereKind::saliency, to_floats(viewpoint_saliency(channel, polygon_saliency)));  // (5.7)
+  d.set(SphereKind::area, to_floats(area));
+  d.set(SphereKind::entropy, to_floats(measures.entropy));          // eq. (2.8)
+  d.set(SphereKind::heuristic, to_floats(measures.heuristic));      // eq. (2.7)
+  d.set(SphereKind::kullback, to_floats(measures.kullback));        // eq. (2.9)
+  d.set(SphereKind::unstability, to_floats(measures.unstability));  // eq. (3.10)
   return d;
 }
 
 Descriptor compute_descriptor(const Mesh& normalized_mesh, const ChannelSettings& settings,
                               const ProgressCallback& progress) {
   const ChannelAnalysis analysis = analyze_channel(normalized_mesh, settings, progress);
-  return descriptor_from_channel(normalized_mesh, analysis.channel, settings);
+  return descriptor_from_channel(normalized_mesh, analysis, settings);
 }
 
 }  // namespace vp

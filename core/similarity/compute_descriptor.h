@@ -1,6 +1,7 @@
 #pragma once
-// The descriptor of a mesh (thesis 7.1): VMI sphere I(v,O) (3.4) and saliency sphere S(v) (5.7)
-// from the viewpoint channel of the normalized mesh.
+// The descriptor of a mesh (thesis 7.1): every sphere of viewpoint values the channel of the
+// normalized mesh gives (VMI (3.4), saliency (5.7), projected area, VE (2.8), HM (2.7), VKL
+// (2.9), unstability (3.10)). The one function the CLI, `eval`, the pipeline and the server use.
 #include "channel/channel_analysis.h"
 #include "mesh/mesh.h"
 #include "similarity/descriptor.h"
@@ -11,9 +12,10 @@ namespace vp {
 Descriptor compute_descriptor(const Mesh& normalized_mesh, const ChannelSettings& settings,
                               const ProgressCallback& progress = {});
 
-/// The same from a channel already computed with `settings` (mesh saliency needs the mesh's
-/// edge adjacency).
-Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ViewpointChannel& channel,
-                                   const ChannelSettings& settings);
+/// The same from a channel already computed with `settings`. `polygon_saliency` (#F mesh saliency
+/// S(o), eq. 5.6) when the caller has it already; computed otherwise.
+Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAnalysis& analysis,
+                                   const ChannelSettings& settings,
+                                   std::span<const double> polygon_saliency = {});
 
 }  // namespace vp

@@ -1,6 +1,6 @@
 #include "similarity/descriptor.h"
 
-#include <bit>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -13,107 +13,23 @@ namespace vp {
 namespace {
 
 constexpr std::uint8_t magic[4] = {'V', 'P', 'S', 'D'};
-constexpr std::uint16_t format_version = 1;
-// magic 4, version 2, level 1, estimator 1, input 1, reserved 1, width 4, height 4, samples 4,
-// radius 8, count 4
-constexpr std::size_t header_size = 34;
+constexpr std::uint16_t format_version = 2;
 constexpr std::size_t checksum_size = 4;
 
-class Writer {
- public:
-  void bytes(const void* data, std::size_t size) {
-    const auto* p = static_cast<const std::uint8_t*>(data);
-    out.insert(out.end(), p, p + size);
-  }
-  template <class T>
-  void little(T value) {
-    for (std::size_t i = 0; i < sizeof(T); ++i) {
-      out.push_back(static_cast<std::uint8_t>(static_cast<std::uint64_t>(value) >> (8 * i)));
-    }
-  }
-  void real(float value) { little(std::bit_cast<std::uint32_t>(value)); }
-  void real64(double value) { little(std::bit_cast<std::uint64_t>(value)); }
-  std::vector<std::uint8_t> out;
-};
-
-class Reader {
- public:
-  explicit Reader(std::span<const std::uint8_t> bytes) : bytes_(bytes) {}
-  template <class T>
-  T little() {
-    need(sizeof(T));
-    std::uint64_t value = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i) value |= std::uint64_t{bytes_[at_ + i]} << (8 * i);
-    at_ += sizeof(T);
-    return static_cast<T>(value);
-  }
-  float real() { return std::bit_cast<float>(little<std::uint32_t>()); }
-  double real64() { return std::bit_cast<double>(little<std::uint64_t>()); }
-
- private:
-  void need(std::size_t size) const {
-    if (bytes_.size() - at_ < size) throw Error(ErrorCode::bad_input, "descriptor: truncated");
-  }
-  std::span<const std::uint8_t> bytes_;
-  std::size_t at_ = 0;
-};
-
-std::uint32_t checksum(std::span<const std::uint8_t> bytes) {
-  const std::uint64_t h = fnv1a_64(bytes);
-  return static_cast<std::uint32_t>(h ^ (h >> 32));
-}
-
-}  // namespace
-
-std::uint64_t fnv1a_64(std::span<const std::uint8_t> bytes, std::uint64_t seed) {
-  std::uint64_t h = seed;
-  for (auto b : bytes) {
-    h ^= b;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-bool same_descriptor_settings(const ChannelSettings& a, const ChannelSettings& b) {
-  return a.viewpoints == b.viewpoints && a.sphere_radius == b.sphere_radius &&
-         a.visibility.estimator == b.visibility.estimator &&
-         a.visibility.width == b.visibility.width && a.visibility.height == b.visibility.height &&
-         a.visibility.object_samples == b.visibility.object_samples && a.input == b.input;
-}
-
-std::vector<std::uint8_t> encode_descriptor(const Descriptor& d) {
-  VP_CHECK(d.vmi.size() == d.saliency.size() && d.vmi.size() == d.settings.viewpoints);
-  Writer w;
-  w.bytes(magic, sizeof magic);
-  w.little(format_version);
-  w.little(static_cast<std::uint8_t>(level_for_viewpoint_count(d.vmi.size())));
-  w.little(static_cast<std::uint8_t>(d.settings.visibility.estimator));
-  w.little(static_cast<std::uint8_t>(d.settings.input));
+void write_settings(ByteWriter& w, const ChannelSettings& s, std::size_t viewpoints) {
+  w.little(static_cast<std::uint8_t>(level_for_viewpoint_count(viewpoints)));
+  w.little(static_cast<std::uint8_t>(s.visibility.estimator));
+  w.little(static_cast<std::uint8_t>(s.input));
   w.little(std::uint8_t{0});
-  w.little(static_cast<std::uint32_t>(d.settings.visibility.width));
-  w.little(static_cast<std::uint32_t>(d.settings.visibility.height));
-  w.little(static_cast<std::uint32_t>(d.settings.visibility.object_samples));
-  w.real64(d.settings.sphere_radius);
-  w.little(static_cast<std::uint32_t>(d.vmi.size()));
-  for (float v : d.vmi) w.real(v);
-  for (float v : d.saliency) w.real(v);
-  w.little(checksum(w.out));
-  return w.out;
+  w.little(static_cast<std::uint32_t>(s.visibility.width));
+  w.little(static_cast<std::uint32_t>(s.visibility.height));
+  w.little(static_cast<std::uint32_t>(s.visibility.object_samples));
+  w.real64(s.sphere_radius);
+  w.little(static_cast<std::uint32_t>(viewpoints));
 }
 
-Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < header_size + checksum_size) {
-    throw Error(ErrorCode::bad_input, "descriptor: truncated");
-  }
-  if (std::memcmp(bytes.data(), magic, sizeof magic) != 0) {
-    throw Error(ErrorCode::bad_input, "descriptor: not a descriptor (bad magic)");
-  }
-  Reader r(bytes.subspan(sizeof magic));
-  const auto version = r.little<std::uint16_t>();
-  if (version != format_version) {
-    throw Error(ErrorCode::bad_input, "descriptor: unsupported version " + std::to_string(version));
-  }
-  Descriptor d;
+// The settings block (same in versions 1 and 2); returns #N.
+std::uint32_t read_settings(ByteReader& r, ChannelSettings& s) {
   const auto level = r.little<std::uint8_t>();
   const auto estimator = r.little<std::uint8_t>();
   const auto input = r.little<std::uint8_t>();
@@ -128,34 +44,120 @@ Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
       count != viewpoint_count_for_level(level)) {
     throw Error(ErrorCode::bad_input, "descriptor: inconsistent header");
   }
-  const std::size_t expected = header_size + 8 * std::size_t{count} + checksum_size;
-  if (bytes.size() != expected) {
-    throw Error(ErrorCode::bad_input,
-                bytes.size() < expected ? "descriptor: truncated" : "descriptor: trailing bytes");
+  s.viewpoints = count;
+  s.sphere_radius = radius;
+  s.visibility.estimator = static_cast<Estimator>(estimator);
+  s.input = static_cast<InputDistribution>(input);
+  s.visibility.width = static_cast<int>(width);
+  s.visibility.height = static_cast<int>(height);
+  s.visibility.object_samples = static_cast<int>(samples);
+  return count;
+}
+
+std::vector<float> read_values(ByteReader& r, std::size_t count) {
+  std::vector<float> values(count);
+  for (auto& v : values) {
+    v = r.real32();
+    if (!std::isfinite(v)) throw Error(ErrorCode::bad_input, "descriptor: non-finite value");
   }
-  const std::uint32_t stored = [&] {
-    Reader tail(bytes.subspan(expected - checksum_size));
-    return tail.little<std::uint32_t>();
-  }();
-  if (stored != checksum(bytes.first(expected - checksum_size))) {
-    throw Error(ErrorCode::bad_input, "descriptor: checksum mismatch (corrupt)");
+  return values;
+}
+
+}  // namespace
+
+bool same_descriptor_settings(const ChannelSettings& a, const ChannelSettings& b) {
+  return a.viewpoints == b.viewpoints && a.sphere_radius == b.sphere_radius &&
+         a.visibility.estimator == b.visibility.estimator &&
+         a.visibility.width == b.visibility.width && a.visibility.height == b.visibility.height &&
+         a.visibility.object_samples == b.visibility.object_samples && a.input == b.input;
+}
+
+const NamedSphere* Descriptor::find(SphereKind kind) const {
+  for (const auto& s : spheres) {
+    if (s.kind == kind) return &s;
   }
-  d.settings.viewpoints = count;
-  d.settings.sphere_radius = radius;
-  d.settings.visibility.estimator = static_cast<Estimator>(estimator);
-  d.settings.input = static_cast<InputDistribution>(input);
-  d.settings.visibility.width = static_cast<int>(width);
-  d.settings.visibility.height = static_cast<int>(height);
-  d.settings.visibility.object_samples = static_cast<int>(samples);
-  d.vmi.resize(count);
-  d.saliency.resize(count);
-  for (auto& v : d.vmi) v = r.real();
-  for (auto& v : d.saliency) v = r.real();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!std::isfinite(d.vmi[i]) || !std::isfinite(d.saliency[i])) {
-      throw Error(ErrorCode::bad_input, "descriptor: non-finite value");
+  return nullptr;
+}
+
+std::span<const float> Descriptor::sphere(SphereKind kind) const {
+  const NamedSphere* s = find(kind);
+  if (s == nullptr) {
+    throw Error(ErrorCode::invalid_argument,
+                std::string("descriptor has no ") + sphere_name(kind) + " sphere");
+  }
+  return s->values;
+}
+
+void Descriptor::set(SphereKind kind, std::vector<float> values) {
+  for (auto& s : spheres) {
+    if (s.kind == kind) {
+      s.values = std::move(values);
+      return;
     }
   }
+  spheres.push_back({kind, std::move(values)});
+  std::sort(spheres.begin(), spheres.end(),
+            [](const NamedSphere& a, const NamedSphere& b) { return a.kind < b.kind; });
+}
+
+std::vector<std::uint8_t> encode_descriptor(const Descriptor& d) {
+  const std::size_t n = d.viewpoint_count();
+  VP_CHECK(!d.spheres.empty() && n == d.settings.viewpoints);
+  ByteWriter w;
+  w.bytes(magic, sizeof magic);
+  w.little(format_version);
+  write_settings(w, d.settings, n);
+  w.little(static_cast<std::uint8_t>(d.spheres.size()));
+  for (const NamedSphere& s : d.spheres) {
+    VP_CHECK(s.values.size() == n);
+    w.little(static_cast<std::uint8_t>(s.kind));
+    for (float v : s.values) w.real32(v);
+  }
+  w.little(record_checksum(w.out));
+  return w.out;
+}
+
+Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < sizeof magic + 2 + checksum_size) {
+    throw Error(ErrorCode::bad_input, "descriptor: truncated");
+  }
+  if (std::memcmp(bytes.data(), magic, sizeof magic) != 0) {
+    throw Error(ErrorCode::bad_input, "descriptor: not a descriptor (bad magic)");
+  }
+  // The checksum covers everything before it, whatever the version says.
+  const std::span<const std::uint8_t> body = bytes.first(bytes.size() - checksum_size);
+  ByteReader tail(bytes.subspan(body.size()), "descriptor");
+  const bool intact = tail.little<std::uint32_t>() == record_checksum(body);
+  ByteReader r(body.subspan(sizeof magic), "descriptor");
+  const auto version = r.little<std::uint16_t>();
+  if (version != 1 && version != format_version) {
+    throw Error(ErrorCode::bad_input, "descriptor: unsupported version " + std::to_string(version) +
+                                          " (this build reads 1 and 2)");
+  }
+  if (!intact) throw Error(ErrorCode::bad_input, "descriptor: checksum mismatch (corrupt)");
+  Descriptor d;
+  const std::uint32_t count = read_settings(r, d.settings);
+  if (version == 1) {  // the thesis's pair: #N VMI values, then #N saliency values
+    d.spheres.push_back({SphereKind::vmi, read_values(r, count)});
+    d.spheres.push_back({SphereKind::saliency, read_values(r, count)});
+  } else {
+    const auto spheres = r.little<std::uint8_t>();
+    if (spheres == 0 || spheres > all_sphere_kinds.size()) {
+      throw Error(ErrorCode::bad_input, "descriptor: inconsistent header");
+    }
+    for (std::size_t s = 0; s < spheres; ++s) {
+      const auto kind = r.little<std::uint8_t>();
+      if (kind >= all_sphere_kinds.size()) {
+        throw Error(ErrorCode::bad_input,
+                    "descriptor: unknown sphere kind " + std::to_string(kind));
+      }
+      if (d.has(static_cast<SphereKind>(kind))) {
+        throw Error(ErrorCode::bad_input, "descriptor: a sphere appears twice");
+      }
+      d.set(static_cast<SphereKind>(kind), read_values(r, count));
+    }
+  }
+  if (r.remaining() != 0) throw Error(ErrorCode::bad_input, "descriptor: trailing bytes");
   return d;
 }
 

@@ -1,115 +1,394 @@
 #include "similarity/dissimilarity.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <numeric>
+#include <complex>
+#include <numbers>
 #include <string>
 #include <thread>
 #include <tuple>
 
 #include "common/error.h"
+#include "similarity/so3_correlation.h"
 
 namespace vp {
 
 namespace {
 
-double off_diagonal_mean(const std::vector<std::vector<double>>& m) {
-  double sum = 0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < m.size(); ++i) {
-    for (std::size_t j = 0; j < m.size(); ++j) {
-      if (i != j) sum += m[i][j], ++count;
-    }
+constexpr double four_pi = 4 * std::numbers::pi;
+
+double weight_of(std::span<const SphereWeight> weights, SphereKind kind) {
+  for (const auto& w : weights) {
+    if (w.kind == kind) return w.weight;
   }
-  return count > 0 ? sum / static_cast<double>(count) : 0;
+  return 0;
+}
+
+double scale_of(std::span<const SphereWeight> weights, SphereKind kind) {
+  for (const auto& w : weights) {
+    if (w.kind == kind) return w.scale;
+  }
+  return 1;
+}
+
+void check_weights(std::span<const SphereWeight> weights) {
+  bool any = false;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const auto& w = weights[i];
+    if (!(std::isfinite(w.weight) && w.weight >= 0) || !(std::isfinite(w.scale) && w.scale > 0)) {
+      throw Error(ErrorCode::invalid_argument, std::string("the weight of the ") +
+                                                   sphere_name(w.kind) +
+                                                   " sphere must be finite and >= 0 (scale > 0)");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (weights[j].kind == w.kind) {
+        throw Error(ErrorCode::invalid_argument,
+                    std::string("the ") + sphere_name(w.kind) + " sphere is weighted twice");
+      }
+    }
+    any = any || w.weight > 0;
+  }
+  if (!any) throw Error(ErrorCode::invalid_argument, "at least one sphere needs a weight > 0");
+}
+
+// Weighted spheres and the thesis's two (reported as d_vmi, d_saliency), in kind order.
+std::vector<SphereKind> compared_kinds_of(std::span<const SphereWeight> weights) {
+  std::vector<SphereKind> kinds{SphereKind::vmi, SphereKind::saliency};
+  for (const auto& w : weights) {
+    if (w.weight > 0) kinds.push_back(w.kind);
+  }
+  std::sort(kinds.begin(), kinds.end());
+  kinds.erase(std::unique(kinds.begin(), kinds.end()), kinds.end());
+  return kinds;
+}
+
+// One sphere of a signature as complex coefficients, with its energy sum |c|^2.
+struct Expanded {
+  std::vector<std::complex<double>> coefficients;
+  double energy = 0;
+};
+
+Expanded expand(const HarmonicSignature& s, SphereKind kind) {
+  const std::span<const float> c = s.sphere(s.position(kind));
+  const std::vector<double> real(c.begin(), c.end());
+  Expanded e;
+  for (double r : real) e.energy += r * r;
+  e.coefficients = complex_coefficients(real);
+  return e;
+}
+
+// ||f - R g|| on the scale of (7.1): sum over #N viewpoints ~ (N / 4 pi) times the integral.
+double registered_distance(double energy_f, double energy_g, double correlation,
+                           std::size_t viewpoints) {
+  const double squared =
+      static_cast<double>(viewpoints) / four_pi * (energy_f + energy_g - 2 * correlation);
+  return std::sqrt(std::max(0.0, squared));
+}
+
+Matrix3 maybe_mirrored(const Matrix3& rotation, bool mirrored) {
+  return mirrored ? rotation * mirror_z() : rotation;
 }
 
 }  // namespace
 
-std::vector<float> normalized_sphere(std::span<const float> values,
-                                     ScaleNormalization normalization) {
-  std::vector<float> out(values.begin(), values.end());
-  if (out.empty()) return out;
-  const double n = static_cast<double>(out.size());
-  const double mean = std::accumulate(out.begin(), out.end(), 0.0) / n;
-  if (normalization == ScaleNormalization::sphere_mean) {
-    // A sphere of zeros (a model no viewpoint tells apart) stays zero.
-    if (std::abs(mean) > 0) {
-      for (auto& v : out) v = static_cast<float>(v / mean);
-    }
-  } else if (normalization == ScaleNormalization::sphere_zscore) {
-    double variance = 0;
-    for (float v : out) variance += (v - mean) * (v - mean);
-    const double deviation = std::sqrt(variance / n);
-    for (auto& v : out) v = static_cast<float>(deviation > 0 ? (v - mean) / deviation : 0.0);
+std::vector<SphereWeight> thesis_weights(double alpha) {
+  if (!(alpha >= 0 && alpha <= 1))
+    throw Error(ErrorCode::invalid_argument, "alpha must be in [0, 1]");
+  return {{SphereKind::vmi, alpha, 1}, {SphereKind::saliency, 1 - alpha, 1}};
+}
+
+std::vector<SphereWeight> default_sphere_weights() {
+  return thesis_weights(0.5);
+}
+
+int default_harmonic_bands(int sphere_level) {
+  return std::min(12, max_fitted_band(viewpoint_count_for_level(sphere_level)));
+}
+
+SimilaritySettings thesis_similarity_settings(double alpha) {
+  SimilaritySettings s;
+  s.registration.search = RotationSearch::thesis_grid;
+  s.weights = thesis_weights(alpha);
+  s.normalization = ScaleNormalization::none;
+  s.shared_rotation = false;
+  return s;
+}
+
+const SphereDistance* Dissimilarity::find(SphereKind kind) const {
+  for (const auto& s : spheres) {
+    if (s.kind == kind) return &s;
   }
-  return out;
+  return nullptr;
 }
 
 Comparer::Comparer(int sphere_level, const SimilaritySettings& settings)
-    : settings_(settings), plan_(make_registration_plan(sphere_level, settings.registration)) {
-  if (!(settings.alpha >= 0 && settings.alpha <= 1)) {
-    throw Error(ErrorCode::invalid_argument, "alpha must be in [0, 1]");
+    : settings_(settings),
+      level_(sphere_level),
+      viewpoints_(viewpoint_count_for_level(sphere_level)) {
+  check_weights(settings_.weights);
+  kinds_ = compared_kinds_of(settings_.weights);
+  if (settings_.registration.search == RotationSearch::so3) {
+    if (settings_.normalization == ScaleNormalization::collection_mean) {
+      throw Error(ErrorCode::invalid_argument,
+                  "--normalization collection_mean needs --search thesis");
+    }
+    bands_ = settings_.bands > 0 ? settings_.bands : default_harmonic_bands(sphere_level);
+    fit_ =
+        std::make_shared<const SphericalHarmonicFit>(make_viewpoint_sphere(sphere_level), bands_);
+    correlation_ = std::make_shared<const So3Correlation>(bands_);
+    return;
   }
-  if (!(settings.collection_scale_vmi > 0 && settings.collection_scale_saliency > 0)) {
-    throw Error(ErrorCode::invalid_argument, "collection scales must be positive");
+  if (settings_.shared_rotation) {
+    for (const auto& w : settings_.weights) {
+      if (w.weight > 0 && w.kind != SphereKind::vmi && w.kind != SphereKind::saliency) {
+        throw Error(ErrorCode::invalid_argument,
+                    "a shared rotation on the thesis grid takes the VMI and saliency spheres only");
+      }
+    }
+  }
+  plan_ = make_registration_plan(sphere_level, settings_.registration);
+}
+
+HarmonicSignature Comparer::signature(const Descriptor& descriptor) const {
+  if (!fit_) throw Error(ErrorCode::invalid_argument, "harmonic signatures need --search so3");
+  if (descriptor.viewpoint_count() != viewpoints_) {
+    throw Error(
+        ErrorCode::invalid_argument,
+        "descriptors must have " + std::to_string(viewpoints_) + " viewpoints to be compared");
+  }
+  return harmonic_signature(descriptor, *fit_, kinds_, settings_.normalization);
+}
+
+std::string Comparer::signature_key() const {
+  std::string key = "so3 bands=" + std::to_string(bands_) +
+                    " normalization=" + to_string(settings_.normalization) + " spheres=";
+  for (std::size_t i = 0; i < kinds_.size(); ++i) {
+    if (i > 0) key += ',';
+    key += sphere_name(kinds_[i]);
+  }
+  return key;
+}
+
+void Comparer::check_signature(const HarmonicSignature& s) const {
+  if (!fit_) throw Error(ErrorCode::invalid_argument, "harmonic signatures need --search so3");
+  if (s.bands != bands_ || s.viewpoints != viewpoints_ ||
+      s.normalization != settings_.normalization) {
+    throw Error(ErrorCode::invalid_argument,
+                "signature of " + std::to_string(s.bands) + " bands, " +
+                    std::to_string(s.viewpoints) + " viewpoints, " + to_string(s.normalization) +
+                    " does not match the comparer's " + std::to_string(bands_) + ", " +
+                    std::to_string(viewpoints_) + ", " + to_string(settings_.normalization));
+  }
+  for (SphereKind kind : kinds_) {
+    if (s.position(kind) == s.kinds.size()) {
+      throw Error(ErrorCode::invalid_argument,
+                  std::string("signature has no ") + sphere_name(kind) + " sphere");
+    }
   }
 }
 
 Dissimilarity Comparer::compare(const Descriptor& fixed, const Descriptor& floating) const {
+  if (settings_.registration.search == RotationSearch::so3) {
+    return compare(signature(fixed), signature(floating));
+  }
+  return compare_on_grid(fixed, floating);
+}
+
+Dissimilarity Comparer::compare(const HarmonicSignature& a, const HarmonicSignature& b,
+                                bool exhaustive) const {
+  check_signature(a);
+  check_signature(b);
+  // The canonical order makes D(a, b) and D(b, a) one computation: symmetric to the last bit.
+  const bool swapped = std::lexicographical_compare(b.coefficients.begin(), b.coefficients.end(),
+                                                    a.coefficients.begin(), a.coefficients.end());
+  const HarmonicSignature& fixed = swapped ? b : a;
+  const HarmonicSignature& floating = swapped ? a : b;
+  const bool mirror = settings_.registration.mirror;
+  if (a.kinds == b.kinds && a.coefficients == b.coefficients) {  // itself: exactly 0, no turn
+    Dissimilarity same;
+    for (SphereKind kind : kinds_) same.spheres.push_back({kind, 0, {}});
+    return same;
+  }
+
+  std::vector<CrossPower> powers;
+  std::vector<double> energy_f, energy_g;
+  for (SphereKind kind : kinds_) {
+    const Expanded f = expand(fixed, kind), g = expand(floating, kind);
+    powers.emplace_back(bands_);
+    powers.back().add(f.coefficients, g.coefficients, 1.0);
+    energy_f.push_back(f.energy);
+    energy_g.push_back(g.energy);
+  }
+  // The best of the rotations and, with --mirror, the mirrored rotations of one cross power.
+  // The reference grid: 4L alpha and gamma steps, 2L beta steps, Newton from its 32 best maxima.
+  auto maximize = [&](const CrossPower& k) {
+    return exhaustive ? correlation_->maximize_exhaustively(k, 4 * bands_ + 4, 2 * bands_ + 2, 32)
+                      : correlation_->maximize(k);
+  };
+  auto best_of = [&](const CrossPower& k) {
+    CorrelationMaximum best = maximize(k);
+    bool mirrored = false;
+    if (mirror) {
+      const CorrelationMaximum m = maximize(k.mirrored());
+      if (m.value > best.value) best = m, mirrored = true;
+    }
+    return std::pair{best, mirrored};
+  };
+
+  Dissimilarity result;
+  if (settings_.shared_rotation) {
+    CrossPower combined(bands_);
+    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      const double w = weight_of(settings_.weights, kinds_[i]);
+      const double s = scale_of(settings_.weights, kinds_[i]);
+      if (w > 0) combined.add(powers[i], w / (s * s));
+    }
+    const auto [best, mirrored] = best_of(combined);
+    std::vector<CrossPower> at_best;
+    std::vector<const CrossPower*> pointers;
+    for (auto& k : powers) at_best.push_back(mirrored ? k.mirrored() : k);
+    for (auto& k : at_best) pointers.push_back(&k);
+    const std::vector<double> correlations = correlation_->correlations(pointers, best.angles);
+    result.rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
+    double squared = 0;
+    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      SphereDistance sd;
+      sd.kind = kinds_[i];
+      sd.distance = registered_distance(energy_f[i], energy_g[i], correlations[i], viewpoints_);
+      sd.registration = {sd.distance, result.rotation, {result.rotation}};
+      const double w =
+          weight_of(settings_.weights, sd.kind) / std::pow(scale_of(settings_.weights, sd.kind), 2);
+      squared += w * sd.distance * sd.distance;
+      result.spheres.push_back(sd);
+    }
+    result.d = std::sqrt(squared);
+  } else {
+    double heaviest = -1;
+    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      const auto [best, mirrored] = best_of(powers[i]);
+      SphereDistance sd;
+      sd.kind = kinds_[i];
+      sd.distance = registered_distance(energy_f[i], energy_g[i], best.value, viewpoints_);
+      const Matrix3 rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
+      sd.registration = {sd.distance, rotation, {rotation}};
+      const double w = weight_of(settings_.weights, sd.kind);
+      result.d += w * sd.distance / scale_of(settings_.weights, sd.kind);  // eq. (7.3)
+      if (w > heaviest) heaviest = w, result.rotation = rotation;
+      result.spheres.push_back(sd);
+    }
+  }
+  if (swapped) {  // the rotation found turns a onto b; the caller asked for b onto a
+    result.rotation = transpose(result.rotation);
+    for (auto& s : result.spheres) {
+      s.registration.rotation = transpose(s.registration.rotation);
+      s.registration.nearest.matrix = s.registration.rotation;
+    }
+  }
+  result.d_vmi = result.find(SphereKind::vmi)->distance;
+  result.d_saliency = result.find(SphereKind::saliency)->distance;
+  return result;
+}
+
+Dissimilarity Comparer::compare_on_grid(const Descriptor& fixed, const Descriptor& floating) const {
   const std::size_t n = plan_->viewpoint_count();
-  if (fixed.vmi.size() != n || floating.vmi.size() != n || fixed.saliency.size() != n ||
-      floating.saliency.size() != n) {
+  if (fixed.viewpoint_count() != n || floating.viewpoint_count() != n) {
     throw Error(ErrorCode::invalid_argument,
                 "descriptors must have " + std::to_string(n) + " viewpoints to be compared");
   }
   const auto norm = settings_.normalization;
-  const auto fv = normalized_sphere(fixed.vmi, norm), gv = normalized_sphere(floating.vmi, norm);
-  const auto fs = normalized_sphere(fixed.saliency, norm);
-  const auto gs = normalized_sphere(floating.saliency, norm);
-  const bool refine = settings_.registration.search == RotationSearch::so3;
-  const bool by_collection = norm == ScaleNormalization::collection_mean;
-  const double scale_vmi = by_collection ? settings_.collection_scale_vmi : 1.0;
-  const double scale_saliency = by_collection ? settings_.collection_scale_saliency : 1.0;
-
-  Dissimilarity result;
-  if (settings_.shared_rotation) {
-    // The shared rotation minimizes the combination on the scale it is reported on.
-    std::vector<float> sv = fv, sg = gv, ss = fs, sgs = gs;
-    for (auto& v : sv) v = static_cast<float>(v / scale_vmi);
-    for (auto& v : sg) v = static_cast<float>(v / scale_vmi);
-    for (auto& v : ss) v = static_cast<float>(v / scale_saliency);
-    for (auto& v : sgs) v = static_cast<float>(v / scale_saliency);
-    const JointRegistration joint =
-        register_jointly(*plan_, sv, sg, ss, sgs, settings_.alpha, refine);
-    result.vmi = {joint.distance_a * scale_vmi, joint.rotation, joint.nearest};
-    result.saliency = {joint.distance_b * scale_saliency, joint.rotation, joint.nearest};
-  } else {
-    std::tie(result.vmi, result.saliency) = register_each(*plan_, fv, gv, fs, gs, refine);
+  std::vector<std::vector<float>> f, g;
+  for (SphereKind kind : kinds_) {
+    f.push_back(normalized_sphere(fixed.sphere(kind), norm));
+    g.push_back(normalized_sphere(floating.sphere(kind), norm));
   }
-  result.d_vmi = result.vmi.distance;
-  result.d_saliency = result.saliency.distance;
-  result.d = settings_.alpha * result.d_vmi / scale_vmi +
-             (1 - settings_.alpha) * result.d_saliency / scale_saliency;  // eq. (7.3)
+  std::vector<Registration> registrations(kinds_.size());
+  // kinds_ always holds VMI and saliency first (kind order): the thesis's pair.
+  const std::size_t vmi = 0, saliency = 1;
+  if (settings_.shared_rotation) {
+    // One rotation minimizing the combination (7.3) on the scale it is reported on.
+    const double wv = weight_of(settings_.weights, SphereKind::vmi);
+    const double ws = weight_of(settings_.weights, SphereKind::saliency);
+    const double sv = scale_of(settings_.weights, SphereKind::vmi);
+    const double ss = scale_of(settings_.weights, SphereKind::saliency);
+    for (auto& v : f[vmi]) v = static_cast<float>(v / sv);
+    for (auto& v : g[vmi]) v = static_cast<float>(v / sv);
+    for (auto& v : f[saliency]) v = static_cast<float>(v / ss);
+    for (auto& v : g[saliency]) v = static_cast<float>(v / ss);
+    const JointRegistration joint =
+        register_jointly(*plan_, f[vmi], g[vmi], f[saliency], g[saliency], wv / (wv + ws));
+    registrations[vmi] = {joint.distance_a * sv, joint.rotation, joint.nearest};
+    registrations[saliency] = {joint.distance_b * ss, joint.rotation, joint.nearest};
+  } else {
+    std::tie(registrations[vmi], registrations[saliency]) =
+        register_each(*plan_, f[vmi], g[vmi], f[saliency], g[saliency]);
+    for (std::size_t i = 2; i < kinds_.size(); ++i) {
+      registrations[i] = register_spheres(*plan_, f[i], g[i]);
+    }
+  }
+  Dissimilarity result;
+  double heaviest = -1;
+  for (std::size_t i = 0; i < kinds_.size(); ++i) {
+    const double w = weight_of(settings_.weights, kinds_[i]);
+    result.spheres.push_back({kinds_[i], registrations[i].distance, registrations[i]});
+    result.d += w * registrations[i].distance / scale_of(settings_.weights, kinds_[i]);  // (7.3)
+    if (w > heaviest) {
+      heaviest = w;
+      result.rotation = registrations[i].rotation;
+      result.nearest = registrations[i].nearest;
+    }
+  }
+  result.d_vmi = registrations[vmi].distance;
+  result.d_saliency = registrations[saliency].distance;
   return result;
+}
+
+std::vector<float> Comparer::features(const HarmonicSignature& signature) const {
+  check_signature(signature);
+  std::vector<float> out;
+  const double root_scale = std::sqrt(static_cast<double>(viewpoints_) / four_pi);
+  for (SphereKind kind : kinds_) {
+    const double w = weight_of(settings_.weights, kind);
+    if (w <= 0) continue;
+    // Shared rotation: D^2 = sum w_s D_s^2 >= sum w_s (N / 4 pi) sum_l (||f_l|| - ||g_l||)^2.
+    // Each its own: D = sum w_s D_s >= sqrt(sum (w_s D_s)^2), the same with w_s^2.
+    const double factor = (settings_.shared_rotation ? std::sqrt(w) : w) * root_scale /
+                          scale_of(settings_.weights, kind);
+    for (double norm : signature.band_norms(signature.position(kind))) {
+      out.push_back(static_cast<float>(factor * norm));
+    }
+  }
+  return out;
+}
+
+const DistanceMatrix& DissimilarityMatrices::sphere(SphereKind kind) const {
+  for (const auto& [k, m] : spheres) {
+    if (k == kind) return m;
+  }
+  throw Error(ErrorCode::invalid_argument,
+              std::string("no distances of the ") + sphere_name(kind) + " sphere");
 }
 
 DissimilarityMatrices dissimilarity_matrices(const Comparer& comparer,
                                              std::span<const Descriptor> descriptors,
                                              unsigned threads, const PairProgress& progress) {
   const std::size_t m = descriptors.size();
-  // Checked here, not in the workers: an exception must not escape a thread.
+  const bool harmonic = comparer.settings().registration.search == RotationSearch::so3;
+  // Checked (and signatures made) here, not in the workers: an exception must not escape a
+  // thread.
+  std::vector<HarmonicSignature> signatures;
   for (const auto& d : descriptors) {
-    if (d.vmi.size() != comparer.plan().viewpoint_count() || d.saliency.size() != d.vmi.size()) {
-      throw Error(ErrorCode::invalid_argument,
-                  "descriptors must all have " + std::to_string(comparer.plan().viewpoint_count()) +
-                      " viewpoints to be compared");
+    if (d.viewpoint_count() != comparer.viewpoint_count()) {
+      throw Error(ErrorCode::invalid_argument, "descriptors must all have " +
+                                                   std::to_string(comparer.viewpoint_count()) +
+                                                   " viewpoints to be compared");
     }
+    for (SphereKind kind : comparer.compared_kinds()) d.sphere(kind);  // throws when absent
+    if (harmonic) signatures.push_back(comparer.signature(d));
   }
   DissimilarityMatrices out;
   out.d.assign(m, std::vector<double>(m, 0.0));
-  out.d_vmi = out.d;
-  out.d_saliency = out.d;
+  for (SphereKind kind : comparer.compared_kinds()) out.spheres.emplace_back(kind, out.d);
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = i + 1; j < m; ++j) pairs.emplace_back(i, j);
@@ -118,10 +397,12 @@ DissimilarityMatrices dissimilarity_matrices(const Comparer& comparer,
   auto work = [&] {
     for (std::size_t k; (k = next++) < pairs.size();) {
       const auto [i, j] = pairs[k];
-      const Dissimilarity r = comparer.compare(descriptors[i], descriptors[j]);
+      const Dissimilarity r = harmonic ? comparer.compare(signatures[i], signatures[j])
+                                       : comparer.compare(descriptors[i], descriptors[j]);
       out.d[i][j] = out.d[j][i] = r.d;
-      out.d_vmi[i][j] = out.d_vmi[j][i] = r.d_vmi;
-      out.d_saliency[i][j] = out.d_saliency[j][i] = r.d_saliency;
+      for (std::size_t s = 0; s < r.spheres.size(); ++s) {
+        out.spheres[s].second[i][j] = out.spheres[s].second[j][i] = r.spheres[s].distance;
+      }
       const std::size_t finished = ++done;
       if (progress) progress(finished, pairs.size());
     }
@@ -132,22 +413,42 @@ DissimilarityMatrices dissimilarity_matrices(const Comparer& comparer,
   work();
   pool.clear();
   if (comparer.settings().normalization == ScaleNormalization::collection_mean) {
-    out.d = combine_by_collection_mean(out.d_vmi, out.d_saliency, comparer.settings().alpha);
+    std::vector<SphereWeight> weights = comparer.settings().weights;
+    for (auto& w : weights) {
+      double sum = 0;
+      std::size_t count = 0;
+      const DistanceMatrix& d = out.sphere(w.kind);
+      for (std::size_t i = 0; i < m; ++i) {
+        for (std::size_t j = 0; j < m; ++j) {
+          if (i != j) sum += d[i][j], ++count;
+        }
+      }
+      w.scale = count > 0 && sum > 0 ? sum / static_cast<double>(count) : 1.0;
+    }
+    out.d = combine_distances(out, weights,
+                              comparer.settings().shared_rotation &&
+                                  comparer.settings().registration.search == RotationSearch::so3);
   }
   return out;
 }
 
-std::vector<std::vector<double>> combine_by_collection_mean(
-    const std::vector<std::vector<double>>& d_vmi,
-    const std::vector<std::vector<double>>& d_saliency, double alpha) {
-  VP_CHECK(d_vmi.size() == d_saliency.size());
-  const double mean_vmi = off_diagonal_mean(d_vmi), mean_saliency = off_diagonal_mean(d_saliency);
-  std::vector<std::vector<double>> d = d_vmi;
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    for (std::size_t j = 0; j < d.size(); ++j) {
-      const double v = mean_vmi > 0 ? d_vmi[i][j] / mean_vmi : 0;
-      const double s = mean_saliency > 0 ? d_saliency[i][j] / mean_saliency : 0;
-      d[i][j] = alpha * v + (1 - alpha) * s;  // eq. (7.3) on the collection's scale
+DistanceMatrix combine_distances(const DissimilarityMatrices& matrices,
+                                 std::span<const SphereWeight> weights, bool shared_rotation) {
+  const std::size_t m = matrices.d.size();
+  DistanceMatrix d(m, std::vector<double>(m, 0.0));
+  for (const auto& w : weights) {
+    if (w.weight <= 0) continue;
+    const DistanceMatrix& s = matrices.sphere(w.kind);
+    for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t j = 0; j < m; ++j) {
+        const double v = s[i][j] / w.scale;
+        d[i][j] += shared_rotation ? w.weight * v * v : w.weight * v;
+      }
+    }
+  }
+  if (shared_rotation) {
+    for (auto& row : d) {
+      for (auto& v : row) v = std::sqrt(v);
     }
   }
   return d;

@@ -1,79 +1,139 @@
 #pragma once
-// Dissimilarity of two descriptors (thesis 7.3): registered L2 distances of the VMI spheres (7.1)
-// and of the saliency spheres (7.2), and their combination D = alpha D_VMI + (1 - alpha) D_saliency
-// (7.3), with the two put on one scale first (the saliency sphere grows with mesh resolution).
+// Dissimilarity of two descriptors (thesis 7.3, generalized to named spheres): each sphere put on
+// one scale, registered, and the distances combined by weights.
+//
+// The default search registers all of SO(3) on the spheres' harmonic expansions, symmetric by
+// construction (the pair is compared in a canonical order). With one rotation shared by every
+// sphere (the default) the distances combine quadratically, D = sqrt(sum_s w_s D_s^2) at the
+// rotation minimizing it: the registered L2 distance of the weighted stacked spheres. With each
+// sphere on its own rotation (as the thesis) they add up, D = sum_s w_s D_s (7.3; with the weights
+// alpha and 1 - alpha on VMI and saliency it is the thesis's form). The thesis's grid
+// (`RotationSearch::thesis_grid`) registers the samples by nearest or barycentric lookups.
 #include <functional>
 #include <memory>
 #include <span>
 #include <vector>
 
 #include "similarity/descriptor.h"
+#include "similarity/harmonic_signature.h"
 #include "similarity/registration.h"
+#include "similarity/scale_normalization.h"
 
 namespace vp {
 
-enum class ScaleNormalization {
-  none,             ///< the thesis's raw values (7.3)
-  sphere_mean,      ///< each sphere divided by its mean value
-  sphere_zscore,    ///< each sphere centred and divided by its standard deviation
-  collection_mean,  ///< each distance divided by the mean of that distance over a collection
+class So3Correlation;
+
+struct SphereWeight {
+  SphereKind kind = SphereKind::vmi;
+  double weight = 1;  ///< w_s >= 0
+  double scale = 1;   ///< collection_mean: D_s is divided by it (the collection's mean D_s)
 };
+
+/// The thesis's combination (7.3): alpha on the VMI sphere, 1 - alpha on the saliency sphere.
+std::vector<SphereWeight> thesis_weights(double alpha);
+/// The default fused descriptor: the spheres and weights chosen by cross-validation (README).
+std::vector<SphereWeight> default_sphere_weights();
+/// The default harmonic bands for a sphere level (capped by what the sphere determines).
+int default_harmonic_bands(int sphere_level);
 
 struct SimilaritySettings {
   RegistrationSettings registration;
-  double alpha = 0.5;            ///< weight of D_VMI in (7.3)
-  bool shared_rotation = false;  ///< one rotation for both descriptors (thesis: each its own)
+  std::vector<SphereWeight> weights = default_sphere_weights();
   ScaleNormalization normalization = ScaleNormalization::sphere_zscore;
-  double collection_scale_vmi = 1;       ///< collection_mean: mean D_VMI of the collection
-  double collection_scale_saliency = 1;  ///< collection_mean: mean D_saliency of the collection
+  int bands = 0;  ///< harmonic bands of the SO(3) search; 0: the default
+  /// One rotation for every sphere (quadratic combination) or each its own (sum). The thesis
+  /// grid shares one only for its two spheres, VMI and saliency.
+  bool shared_rotation = true;
+};
+
+/// The settings of the thesis's experiment (7.2, 7.3): its grid, each sphere on its own rotation,
+/// alpha on VMI and 1 - alpha on saliency, raw values.
+SimilaritySettings thesis_similarity_settings(double alpha = 0.5);
+
+struct SphereDistance {
+  SphereKind kind = SphereKind::vmi;
+  double distance = 0;        ///< L2 distance of this sphere at its rotation, eq. (7.1)/(7.2)
+  Registration registration;  ///< the rotation (shared by all under the SO(3) search)
 };
 
 struct Dissimilarity {
-  double d = 0;           ///< combined, eq. (7.3), on the normalized scale
-  double d_vmi = 0;       ///< eq. (7.1) (on the normalized scale when the spheres are normalized)
-  double d_saliency = 0;  ///< eq. (7.2)
-  Registration vmi;       ///< best rotation of the VMI spheres
-  Registration saliency;  ///< best rotation of the saliency spheres (equal to vmi when shared)
+  double d = 0;                         ///< combined (7.3), on the normalized scale
+  std::vector<SphereDistance> spheres;  ///< every compared sphere, in kind order
+  Matrix3 rotation;                     ///< R turning the floating model onto the fixed one
+  GridRotation nearest;                 ///< its thesis grid parameters (thesis grid only)
+  double d_vmi = 0;                     ///< the VMI sphere's distance (7.1)
+  double d_saliency = 0;                ///< the saliency sphere's distance (7.2)
+
+  const SphereDistance* find(SphereKind kind) const;
 };
 
-/// A sphere as registration compares it under `normalization` (sphere_* rescale; others copy).
-std::vector<float> normalized_sphere(std::span<const float> values,
-                                     ScaleNormalization normalization);
-
-/// Compares descriptors with one shared plan; immutable and safe to use from many threads.
+/// Compares descriptors with plans built once; immutable, cheap to copy, safe from many threads.
 class Comparer {
  public:
   Comparer(int sphere_level, const SimilaritySettings& settings);
 
-  /// D(fixed, floating): the floating descriptor is rotated onto the fixed one.
+  const SimilaritySettings& settings() const { return settings_; }
+  int sphere_level() const { return level_; }
+  std::size_t viewpoint_count() const { return viewpoints_; }
+  int bands() const { return bands_; }
+  /// The spheres a comparison reports: the weighted ones and the thesis's two, in kind order.
+  const std::vector<SphereKind>& compared_kinds() const { return kinds_; }
+
+  /// D(fixed, floating); `rotation` turns the floating descriptor onto the fixed one. Throws
+  /// invalid_argument when a descriptor lacks a compared sphere or has another sphere size.
   Dissimilarity compare(const Descriptor& fixed, const Descriptor& floating) const;
 
-  const SimilaritySettings& settings() const { return settings_; }
-  const RegistrationPlan& plan() const { return *plan_; }
+  /// The harmonic signature the SO(3) search compares (computed once per model).
+  HarmonicSignature signature(const Descriptor& descriptor) const;
+  /// Names what a signature depends on (bands, normalization, spheres): a stored signature of
+  /// another key must be made again from its descriptor.
+  std::string signature_key() const;
+  /// The SO(3) search on signatures (from `signature`, or stored); throws invalid_argument for a
+  /// signature of other bands, sphere size, normalization or spheres. `exhaustive` replaces the
+  /// fast search by brute force over a dense grid (the reference it is checked against; slow).
+  Dissimilarity compare(const HarmonicSignature& fixed, const HarmonicSignature& floating,
+                        bool exhaustive = false) const;
+
+  /// Rotation-invariant features (weighted band norms) with ||features(a) - features(b)|| <=
+  /// D(a, b) for the SO(3) search: a lower bound, so a prefilter can prune candidates exactly.
+  std::vector<float> features(const HarmonicSignature& signature) const;
 
  private:
+  Dissimilarity compare_on_grid(const Descriptor& fixed, const Descriptor& floating) const;
+  void check_signature(const HarmonicSignature& signature) const;
+
   SimilaritySettings settings_;
-  std::shared_ptr<const RegistrationPlan> plan_;
+  int level_ = 0;
+  std::size_t viewpoints_ = 0;
+  int bands_ = 0;
+  std::vector<SphereKind> kinds_;
+  std::shared_ptr<const RegistrationPlan> plan_;       // thesis grid
+  std::shared_ptr<const SphericalHarmonicFit> fit_;    // SO(3)
+  std::shared_ptr<const So3Correlation> correlation_;  // SO(3)
 };
 
 /// #M x #M matrices of a collection (row i = fixed model i); symmetric, zero diagonal.
+using DistanceMatrix = std::vector<std::vector<double>>;
 struct DissimilarityMatrices {
-  std::vector<std::vector<double>> d, d_vmi, d_saliency;
+  DistanceMatrix d;
+  std::vector<std::pair<SphereKind, DistanceMatrix>> spheres;  ///< each compared sphere's D_s
+  const DistanceMatrix& sphere(SphereKind kind) const;
 };
 
 /// Called with (pairs done, total pairs) from worker threads.
 using PairProgress = std::function<void(std::size_t, std::size_t)>;
 
 /// Registers every pair once (i < j, mirrored to j > i) on `threads` threads (0: all cores). With
-/// collection_mean, the scales are the means of the off-diagonal distances of this collection.
+/// collection_mean, each sphere's scale is the mean of its off-diagonal distances here.
 DissimilarityMatrices dissimilarity_matrices(const Comparer& comparer,
                                              std::span<const Descriptor> descriptors,
                                              unsigned threads = 0,
                                              const PairProgress& progress = {});
 
-/// Combined matrix (7.3) from the two distance matrices with the collection_mean normalization.
-std::vector<std::vector<double>> combine_by_collection_mean(
-    const std::vector<std::vector<double>>& d_vmi,
-    const std::vector<std::vector<double>>& d_saliency, double alpha);
+/// The combined matrix of per-sphere matrices under `weights` with the rotations kept: exactly the
+/// comparer's D when each sphere has its own rotation (a sum); with a shared rotation
+/// (quadratic) an upper bound of what registering again with these weights gives.
+DistanceMatrix combine_distances(const DissimilarityMatrices& matrices,
+                                 std::span<const SphereWeight> weights, bool shared_rotation);
 
 }  // namespace vp

@@ -16,16 +16,6 @@ namespace vp {
 
 namespace {
 
-// The coarse SO(3) grid: 162 directions x 24 spins (about 15 degrees apart), refined locally from
-// the best grid rotations of distinct basins (at least `basin_degrees` apart).
-constexpr int so3_grid_level = 2;
-constexpr int so3_grid_spins = 24;
-constexpr std::size_t kept_grid_rotations = 8;
-constexpr std::size_t refined_candidates = 2;
-constexpr double basin_degrees = 20;
-constexpr double refine_start_degrees = 4;
-constexpr double refine_end_degrees = 0.5;
-constexpr int moves_per_step = 3;
 // Every rotation is first scored on the 42 viewpoints of the level-1 sphere (a lower bound of its
 // full distance). The rotations with the smallest bounds are finished first, which gives a tight
 // best distance early; the rest are then swept in memory order (their maps stream through the
@@ -89,63 +79,13 @@ BestFew search_grid(std::size_t rotations, std::size_t k, const Prefix& prefix,
   return best;
 }
 
-// Up to `count` entries of `best`, skipping any within basin_degrees of one already taken.
-std::vector<std::pair<float, std::size_t>> distinct_basins(const RegistrationPlan& plan,
-                                                           const BestFew& best, std::size_t count) {
-  std::vector<std::pair<float, std::size_t>> chosen;
-  for (const auto& entry : best.entries()) {
-    bool distinct = true;
-    for (const auto& c : chosen) {
-      if (plan.rotation(c.second).mirrored == plan.rotation(entry.second).mirrored &&
-          rotation_angle_between(plan.rotation(c.second).matrix,
-                                 plan.rotation(entry.second).matrix) < basin_degrees) {
-        distinct = false;
-      }
-    }
-    if (distinct) chosen.push_back(entry);
-    if (chosen.size() == count) break;
-  }
-  return chosen;
-}
-
-// Hill-climbs from `start` by small rotations about the axes, halving the step; `cost(m, bound)` is
-// any function of a rotation matrix, exact below `bound` and >= bound otherwise.
-template <class Cost>
-std::pair<double, Matrix3> refine_locally(const Matrix3& start, double start_cost,
-                                          const Cost& cost) {
-  Matrix3 best = start;
-  double best_cost = start_cost;
-  const std::array<Vec3, 3> axes{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
-  for (double step = refine_start_degrees; step >= refine_end_degrees - 1e-12; step /= 2) {
-    const double radians = step * std::numbers::pi / 180.0;
-    for (int move = 0; move < moves_per_step; ++move) {
-      Matrix3 candidate_best = best;
-      double candidate_cost = best_cost;
-      for (const auto& axis : axes) {
-        for (double sign : {-1.0, 1.0}) {
-          const Matrix3 candidate = best * rotation_about_axis(axis, sign * radians);
-          const double c = cost(candidate, candidate_cost);
-          if (c < candidate_cost) candidate_cost = c, candidate_best = candidate;
-        }
-      }
-      if (candidate_cost >= best_cost) break;
-      best_cost = candidate_cost;
-      best = candidate_best;
-    }
-  }
-  return {best_cost, best};
-}
-
 }  // namespace
 
 std::shared_ptr<const RegistrationPlan> make_registration_plan(
     int sphere_level, const RegistrationSettings& settings) {
-  const ViewpointSphere sphere = make_viewpoint_sphere(sphere_level);
-  std::vector<GridRotation> grid =
-      settings.search == RotationSearch::thesis_grid
-          ? thesis_rotation_grid(settings.step_degrees, settings.mirror)
-          : uniform_rotation_grid(so3_grid_level, so3_grid_spins, settings.mirror);
-  return std::make_shared<const RegistrationPlan>(sphere, std::move(grid), settings.interpolation);
+  return std::make_shared<const RegistrationPlan>(
+      make_viewpoint_sphere(sphere_level),
+      thesis_rotation_grid(settings.step_degrees, settings.mirror), settings.interpolation);
 }
 
 namespace {
@@ -159,31 +99,13 @@ void check_sizes(const RegistrationPlan& plan,
   }
 }
 
-// The registration of the best grid rotations found for one pair of spheres, refined locally
-// from the best few basins when asked.
-Registration registration_from(const RegistrationPlan& plan, const BestFew& best,
-                               std::span<const float> fixed, std::span<const float> floating,
-                               bool refine) {
+// The registration of the best grid rotation found for one pair of spheres.
+Registration registration_from(const RegistrationPlan& plan, const BestFew& best) {
   const auto& [best_squared, best_index] = best.entries().front();
   Registration result;
   result.distance = std::sqrt(static_cast<double>(best_squared));
   result.nearest = plan.rotation(best_index);
   result.rotation = result.nearest.matrix;
-  if (!refine) return result;
-  auto cost = [&](const Matrix3& rotation, double bound) {
-    return static_cast<double>(
-        plan.squared_distance(rotation, fixed, floating, static_cast<float>(bound)));
-  };
-  for (const auto& [squared, index] : distinct_basins(plan, best, refined_candidates)) {
-    const auto [refined_squared, rotation] =
-        refine_locally(plan.rotation(index).matrix, static_cast<double>(squared), cost);
-    const double distance = std::sqrt(refined_squared);
-    if (distance < result.distance) {
-      result.distance = distance;
-      result.rotation = rotation;
-      result.nearest = plan.rotation(index);
-    }
-  }
   return result;
 }
 
@@ -259,30 +181,29 @@ std::pair<BestFew, BestFew> search_each(const RegistrationPlan& plan,
 }  // namespace
 
 Registration register_spheres(const RegistrationPlan& plan, std::span<const float> fixed,
-                              std::span<const float> floating, bool refine) {
+                              std::span<const float> floating) {
   check_sizes(plan, {fixed, floating});
-  const BestFew best = search_one(plan, fixed, floating, refine ? kept_grid_rotations : 1);
-  return registration_from(plan, best, fixed, floating, refine);
+  return registration_from(plan, search_one(plan, fixed, floating, 1));
 }
 
-std::pair<Registration, Registration> register_each(
-    const RegistrationPlan& plan, std::span<const float> fixed_a, std::span<const float> floating_a,
-    std::span<const float> fixed_b, std::span<const float> floating_b, bool refine) {
+std::pair<Registration, Registration> register_each(const RegistrationPlan& plan,
+                                                    std::span<const float> fixed_a,
+                                                    std::span<const float> floating_a,
+                                                    std::span<const float> fixed_b,
+                                                    std::span<const float> floating_b) {
   check_sizes(plan, {fixed_a, floating_a, fixed_b, floating_b});
   if (plan.interpolation() != Interpolation::nearest) {
-    return {register_spheres(plan, fixed_a, floating_a, refine),
-            register_spheres(plan, fixed_b, floating_b, refine)};
+    return {register_spheres(plan, fixed_a, floating_a),
+            register_spheres(plan, fixed_b, floating_b)};
   }
-  const auto [best_a, best_b] =
-      search_each(plan, fixed_a, floating_a, fixed_b, floating_b, refine ? kept_grid_rotations : 1);
-  return {registration_from(plan, best_a, fixed_a, floating_a, refine),
-          registration_from(plan, best_b, fixed_b, floating_b, refine)};
+  const auto [best_a, best_b] = search_each(plan, fixed_a, floating_a, fixed_b, floating_b, 1);
+  return {registration_from(plan, best_a), registration_from(plan, best_b)};
 }
 
 JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const float> fixed_a,
                                    std::span<const float> floating_a,
                                    std::span<const float> fixed_b,
-                                   std::span<const float> floating_b, double alpha, bool refine) {
+                                   std::span<const float> floating_b, double alpha) {
   const std::size_t n = plan.viewpoint_count();
   check_sizes(plan, {fixed_a, floating_a, fixed_b, floating_b});
   if (!(alpha >= 0 && alpha <= 1))
@@ -323,8 +244,7 @@ JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const
     return nearest ? pair_cost(r, bound, first, last) : grid_cost(r, bound, first, last);
   };
   const BestFew best = search_grid(
-      plan.rotation_count(), refine ? kept_grid_rotations : 1,
-      [&](std::size_t r) { return cost_of(r, infinity, 0, prefix); },
+      plan.rotation_count(), 1, [&](std::size_t r) { return cost_of(r, infinity, 0, prefix); },
       [&](std::size_t r, float bound, float) { return cost_of(r, bound, 0, n); });
 
   auto split = [&](const Matrix3& rotation) {
@@ -333,24 +253,9 @@ JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const
         std::sqrt(static_cast<double>(plan.squared_distance(rotation, fixed_b, floating_b)))};
   };
   JointRegistration result;
-  double best_cost = std::numeric_limits<double>::infinity();
-  const auto candidates = refine ? distinct_basins(plan, best, refined_candidates) : best.entries();
-  for (const auto& [value, index] : candidates) {
-    Matrix3 rotation = plan.rotation(index).matrix;
-    double cost_value = value;
-    if (refine) {
-      auto cost = [&](const Matrix3& m, double) {
-        const auto [da, db] = split(m);
-        return alpha * da + (1 - alpha) * db;
-      };
-      std::tie(cost_value, rotation) = refine_locally(rotation, cost(rotation, 0), cost);
-    }
-    if (cost_value < best_cost) {
-      best_cost = cost_value;
-      result.rotation = rotation;
-      result.nearest = plan.rotation(index);
-    }
-  }
+  const std::size_t index = best.entries().front().second;
+  result.rotation = plan.rotation(index).matrix;
+  result.nearest = plan.rotation(index);
   // The exact split at the chosen rotation (the grid maps and on-the-fly lookups agree).
   const auto [da, db] = split(result.rotation);
   result.distance_a = da;

@@ -11,31 +11,30 @@
 namespace vp {
 
 enum class RotationSearch {
+  so3,          ///< all of SO(3), on the spheres' harmonic expansions (so3_correlation.h)
   thesis_grid,  ///< R_Z(theta) R_Y(phi) on a fixed step (thesis 7.2, two degrees of freedom)
-  so3,          ///< all of SO(3): a uniform grid, then local refinement around the best few
 };
 
 struct RegistrationSettings {
-  RotationSearch search = RotationSearch::thesis_grid;
+  RotationSearch search = RotationSearch::so3;
   double step_degrees = 5;                               ///< thesis grid step
   Interpolation interpolation = Interpolation::nearest;  ///< thesis: nearest
   bool mirror = false;                                   ///< also match mirror images
 };
 
-/// The plan for spheres of `sphere_level` and these settings (built once, shared by every pair).
+/// The thesis grid's plan for spheres of `sphere_level` (built once, shared by every pair).
 std::shared_ptr<const RegistrationPlan> make_registration_plan(
     int sphere_level, const RegistrationSettings& settings);
 
 struct Registration {
   double distance = 0;   ///< L2 distance at the best rotation, eq. (7.1)/(7.2)
   Matrix3 rotation;      ///< the rotation applied to the floating sphere
-  GridRotation nearest;  ///< the grid rotation the search settled on (before any refinement)
+  GridRotation nearest;  ///< the grid rotation the search settled on
 };
 
-/// min over the plan's rotations of ||fixed - R floating||; with `refine`, the best few grid
-/// rotations are refined by a local search down to a fraction of a degree.
+/// min over the plan's rotations of ||fixed - R floating||.
 Registration register_spheres(const RegistrationPlan& plan, std::span<const float> fixed,
-                              std::span<const float> floating, bool refine);
+                              std::span<const float> floating);
 
 /// Two descriptors, each registered on its own (as the thesis): the same results as
 /// register_spheres(fixed_a, floating_a) and register_spheres(fixed_b, floating_b), with the grid
@@ -44,7 +43,7 @@ std::pair<Registration, Registration> register_each(const RegistrationPlan& plan
                                                     std::span<const float> fixed_a,
                                                     std::span<const float> floating_a,
                                                     std::span<const float> fixed_b,
-                                                    std::span<const float> floating_b, bool refine);
+                                                    std::span<const float> floating_b);
 
 struct JointRegistration {
   double distance_a = 0;  ///< ||fixed_a - R floating_a||
@@ -58,6 +57,6 @@ struct JointRegistration {
 JointRegistration register_jointly(const RegistrationPlan& plan, std::span<const float> fixed_a,
                                    std::span<const float> floating_a,
                                    std::span<const float> fixed_b,
-                                   std::span<const float> floating_b, double alpha, bool refine);
+                                   std::span<const float> floating_b, double alpha);
 
 }  // namespace vp

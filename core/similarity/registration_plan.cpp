@@ -45,29 +45,6 @@ std::vector<GridRotation> thesis_rotation_grid(double step_degrees, bool mirror)
   return grid;
 }
 
-std::vector<GridRotation> uniform_rotation_grid(int sphere_level, int spins, bool mirror) {
-  if (spins < 1) throw Error(ErrorCode::invalid_argument, "rotation grid needs at least one spin");
-  const ViewpointSphere directions = make_viewpoint_sphere(sphere_level, 1.0);
-  std::vector<GridRotation> grid;
-  for (int mirrored = 0; mirrored <= (mirror ? 1 : 0); ++mirrored) {
-    for (const auto& d : directions.positions) {
-      // R_Z(alpha) R_Y(beta) takes +Z to d; the spin about +Z first makes the three Euler angles
-      // cover SO(3) with the Haar measure when the directions are uniform on S^2.
-      const double beta = std::acos(std::clamp(d.z, -1.0, 1.0));
-      const double alpha = std::atan2(d.y, d.x);
-      const Matrix3 tilt = rotation_z(alpha) * rotation_y(beta);
-      for (int s = 0; s < spins; ++s) {
-        GridRotation g;
-        g.matrix = tilt * rotation_z(2 * std::numbers::pi * s / spins);
-        g.mirrored = mirrored != 0;
-        if (g.mirrored) g.matrix = g.matrix * mirror_z();
-        grid.push_back(g);
-      }
-    }
-  }
-  return grid;
-}
-
 RegistrationPlan::RegistrationPlan(const ViewpointSphere& sphere,
                                    std::vector<GridRotation> rotations, Interpolation interpolation)
     : sphere_level_(sphere.level),

@@ -32,10 +32,6 @@ struct GridRotation {
 /// (7.2); with `mirror`, each rotation also composed with the reflection z -> -z.
 std::vector<GridRotation> thesis_rotation_grid(double step_degrees, bool mirror);
 
-/// A near-uniform grid of SO(3) in Hopf-like coordinates: each direction of an icosphere of
-/// `sphere_level` as the image of +Z, times `spins` rotations about it.
-std::vector<GridRotation> uniform_rotation_grid(int sphere_level, int spins, bool mirror);
-
 class RegistrationPlan {
  public:
   RegistrationPlan(const ViewpointSphere& sphere, std::vector<GridRotation> rotations,

@@ -52,10 +52,18 @@ std::size_t hits_in_first(const std::vector<int>& relevance, std::size_t k) {
 }  // namespace
 
 RetrievalScores retrieval_scores(const std::vector<std::vector<double>>& distances,
-                                 std::span<const std::string> labels) {
+                                 std::span<const std::string> labels,
+                                 std::span<const std::size_t> queries) {
   check_shapes(distances, labels);
+  std::vector<std::size_t> all;
+  if (queries.empty()) {
+    all.resize(labels.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    queries = all;
+  }
   RetrievalScores s;
-  for (std::size_t q = 0; q < labels.size(); ++q) {
+  for (const std::size_t q : queries) {
+    VP_CHECK(q < labels.size());
     const std::size_t relevant = relevant_count(labels, q);
     if (relevant == 0) continue;
     const std::vector<int> rel = ranked_relevance(distances, labels, q);
@@ -84,6 +92,10 @@ RetrievalScores retrieval_scores(const std::vector<std::vector<double>>& distanc
     s.nearest_neighbor /= n, s.first_tier /= n, s.second_tier /= n, s.e_measure /= n, s.dcg /= n;
   }
   return s;
+}
+
+double mean_score(const RetrievalScores& s) {
+  return (s.nearest_neighbor + s.first_tier + s.second_tier + s.e_measure + s.dcg) / 5;
 }
 
 std::vector<PrecisionRecallPoint> precision_recall_curve(

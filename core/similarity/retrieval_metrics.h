@@ -19,9 +19,14 @@ struct RetrievalScores {
   std::size_t queries = 0;
 };
 
-/// Scores of the #M x #M distance matrix `distances` (row = query) for #M `labels`.
+/// Scores of the #M x #M distance matrix `distances` (row = query) for #M `labels`, over the
+/// given query models (each still ranks every other model), or all of them when empty.
 RetrievalScores retrieval_scores(const std::vector<std::vector<double>>& distances,
-                                 std::span<const std::string> labels);
+                                 std::span<const std::string> labels,
+                                 std::span<const std::size_t> queries = {});
+
+/// The one figure cross-validation maximizes: the mean of NN, FT, ST, E and DCG.
+double mean_score(const RetrievalScores& scores);
 
 struct PrecisionRecallPoint {
   double recall = 0;

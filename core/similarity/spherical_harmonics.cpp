@@ -36,6 +36,17 @@ double spherical_triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
+std::vector<double> viewpoint_area_weights(const ViewpointSphere& sphere) {
+  std::vector<Vec3> unit;
+  for (const auto& p : sphere.positions) unit.push_back(normalized(p));
+  std::vector<double> weights(sphere.size(), 0.0);
+  for (const auto& f : sphere.faces) {
+    const double third = spherical_triangle_area(unit[f[0]], unit[f[1]], unit[f[2]]) / 3;
+    for (auto v : f) weights[v] += third;
+  }
+  return weights;
+}
+
 double real_spherical_harmonic(int l, int m, double x, double y, double z) {
   const int am = std::abs(m);
   double factorial_ratio = 1;  // (l - |m|)! / (l + |m|)!
@@ -55,11 +66,7 @@ SphericalHarmonicBasis::SphericalHarmonicBasis(const ViewpointSphere& sphere, in
   const std::size_t n = sphere.size();
   std::vector<Vec3> unit;
   for (const auto& p : sphere.positions) unit.push_back(normalized(p));
-  weights_.assign(n, 0.0);
-  for (const auto& f : sphere.faces) {
-    const double third = spherical_triangle_area(unit[f[0]], unit[f[1]], unit[f[2]]) / 3;
-    for (auto v : f) weights_[v] += third;
-  }
+  weights_ = viewpoint_area_weights(sphere);
   const std::size_t coefficients = static_cast<std::size_t>((max_band + 1) * (max_band + 1));
   basis_.resize(n * coefficients);
   for (std::size_t i = 0; i < n; ++i) {

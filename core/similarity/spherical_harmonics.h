@@ -30,6 +30,9 @@ class SphericalHarmonicBasis {
   std::vector<double> basis_;    // #N x (max_band+1)^2, Y_lm at each viewpoint
 };
 
+/// Quadrature weights of the viewpoints (a third of each adjacent face's spherical area; sum 4 pi).
+std::vector<double> viewpoint_area_weights(const ViewpointSphere& sphere);
+
 /// Real spherical harmonic Y_lm (orthonormal on the unit sphere) at the unit direction (x, y, z).
 double real_spherical_harmonic(int l, int m, double x, double y, double z);
 

@@ -15,46 +15,83 @@ struct Abandoned {};
 
 }  // namespace
 
+namespace {
+
+// Recomputes a stored model's descriptor from its stored file (a model stored before the
+// descriptor record); the model stays listed meanwhile and joins the index when done.
+void reanalyze(const JobRecord& job, Services& services, const std::function<bool()>& stopping) {
+  const auto file = services.store.original_file(job.model_id);
+  if (!file) {  // deleted meanwhile
+    services.store.mark_job_done(job.id);
+    return;
+  }
+  IngestSettings settings = services.settings.ingest;
+  settings.descriptors_only = true;
+  const ModelAnalysis analysis = ingest_mesh(
+      *file, job.format_hint, settings, services.search.comparer(), [&](double fraction) {
+        if (stopping()) throw Abandoned{};
+        services.store.set_job_progress(job.id, 0.95 * fraction);
+      });
+  if (stopping()) throw Abandoned{};
+  services.store.complete_reanalysis(job.id, job.model_id, analysis,
+                                     services.search.comparer().signature_key());
+  services.index.insert(job.model_id, index_features(analysis.features));
+  spdlog::info("job {} done: model {} reanalysed", job.id, job.model_id);
+}
+
+void ingest(const JobRecord& job, Services& services, const std::function<bool()>& stopping,
+            std::chrono::steady_clock::time_point started) {
+  const auto upload = services.store.job_upload(job.id);
+  if (!upload) {
+    services.store.fail_job(job.id, "upload missing");
+    return;
+  }
+  // The same content may have been stored meanwhile (a deleted-and-reuploaded race): nothing to
+  // do.
+  if (services.store.find_model(job.model_id)) {
+    services.store.mark_job_done(job.id);
+    return;
+  }
+  const ModelAnalysis analysis =
+      ingest_mesh(*upload, job.format_hint, services.settings.ingest, services.search.comparer(),
+                  [&](double fraction) {
+                    if (stopping()) throw Abandoned{};
+                    services.store.set_job_progress(job.id, 0.95 * fraction);
+                  });
+  if (stopping()) throw Abandoned{};
+  const ModelRecord record = model_record(job.model_id, job.name, job.content_hash,
+                                          static_cast<std::int64_t>(upload->size()), analysis);
+  // Indexed before the commit that shows the job done, so a client that sees "done" finds the
+  // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
+  services.index.insert(record.id, index_features(analysis.features));
+  try {
+    services.store.complete_job(job.id, record, *upload, analysis,
+                                services.search.comparer().signature_key());
+  } catch (...) {
+    services.index.remove(record.id);
+    throw;
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  services.metrics.count_ingestion(true, seconds);
+  spdlog::info("job {} done: model {} '{}' ({} triangles) in {:.2f} s", job.id, record.id,
+               record.name, record.triangles, seconds);
+}
+
+}  // namespace
+
 void run_ingestion_job(std::int64_t job_id, Services& services,
                        const std::function<bool()>& stopping) {
   const auto job = services.store.find_job(job_id);
   if (!job || job->state == JobState::done || job->state == JobState::failed) return;
   const auto started = std::chrono::steady_clock::now();
-  const auto upload = services.store.job_upload(job_id);
-  if (!upload) {
-    services.store.fail_job(job_id, "upload missing");
-    return;
-  }
   services.store.mark_job_running(job_id);
   try {
-    // The same content may have been stored meanwhile (a deleted-and-reuploaded race): nothing to
-    // do.
-    if (services.store.find_model(job->model_id)) {
-      services.store.mark_job_done(job_id);
-      return;
+    if (job->kind == JobKind::reanalyze) {
+      reanalyze(*job, services, stopping);
+    } else {
+      ingest(*job, services, stopping, started);
     }
-    const ModelAnalysis analysis =
-        ingest_mesh(*upload, job->format_hint, services.settings.ingest, [&](double fraction) {
-          if (stopping()) throw Abandoned{};
-          services.store.set_job_progress(job_id, 0.95 * fraction);
-        });
-    if (stopping()) throw Abandoned{};
-    const ModelRecord record = model_record(job->model_id, job->name, job->content_hash,
-                                            static_cast<std::int64_t>(upload->size()), analysis);
-    // Indexed before the commit that shows the job done, so a client that sees "done" finds the
-    // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
-    services.index.insert(record.id, analysis.features);
-    try {
-      services.store.complete_job(job_id, record, *upload, analysis);
-    } catch (...) {
-      services.index.remove(record.id);
-      throw;
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    services.metrics.count_ingestion(true, seconds);
-    spdlog::info("job {} done: model {} '{}' ({} triangles) in {:.2f} s", job_id, record.id,
-                 record.name, record.triangles, seconds);
   } catch (const Abandoned&) {
     spdlog::info("job {} abandoned at shutdown; it resumes at the next start", job_id);
   } catch (const Error& e) {

@@ -1,7 +1,8 @@
 #pragma once
 // Answering "which stored models look like this one?": the K nearest models by rotation-invariant
-// features (FLANN prefilter), each registered exactly (thesis 7.2) with one shared registration
-// plan, ranked by the combined D (7.3). `exhaustive` registers against every stored model instead.
+// features (FLANN prefilter over lower bounds of D), each registered over SO(3) on its harmonic
+// signature (thesis 7.2 generalized), ranked by the combined D (7.3). `exhaustive` registers
+// against every stored model instead.
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -20,11 +21,12 @@ struct Match {
   double d = 0;
   double d_vmi = 0;
   double d_saliency = 0;
+  Matrix3 rotation;  ///< turns the match onto the query
 };
 
 struct QueryDescriptor {
-  Descriptor descriptor;         ///< spheres as registration compares them
-  std::vector<double> features;  ///< prefilter features
+  HarmonicSignature signature;  ///< what registration compares
+  std::vector<float> features;  ///< prefilter features (lower bounds of D)
 };
 
 class SimilaritySearch {
@@ -32,23 +34,33 @@ class SimilaritySearch {
   SimilaritySearch(int sphere_level, const SimilaritySettings& similarity_settings,
                    std::size_t prefilter_candidates, Store& store, FeatureIndex& index);
 
-  /// The k best matches, best first. Models with a different sphere size are skipped.
+  /// The k best matches, best first.
   std::vector<Match> search(const QueryDescriptor& query, std::size_t k, bool exhaustive) const;
 
-  /// A stored model's descriptor; nullopt if absent.
+  /// A stored model's query form; nullopt if it has no descriptor (yet).
   std::optional<QueryDescriptor> stored(const std::string& id) const;
-  /// The descriptor of freshly computed spheres (as the pipeline returns them).
-  QueryDescriptor from_spheres(std::span<const double> vmi, std::span<const double> saliency,
-                               std::vector<double> features) const;
+  /// The query form of a signature made by this search's comparer.
+  QueryDescriptor from_signature(HarmonicSignature signature) const;
 
   const Comparer& comparer() const { return comparer_; }
   std::size_t prefilter_candidates() const { return prefilter_candidates_; }
 
  private:
   Comparer comparer_;
+  std::string signature_key_;
   std::size_t prefilter_candidates_;
   Store& store_;
   FeatureIndex& index_;
 };
+
+/// Brings the store in line with the comparer at start-up: signatures made under other settings
+/// are made again from their descriptor records, the index is rebuilt from the signatures, and
+/// models without a record (stored before the schema's version 3) get a reanalysis job each
+/// unless one is pending. Returns the new jobs' ids.
+std::vector<std::int64_t> prepare_index(Store& store, FeatureIndex& index,
+                                        const Comparer& comparer);
+
+/// The features as the index holds them.
+std::vector<double> index_features(std::span<const float> features);
 
 }  // namespace vp::server

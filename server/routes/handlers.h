@@ -17,6 +17,7 @@ Response get_ao(const RouteCall& call, Services& services);
 Response get_mesh(const RouteCall& call, Services& services);
 Response get_geometry(const RouteCall& call, Services& services);
 Response get_job(const RouteCall& call, Services& services);
+Response list_jobs(const RouteCall& call, Services& services);
 
 Response similar_models(const RouteCall& call, Services& services);
 Response query_by_mesh(const RouteCall& call, Services& services);

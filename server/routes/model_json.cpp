@@ -36,6 +36,7 @@ nlohmann::json job_json(const JobRecord& job) {
   nlohmann::json out = {{"id", job.id},
                         {"model", job.model_id},
                         {"name", job.name},
+                        {"kind", to_string(job.kind)},
                         {"state", to_string(job.state)},
                         {"progress", job.progress}};
   out["error"] = job.error ? nlohmann::json(*job.error) : nlohmann::json(nullptr);

@@ -178,22 +178,26 @@ Response delete_model(const RouteCall& call, Services& services) {
 
 Response get_descriptor(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
-  const auto descriptor = services.store.descriptor(model.id);
-  if (!descriptor) throw HttpError(404, "not_found", "no descriptor for " + model.id);
-  const ViewpointSphere sphere =
-      make_viewpoint_sphere(level_for_viewpoint_count(descriptor->vmi_sphere.size()));
+  const auto stored = services.store.descriptor(model.id);
+  if (!stored) {
+    throw HttpError(404, "not_found", "no descriptor for " + model.id + " (being reanalysed)");
+  }
+  const Descriptor& d = stored->descriptor;
+  const ViewpointSphere sphere = make_viewpoint_sphere(d.sphere_level());
   nlohmann::json positions = nlohmann::json::array();
   for (const Vec3& p : sphere.positions) positions.push_back({p.x, p.y, p.z});
-  nlohmann::json answer = {{"id", model.id},
-                           {"viewpoints", descriptor->vmi_sphere.size()},
-                           {"positions", positions},
-                           {"vmi", descriptor->vmi_sphere},
-                           {"saliency", descriptor->saliency_sphere},
-                           {"features", descriptor->features}};
-  // Models stored before unstability was computed answer without it.
-  if (const auto unstability = services.store.viewpoint_values(model.id, "unstability")) {
-    answer["unstability"] = *unstability;
-  }
+  nlohmann::json spheres = nlohmann::json::object();
+  for (const NamedSphere& s : d.spheres) spheres[sphere_name(s.kind)] = s.values;
+  // "vmi", "saliency" and "unstability" at the top level as before; every sphere under "spheres".
+  nlohmann::json answer = {
+      {"id", model.id},
+      {"viewpoints", d.viewpoint_count()},
+      {"positions", positions},
+      {"spheres", spheres},
+      {"vmi", spheres["vmi"]},
+      {"saliency", spheres["saliency"]},
+      {"unstability", spheres["unstability"]},
+      {"features", services.search.comparer().features(services.search.comparer().signature(d))}};
   return json_response(200, answer);
 }
 
@@ -275,6 +279,13 @@ Response get_job(const RouteCall& call, Services& services) {
   const auto job = services.store.find_job(id);
   if (!job) throw HttpError(404, "not_found", "no job " + text);
   return json_response(200, job_json(*job));
+}
+
+Response list_jobs(const RouteCall& call, Services& services) {
+  const auto limit = static_cast<std::size_t>(query_integer(call.target, "limit", 100, 1, 10000));
+  nlohmann::json jobs = nlohmann::json::array();
+  for (const JobRecord& job : services.store.recent_jobs(limit)) jobs.push_back(job_json(job));
+  return json_response(200, jobs);
 }
 
 }  // namespace vp::server

@@ -16,7 +16,8 @@ nlohmann::json matches_json(const std::vector<Match>& matches) {
                    {"name", m.name},
                    {"d", m.d},
                    {"d_vmi", m.d_vmi},
-                   {"d_saliency", m.d_saliency}});
+                   {"d_saliency", m.d_saliency},
+                   {"rotation", m.rotation.m}});
   }
   return out;
 }
@@ -56,10 +57,9 @@ Response query_by_mesh(const RouteCall& call, Services& services) {
   if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
   IngestSettings settings = services.settings.ingest;
   settings.descriptors_only = true;
-  const ModelAnalysis analysis =
-      ingest_mesh(std::as_bytes(std::span(body.data(), body.size())), hint, settings);
-  const QueryDescriptor query = services.search.from_spheres(
-      analysis.vmi_sphere, analysis.saliency_sphere, analysis.features);
+  const ModelAnalysis analysis = ingest_mesh(std::as_bytes(std::span(body.data(), body.size())),
+                                             hint, settings, services.search.comparer());
+  const QueryDescriptor query = services.search.from_signature(analysis.signature);
   return json_response(200, matches_json(services.search.search(query, k, exhaustive)));
 }
 

@@ -53,14 +53,14 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   std::vector<Descriptor> descriptors;
   for (const std::string& id : ids) {
     const auto model = is_model_id(id) ? services.store.find_model(id) : std::nullopt;
-    const auto descriptor = model ? services.search.stored(id) : std::nullopt;
-    if (!descriptor) throw HttpError(404, "not_found", "no model " + id);
+    const auto stored = model ? services.store.descriptor(id) : std::nullopt;
+    if (!stored) throw HttpError(404, "not_found", "no model " + id);
     if (!descriptors.empty() &&
-        descriptor->descriptor.viewpoint_count() != descriptors.front().viewpoint_count()) {
+        stored->descriptor.viewpoint_count() != descriptors.front().viewpoint_count()) {
       throw HttpError(409, "conflict", "models analyzed with different viewpoint counts");
     }
     names.push_back(model->name);
-    descriptors.push_back(descriptor->descriptor);
+    descriptors.push_back(stored->descriptor);
   }
   const DissimilarityMatrices matrices =
       dissimilarity_matrices(services.search.comparer(), descriptors, 0);
@@ -87,15 +87,16 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
     }
     return binary_response(
         "text/html; charset=utf-8",
-        similarity_report_html(models, {matrices.d, matrices.d_vmi, matrices.d_saliency}));
+        similarity_report_html(models, {matrices.d, matrices.sphere(SphereKind::vmi),
+                                        matrices.sphere(SphereKind::saliency)}));
   }
   nlohmann::json models = nlohmann::json::array();
   for (std::size_t i = 0; i < ids.size(); ++i)
     models.push_back({{"id", ids[i]}, {"name", names[i]}});
   return json_response(200, {{"models", models},
                              {"d", matrices.d},
-                             {"d_vmi", matrices.d_vmi},
-                             {"d_saliency", matrices.d_saliency}});
+                             {"d_vmi", matrices.sphere(SphereKind::vmi)},
+                             {"d_saliency", matrices.sphere(SphereKind::saliency)}});
 }
 
 }  // namespace vp::server

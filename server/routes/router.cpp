@@ -23,6 +23,7 @@ constexpr Route kRoutes[] = {
     {"GET", "/api/models/{id}/mesh", Access::read, get_mesh},
     {"GET", "/api/models/{id}/geometry", Access::read, get_geometry},
     {"GET", "/api/models/{id}/similar", Access::read, similar_models},
+    {"GET", "/api/jobs", Access::read, list_jobs},
     {"GET", "/api/jobs/{id}", Access::read, get_job},
     {"POST", "/api/query", Access::read, query_by_mesh},
     {"GET", "/api/reports/dissimilarity", Access::read, dissimilarity_report},

@@ -42,7 +42,7 @@ JobState parse_state(const std::string& text) {
 }
 
 constexpr const char* kJobColumns =
-    "id, model_id, name, content_hash, format_hint, state, progress, error";
+    "id, model_id, name, content_hash, format_hint, state, progress, error, kind";
 
 JobRecord read_job(const Statement& s) {
   JobRecord j;
@@ -54,7 +54,23 @@ JobRecord read_job(const Statement& s) {
   j.state = parse_state(s.column_text(5));
   j.progress = s.column_double(6);
   if (!s.column_is_null(7)) j.error = s.column_text(7);
+  j.kind = s.column_text(8) == "reanalyze" ? JobKind::reanalyze : JobKind::ingest;
   return j;
+}
+
+std::vector<std::byte> to_blob(const std::vector<std::uint8_t>& bytes) {
+  const auto b = std::as_bytes(std::span(bytes));
+  return {b.begin(), b.end()};
+}
+
+std::span<const std::uint8_t> as_unsigned(const std::vector<std::byte>& blob) {
+  return {reinterpret_cast<const std::uint8_t*>(blob.data()), blob.size()};
+}
+
+// The per-viewpoint unstability the web client draws, from the descriptor's sphere.
+std::vector<double> unstability_values(const Descriptor& d) {
+  const auto values = d.sphere(SphereKind::unstability);
+  return {values.begin(), values.end()};
 }
 
 std::span<const std::byte> as_bytes(const std::vector<std::uint8_t>& v) {
@@ -62,6 +78,10 @@ std::span<const std::byte> as_bytes(const std::vector<std::uint8_t>& v) {
 }
 
 }  // namespace
+
+const char* to_string(JobKind kind) {
+  return kind == JobKind::reanalyze ? "reanalyze" : "ingest";
+}
 
 const char* to_string(JobState state) {
   switch (state) {
@@ -117,20 +137,44 @@ bool Store::delete_model(const std::string& id) {
 
 std::optional<StoredDescriptor> Store::descriptor(const std::string& id) {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(
-      "SELECT vmi_sphere, saliency_sphere, features FROM descriptors WHERE model_id = ?");
+  auto s =
+      db_.prepare("SELECT record, signature, signature_key FROM descriptors WHERE model_id = ?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
-  return StoredDescriptor{blob_to_doubles(s.column_blob(0)), blob_to_doubles(s.column_blob(1)),
-                          blob_to_doubles(s.column_blob(2))};
+  return StoredDescriptor{decode_descriptor(as_unsigned(s.column_blob(0))),
+                          decode_signature(as_unsigned(s.column_blob(1))), s.column_text(2)};
 }
 
-std::vector<std::pair<std::string, std::vector<double>>> Store::all_features() {
+std::vector<SignatureRow> Store::all_signatures() {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare("SELECT model_id, features FROM descriptors ORDER BY model_id");
-  std::vector<std::pair<std::string, std::vector<double>>> rows;
-  while (s.step()) rows.emplace_back(s.column_text(0), blob_to_doubles(s.column_blob(1)));
+  auto s =
+      db_.prepare("SELECT model_id, signature, signature_key FROM descriptors ORDER BY model_id");
+  std::vector<SignatureRow> rows;
+  while (s.step()) {
+    rows.push_back(
+        {s.column_text(0), decode_signature(as_unsigned(s.column_blob(1))), s.column_text(2)});
+  }
   return rows;
+}
+
+void Store::replace_signature(const std::string& id, const HarmonicSignature& signature,
+                              const std::string& key) {
+  std::lock_guard lock(mutex_);
+  db_.prepare("UPDATE descriptors SET signature = ?, signature_key = ? WHERE model_id = ?")
+      .bind_blob(1, to_blob(encode_signature(signature)))
+      .bind(2, key)
+      .bind(3, id)
+      .run();
+}
+
+std::vector<ModelRecord> Store::models_without_descriptor() {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kModelColumns +
+                       " FROM models WHERE id NOT IN (SELECT model_id FROM descriptors) "
+                       "ORDER BY created_at, id");
+  std::vector<ModelRecord> models;
+  while (s.step()) models.push_back(read_model(s));
+  return models;
 }
 
 std::vector<BestView> Store::best_views(const std::string& id) {
@@ -213,6 +257,42 @@ JobRecord Store::create_job(const std::string& model_id, const std::string& name
   return job;
 }
 
+JobRecord Store::create_reanalysis_job(const ModelRecord& model) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, kind) "
+      "VALUES (?, ?, ?, ?, 'pending', 'reanalyze')");
+  s.bind(1, model.id).bind(2, model.name).bind(3, model.content_hash).bind(4, model.format).run();
+  JobRecord job;
+  job.id = db_.last_insert_rowid();
+  job.model_id = model.id;
+  job.name = model.name;
+  job.content_hash = model.content_hash;
+  job.format_hint = model.format;
+  job.kind = JobKind::reanalyze;
+  return job;
+}
+
+std::vector<JobRecord> Store::recent_jobs(std::size_t limit) {
+  std::lock_guard lock(mutex_);
+  auto s =
+      db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs ORDER BY id DESC LIMIT ?");
+  s.bind(1, static_cast<std::int64_t>(limit));
+  std::vector<JobRecord> jobs;
+  while (s.step()) jobs.push_back(read_job(s));
+  return jobs;
+}
+
+std::optional<JobRecord> Store::active_reanalysis(const std::string& model_id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
+                       " FROM jobs WHERE model_id = ? AND kind = 'reanalyze' AND state IN "
+                       "('pending', 'running') ORDER BY id LIMIT 1");
+  s.bind(1, model_id);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
 std::optional<JobRecord> Store::find_job(std::int64_t id) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
@@ -224,8 +304,8 @@ std::optional<JobRecord> Store::find_job(std::int64_t id) {
 std::optional<JobRecord> Store::active_job_for_hash(const std::string& hash) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE content_hash = ? AND state IN ('pending', 'running') "
-                       "ORDER BY id LIMIT 1");
+                       " FROM jobs WHERE content_hash = ? AND kind = 'ingest' AND state IN "
+                       "('pending', 'running') ORDER BY id LIMIT 1");
   s.bind(1, hash);
   if (!s.step()) return std::nullopt;
   return read_job(s);
@@ -292,7 +372,7 @@ void Store::mark_job_done(std::int64_t id) {
 }
 
 void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<const std::byte> file,
-                         const ModelAnalysis& analysis) {
+                         const ModelAnalysis& analysis, const std::string& signature_key) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
   {
@@ -313,12 +393,11 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       .bind_blob(2, file)
       .run();
   db_.prepare(
-         "INSERT INTO descriptors (model_id, vmi_sphere, saliency_sphere, features) "
-         "VALUES (?, ?, ?, ?)")
+         "INSERT INTO descriptors (model_id, record, signature, signature_key) VALUES (?, ?, ?, ?)")
       .bind(1, m.id)
-      .bind_blob(2, doubles_to_blob(analysis.vmi_sphere))
-      .bind_blob(3, doubles_to_blob(analysis.saliency_sphere))
-      .bind_blob(4, doubles_to_blob(analysis.features))
+      .bind_blob(2, to_blob(encode_descriptor(analysis.descriptor)))
+      .bind_blob(3, to_blob(encode_signature(analysis.signature)))
+      .bind(4, signature_key)
       .run();
   {
     auto s = db_.prepare(
@@ -351,13 +430,11 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       s.bind_blob(3, doubles_to_blob(analysis.vertex_pmi)).run();
     }
   }
-  if (!analysis.unstability_sphere.empty()) {
-    db_.prepare("INSERT INTO viewpoint_values (model_id, kind, vals) VALUES (?, ?, ?)")
-        .bind(1, m.id)
-        .bind(2, std::string_view("unstability"))
-        .bind_blob(3, doubles_to_blob(analysis.unstability_sphere))
-        .run();
-  }
+  db_.prepare("INSERT INTO viewpoint_values (model_id, kind, vals) VALUES (?, ?, ?)")
+      .bind(1, m.id)
+      .bind(2, std::string_view("unstability"))
+      .bind_blob(3, doubles_to_blob(unstability_values(analysis.descriptor)))
+      .run();
   {
     auto s =
         db_.prepare("INSERT INTO tours (model_id, kind, step, viewpoint_id) VALUES (?, ?, ?, ?)");
@@ -374,6 +451,32 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
   }
   db_.prepare(
          "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "
+         "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
+      .bind(1, job_id)
+      .run();
+  transaction.commit();
+}
+
+void Store::complete_reanalysis(std::int64_t job_id, const std::string& model_id,
+                                const ModelAnalysis& analysis, const std::string& signature_key) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  db_.prepare(
+         "INSERT OR REPLACE INTO descriptors (model_id, record, signature, signature_key) "
+         "VALUES (?, ?, ?, ?)")
+      .bind(1, model_id)
+      .bind_blob(2, to_blob(encode_descriptor(analysis.descriptor)))
+      .bind_blob(3, to_blob(encode_signature(analysis.signature)))
+      .bind(4, signature_key)
+      .run();
+  db_.prepare("INSERT OR IGNORE INTO viewpoint_values (model_id, kind, vals) VALUES (?, ?, ?)")
+      .bind(1, model_id)
+      .bind(2, std::string_view("unstability"))
+      .bind_blob(3, doubles_to_blob(unstability_values(analysis.descriptor)))
+      .run();
+  db_.prepare("DELETE FROM legacy_descriptors WHERE model_id = ?").bind(1, model_id).run();
+  db_.prepare(
+         "UPDATE jobs SET state = 'done', progress = 1, error = NULL, "
          "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
       .bind(1, job_id)
       .run();

@@ -35,13 +35,24 @@ struct ModelRecord {
 };
 
 struct StoredDescriptor {
-  std::vector<double> vmi_sphere;
-  std::vector<double> saliency_sphere;
-  std::vector<double> features;
+  Descriptor descriptor;        ///< every sphere (the versioned record)
+  HarmonicSignature signature;  ///< what queries compare
+  std::string signature_key;    ///< the comparer settings the signature was made with
+};
+
+/// A model's signature as the index loads it.
+struct SignatureRow {
+  std::string id;
+  HarmonicSignature signature;
+  std::string signature_key;
 };
 
 enum class JobState { pending, running, done, failed };
 const char* to_string(JobState state);
+
+/// What a job does: ingest an upload, or recompute a stored model's descriptor from its file.
+enum class JobKind { ingest, reanalyze };
+const char* to_string(JobKind kind);
 
 struct JobRecord {
   std::int64_t id = 0;
@@ -49,6 +60,7 @@ struct JobRecord {
   std::string name;
   std::string content_hash;
   std::string format_hint;
+  JobKind kind = JobKind::ingest;
   JobState state = JobState::pending;
   double progress = 0;
   std::optional<std::string> error;
@@ -66,8 +78,14 @@ class Store {
   /// Deletes a model and all its rows; false if there was none.
   bool delete_model(const std::string& id);
   std::optional<StoredDescriptor> descriptor(const std::string& id);
-  /// Every model's id and features (for rebuilding the index).
-  std::vector<std::pair<std::string, std::vector<double>>> all_features();
+  /// Every stored signature (for rebuilding the index), by model id. Throws bad_input on a
+  /// corrupt row.
+  std::vector<SignatureRow> all_signatures();
+  /// Replaces a model's signature (made again under other comparer settings).
+  void replace_signature(const std::string& id, const HarmonicSignature& signature,
+                         const std::string& key);
+  /// Models that have no descriptor record (stored before version 3 of the schema).
+  std::vector<ModelRecord> models_without_descriptor();
   std::vector<BestView> best_views(const std::string& id);
   std::optional<std::vector<std::byte>> thumbnail(const std::string& id);
   std::optional<std::vector<std::byte>> original_file(const std::string& id);
@@ -84,7 +102,13 @@ class Store {
   JobRecord create_job(const std::string& model_id, const std::string& name,
                        const std::string& content_hash, const std::string& format_hint,
                        std::span<const std::byte> upload);
+  /// A new pending job recomputing a stored model's descriptor (from its stored file).
+  JobRecord create_reanalysis_job(const ModelRecord& model);
   std::optional<JobRecord> find_job(std::int64_t id);
+  /// The most recent jobs, newest first.
+  std::vector<JobRecord> recent_jobs(std::size_t limit);
+  /// The pending or running reanalysis job of a model, if any.
+  std::optional<JobRecord> active_reanalysis(const std::string& model_id);
   /// The pending or running job for this content, if any.
   std::optional<JobRecord> active_job_for_hash(const std::string& hash);
   /// The most recent finished job that produced this model.
@@ -100,7 +124,11 @@ class Store {
   void mark_job_done(std::int64_t id);
   /// Writes the model and all its rows and marks the job done, in one transaction.
   void complete_job(std::int64_t job_id, const ModelRecord& model, std::span<const std::byte> file,
-                    const ModelAnalysis& analysis);
+                    const ModelAnalysis& analysis, const std::string& signature_key);
+  /// Writes a reanalysed model's descriptor record and signature and marks the job done, in one
+  /// transaction.
+  void complete_reanalysis(std::int64_t job_id, const std::string& model_id,
+                           const ModelAnalysis& analysis, const std::string& signature_key);
   std::map<std::string, std::int64_t> job_counts();
 
  private:

@@ -1,23 +1,28 @@
-// Spherical registration (thesis 7.2) per pair on the descriptors of the procedural families at the
-// thesis's settings (642 viewpoints, 640x480): the thesis grid and SO(3), nearest and barycentric,
-// against a naive search that recomputes rotations and nearest viewpoints for every pair; SO(3)
-// accuracy on rotated descriptors; and `viewpoint map` for the 16 models end to end.
+// Spherical registration (thesis 7.2) per pair, in one run: the thesis grid (nearest, shared
+// rotation, barycentric) beside the default SO(3) search of the whole default descriptor, on the
+// procedural families at the thesis's settings (642 viewpoints, 640x480); the SO(3) search against
+// its brute-force reference; a naive grid search against the planned one; real meshes turned by
+// random rotations and rendered again (rotation error, and the copy's distance against another
+// shape of the same kind, per sphere); and `viewpoint map` of 16 models end to end.
 #include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <numeric>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "bench_support.h"
 #include "mesh/bounding_sphere.h"
+#include "mesh/load_mesh.h"
 #include "mesh/write_mesh.h"
 #include "similarity/compute_descriptor.h"
 #include "similarity/dissimilarity.h"
 #include "similarity/shape_families.h"
+#include "similarity/sphere_weights.h"
 
 namespace {
 
@@ -25,7 +30,7 @@ using namespace vp;
 
 // The naive search: every pair recomputes each rotation and each nearest viewpoint by brute force.
 double naive_distance(const ViewpointSphere& sphere, const std::vector<GridRotation>& grid,
-                      const std::vector<float>& fixed, const std::vector<float>& floating) {
+                      std::span<const float> fixed, std::span<const float> floating) {
   double best = 1e300;
   for (const auto& g : grid) {
     double sum = 0;
@@ -46,37 +51,28 @@ double thread_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// Milliseconds of CPU per pair (both descriptors) over every ordered pair of the collection.
+// Milliseconds of CPU per pair over every ordered pair of the collection (signatures made once,
+// as the server and `eval` do, for the SO(3) search).
 double ms_per_pair(const Comparer& comparer, const std::vector<Descriptor>& d) {
+  const bool harmonic = comparer.settings().registration.search == RotationSearch::so3;
+  std::vector<HarmonicSignature> signatures;
+  if (harmonic) {
+    for (const auto& x : d) signatures.push_back(comparer.signature(x));
+  }
   const double start = thread_seconds();
   std::size_t pairs = 0;
   double sink = 0;
   for (std::size_t i = 0; i < d.size(); ++i) {
     for (std::size_t j = 0; j < d.size(); ++j) {
       if (i == j) continue;
-      sink += comparer.compare(d[i], d[j]).d;
+      sink += harmonic ? comparer.compare(signatures[i], signatures[j]).d
+                       : comparer.compare(d[i], d[j]).d;
       ++pairs;
     }
   }
   const double ms = (thread_seconds() - start) * 1000 / static_cast<double>(pairs);
   if (sink < 0) std::printf("impossible\n");
   return ms;
-}
-
-// The descriptor's spheres sampled as if the model were rotated by `rotation` (barycentric).
-Descriptor rotated_descriptor(const Descriptor& d, const SphereInterpolator& interpolator,
-                              const Matrix3& rotation) {
-  Descriptor out = d;
-  for (std::size_t i = 0; i < d.vmi.size(); ++i) {
-    const BarycentricSample s =
-        interpolator.barycentric(transpose(rotation) * interpolator.directions()[i]);
-    out.vmi[i] = out.saliency[i] = 0;
-    for (std::size_t k = 0; k < 3; ++k) {
-      out.vmi[i] += s.weights[k] * d.vmi[s.viewpoints[k]];
-      out.saliency[i] += s.weights[k] * d.saliency[s.viewpoints[k]];
-    }
-  }
-  return out;
 }
 
 std::filesystem::path viewpoint_binary() {
@@ -87,11 +83,104 @@ std::filesystem::path viewpoint_binary() {
   return std::filesystem::path(buffer).parent_path() / "viewpoint";
 }
 
+Matrix3 random_rotation(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  return rotation_from_quaternion(normal(rng), normal(rng), normal(rng), normal(rng));
+}
+
+Mesh rotated(Mesh mesh, const Matrix3& r) {
+  for (auto& v : mesh.vertices) v = r * v;
+  return mesh;
+}
+
+// The fast SO(3) search against brute force on every pair: the fraction of pairs whose minimum it
+// finds (D within 1e-6 relative, or lower).
+void check_exactness(const Comparer& comparer, const std::vector<Descriptor>& d, const char* what) {
+  std::vector<HarmonicSignature> s;
+  for (const auto& x : d) s.push_back(comparer.signature(x));
+  std::size_t exact = 0, pairs = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      const double fast = comparer.compare(s[i], s[j]).d;
+      const double reference = comparer.compare(s[i], s[j], true).d;
+      ++pairs;
+      if (fast <= reference * (1 + 1e-6)) ++exact;
+      worst = std::max(worst, fast / reference - 1);
+    }
+  }
+  std::printf(
+      "SO(3) search vs brute force (grid %d x %d x %d + Newton from 32 maxima), %s: exact minimum "
+      "in %zu of %zu pairs (%.1f %%), worst excess %.2e\n",
+      comparer.bands() * 4 + 4, comparer.bands() * 2 + 2, comparer.bands() * 4 + 4, what, exact,
+      pairs, 100.0 * static_cast<double>(exact) / static_cast<double>(pairs), worst);
+}
+
+// Real meshes turned by random rotations and analysed again: the rotation the search finds, and
+// the copy's distance against another shape of the same kind, for every sphere and combined.
+void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
+  struct Kind {
+    const char* mesh;
+    const char* same_kind;
+  } kinds[] = {{"classic/cow.obj", "classic/horse_from_zip.ply"},
+               {"classic/pig.stl", "classic/cow.obj"},
+               {"classic/horse_from_zip.ply", "classic/pig.stl"},
+               {"classic/bunny.ply", "classic/stanford-bunny.obj"},
+               {"classic/teapot.obj", "classic/teapot_npm.obj"},
+               {"classic/armadillo.off", "classic/buddha.obj"}};
+  auto load = [](const std::filesystem::path& p) { return load_mesh_file(p, LoadOptions{}).mesh; };
+  std::mt19937 rng(11);
+  std::vector<double> errors;
+  std::vector<double> worst_ratio(comparer.compared_kinds().size() + 1, 0.0);
+  std::size_t tried = 0;
+  for (const auto& k : kinds) {
+    const auto path = bench::shared_data(k.mesh), other_path = bench::shared_data(k.same_kind);
+    if (!path || !other_path) continue;
+    const Mesh mesh = load(*path);
+    const Descriptor original = compute_descriptor(normalize_to_unit_sphere(mesh), channel);
+    const Descriptor other =
+        compute_descriptor(normalize_to_unit_sphere(load(*other_path)), channel);
+    const Dissimilarity apart = comparer.compare(original, other);
+    double copy_d = 0;
+    for (int t = 0; t < 3; ++t) {
+      const Matrix3 r = random_rotation(rng);
+      const Descriptor copy =
+          compute_descriptor(normalize_to_unit_sphere(rotated(mesh, r)), channel);
+      const Dissimilarity same = comparer.compare(original, copy);
+      errors.push_back(rotation_angle_between(same.rotation, transpose(r)));
+      for (std::size_t s = 0; s < same.spheres.size(); ++s) {
+        worst_ratio[s] =
+            std::max(worst_ratio[s], same.spheres[s].distance / apart.spheres[s].distance);
+      }
+      worst_ratio.back() = std::max(worst_ratio.back(), same.d / apart.d);
+      copy_d = std::max(copy_d, same.d);
+      ++tried;
+    }
+    std::printf("  %-28s vs %-28s D %.3f; its rotated copies D <= %.3f\n", k.mesh, k.same_kind,
+                apart.d, copy_d);
+  }
+  if (errors.empty()) {
+    std::printf("real meshes: ../shared/data absent, skipped\n");
+    return;
+  }
+  std::sort(errors.begin(), errors.end());
+  std::printf(
+      "real meshes turned by %zu random rotations and analysed again: rotation error median %.2f "
+      "deg, max %.2f deg\n",
+      tried, errors[errors.size() / 2], errors.back());
+  std::printf("  worst D(copy) / D(same kind):");
+  for (std::size_t s = 0; s < comparer.compared_kinds().size(); ++s) {
+    std::printf(" %s %.3f", sphere_name(comparer.compared_kinds()[s]), worst_ratio[s]);
+  }
+  std::printf(" combined %.3f\n", worst_ratio.back());
+}
+
 }  // namespace
 
 int main() {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
   // Descriptors of the 16 family models at the thesis's settings.
-  ChannelSettings channel;  // 642 viewpoints, 640x480
+  const ChannelSettings channel;  // 642 viewpoints, 640x480
   const auto models = make_shape_families(4, 1);
   std::vector<Descriptor> descriptors;
   double start = bench::now_seconds();
@@ -101,33 +190,38 @@ int main() {
   std::printf("descriptors: 16 family models, 642 viewpoints, 640x480: %.2f s per model\n",
               (bench::now_seconds() - start) / 16);
 
-  // Plans and per-pair registration.
+  // Per-pair registration, every search in one run on the same descriptors.
   struct Case {
-    const char* name;
-    RotationSearch search;
-    Interpolation interpolation;
-    bool shared;
-  } cases[] = {
-      {"thesis grid 5 deg, nearest", RotationSearch::thesis_grid, Interpolation::nearest, false},
-      {"thesis grid 5 deg, nearest, shared rotation", RotationSearch::thesis_grid,
-       Interpolation::nearest, true},
-      {"thesis grid 5 deg, barycentric", RotationSearch::thesis_grid, Interpolation::barycentric,
-       false},
-      {"SO(3) coarse-to-fine, nearest", RotationSearch::so3, Interpolation::nearest, false},
-      {"SO(3) coarse-to-fine, barycentric", RotationSearch::so3, Interpolation::barycentric,
-       false}};
+    std::string name;
+    SimilaritySettings settings;
+  };
+  std::vector<Case> cases;
+  for (auto [name, interpolation, shared] :
+       {std::tuple{"thesis grid 5 deg, nearest", Interpolation::nearest, false},
+        std::tuple{"thesis grid 5 deg, nearest, shared rotation", Interpolation::nearest, true},
+        std::tuple{"thesis grid 5 deg, barycentric", Interpolation::barycentric, false}}) {
+    SimilaritySettings s = thesis_similarity_settings(0.5);
+    s.registration.interpolation = interpolation;
+    s.shared_rotation = shared;
+    cases.push_back({name, s});
+  }
+  const SimilaritySettings defaults;
+  cases.push_back({"SO(3) default (" + sphere_weights_text(defaults.weights) + ")", defaults});
+  SimilaritySettings mirrored = defaults;
+  mirrored.registration.mirror = true;
+  cases.push_back({"SO(3) default with --mirror", mirrored});
+  SimilaritySettings each = defaults;
+  each.shared_rotation = false;
+  cases.push_back({"SO(3) default, each sphere its own rotation", each});
   for (const auto& c : cases) {
-    SimilaritySettings s;
-    s.registration.search = c.search;
-    s.registration.interpolation = c.interpolation;
-    s.shared_rotation = c.shared;
     start = bench::now_seconds();
-    const Comparer comparer(3, s);
+    const Comparer comparer(3, c.settings);
     const double plan_ms = (bench::now_seconds() - start) * 1000;
-    std::printf("%-45s plan %7.1f ms (%zu rotations), %7.3f ms CPU per pair (both descriptors)\n",
-                c.name, plan_ms, comparer.plan().rotation_count(),
+    std::printf("%-58s plan %7.1f ms, %7.3f ms CPU per pair\n", c.name.c_str(), plan_ms,
                 ms_per_pair(comparer, descriptors));
   }
+  const Comparer comparer(3, defaults);
+  check_exactness(comparer, descriptors, "16 family models");
 
   // Naive search against the plan on a small grid (20 degrees: 18 x 10 rotations), same pairs.
   {
@@ -140,20 +234,21 @@ int main() {
     start = thread_seconds();
     double naive_sum = 0, planned_sum = 0;
     for (std::size_t k = 0; k < pairs; ++k) {
-      naive_sum += naive_distance(sphere, grid, descriptors[k].vmi, descriptors[k + 8].vmi);
-      naive_sum +=
-          naive_distance(sphere, grid, descriptors[k].saliency, descriptors[k + 8].saliency);
+      for (SphereKind kind : {SphereKind::vmi, SphereKind::saliency}) {
+        naive_sum += naive_distance(sphere, grid, descriptors[k].sphere(kind),
+                                    descriptors[k + 8].sphere(kind));
+      }
     }
     const double naive_ms = (thread_seconds() - start) * 1000 / pairs;
     const std::size_t repeats = 200;
     start = thread_seconds();
     for (std::size_t r = 0; r < repeats; ++r) {
       for (std::size_t k = 0; k < pairs; ++k) {
-        planned_sum +=
-            register_spheres(*plan, descriptors[k].vmi, descriptors[k + 8].vmi, false).distance;
-        planned_sum +=
-            register_spheres(*plan, descriptors[k].saliency, descriptors[k + 8].saliency, false)
-                .distance;
+        for (SphereKind kind : {SphereKind::vmi, SphereKind::saliency}) {
+          planned_sum +=
+              register_spheres(*plan, descriptors[k].sphere(kind), descriptors[k + 8].sphere(kind))
+                  .distance;
+        }
       }
     }
     const double planned_ms = (thread_seconds() - start) * 1000 / (pairs * repeats);
@@ -162,33 +257,9 @@ int main() {
         "ratio %.0fx (same minimum: %s)\n",
         grid.size(), naive_ms, planned_ms, naive_ms / planned_ms,
         std::abs(naive_sum - planned_sum / repeats) < 1e-3 * naive_sum ? "yes" : "NO");
-    std::printf("naive search extrapolated to the thesis grid (2664 rotations): %.0f ms per pair\n",
-                naive_ms * 2664.0 / static_cast<double>(grid.size()));
   }
 
-  // SO(3) accuracy: descriptors rotated by random rotations, recovered by the SO(3) search.
-  {
-    SimilaritySettings s;
-    s.registration.search = RotationSearch::so3;
-    s.registration.interpolation = Interpolation::barycentric;
-    const Comparer comparer(3, s);
-    std::mt19937 rng(5);
-    std::normal_distribution<double> normal;
-    std::vector<double> errors;
-    for (std::size_t k = 0; k < descriptors.size(); ++k) {
-      const Matrix3 r =
-          rotation_from_quaternion(normal(rng), normal(rng), normal(rng), normal(rng));
-      const Descriptor rotated =
-          rotated_descriptor(descriptors[k], comparer.plan().interpolator(), r);
-      const Dissimilarity d = comparer.compare(descriptors[k], rotated);
-      errors.push_back(rotation_angle_between(d.vmi.rotation, transpose(r)));
-    }
-    std::sort(errors.begin(), errors.end());
-    std::printf(
-        "SO(3) barycentric on 16 randomly rotated descriptors: rotation error median %.2f deg, "
-        "max %.2f deg\n",
-        errors[errors.size() / 2], errors.back());
-  }
+  real_rotations(comparer, channel);
 
   // viewpoint map for the 16 models end to end (OBJ files -> descriptors -> registration -> HTML).
   const auto binary = viewpoint_binary();

@@ -19,7 +19,6 @@
 #include "mesh/write_mesh.h"
 #include "pipeline/ingest.h"
 #include "query/similarity_search.h"
-#include "similarity/prefilter_features.h"
 #include "similarity/rotation.h"
 #include "sphere/viewpoint_sphere.h"
 #include "store/store.h"
@@ -59,41 +58,30 @@ SphereField random_field(std::mt19937& random, double base) {
   return field;
 }
 
-/// A random heading: a rotation about Z. Relative poses of two members are then rotations about Z
-/// too, which the default search (R_Z(theta) R_Y(phi), 7.2) contains, so exhaustive registration
-/// recognises class members and is a fair ground truth for the prefilter. (Arbitrary SO(3) poses
-/// would need RotationSearch::so3: the thesis family is not closed under composition.)
+/// A random pose in SO(3) (the default search registers all of it).
 Matrix3 random_rotation(std::mt19937& random) {
-  std::uniform_real_distribution<double> angle(0, 2 * 3.141592653589793);
-  return rotation_z(angle(random));
+  std::normal_distribution<double> normal;
+  return rotation_from_quaternion(normal(random), normal(random), normal(random), normal(random));
 }
 
-struct SyntheticModel {
-  std::vector<double> vmi, saliency;
-};
-
-/// A member of a class: the class fields seen through a random rotation, plus noise.
-SyntheticModel member(const SphereField& vmi, const SphereField& saliency,
-                      const ViewpointSphere& sphere, std::mt19937& random, double noise) {
+/// A member of a class: the class fields seen through a random rotation, plus noise; every
+/// sphere of the descriptor from one of the class's two fields.
+Descriptor member(const SphereField& a, const SphereField& b, const ViewpointSphere& sphere,
+                  std::mt19937& random, double noise) {
   const Matrix3 rotation = random_rotation(random);
   std::normal_distribution<double> jitter(0, noise);
-  SyntheticModel model;
-  for (const Vec3& p : sphere.positions) {
-    const Vec3 turned = rotation * normalized(p);
-    model.vmi.push_back(std::max(0.0, vmi.at(turned) + jitter(random)));
-    model.saliency.push_back(std::max(0.0, saliency.at(turned) * (1 + jitter(random))));
+  Descriptor d;
+  d.settings.viewpoints = sphere.size();
+  for (SphereKind kind : all_sphere_kinds) {
+    const SphereField& field = static_cast<int>(kind) % 2 == 0 ? a : b;
+    std::vector<float> values;
+    for (const Vec3& p : sphere.positions) {
+      values.push_back(
+          static_cast<float>(std::max(0.0, field.at(rotation * normalized(p)) + jitter(random))));
+    }
+    d.set(kind, std::move(values));
   }
-  return model;
-}
-
-/// Prefilter features with one basis for the whole collection (building it is the costly part).
-std::vector<double> features_of(const SphericalHarmonicBasis& basis, const SyntheticModel& model,
-                                const SimilaritySettings& similarity) {
-  Descriptor descriptor;
-  descriptor.vmi.assign(model.vmi.begin(), model.vmi.end());
-  descriptor.saliency.assign(model.saliency.begin(), model.saliency.end());
-  const auto features = prefilter_features(basis, descriptor, similarity);
-  return std::vector<double>(features.begin(), features.end());
+  return d;
 }
 
 double percentile(std::vector<double> values, double q) {
@@ -117,37 +105,35 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   std::filesystem::create_directories(dir);
   Store store((dir / "bench.db").string());
   FeatureIndex index;
-  const IngestSettings ingest;
-  const SphericalHarmonicBasis basis(sphere, prefilter_max_band);
+  const SimilaritySettings similarity;
+  const Comparer comparer(level, similarity);
   const double load_start = bench::now_seconds();
   for (std::size_t i = 0; i < model_count; ++i) {
-    const auto& [vmi, saliency] = fields[i % classes];
-    const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
+    const auto& [a, b] = fields[i % classes];
     ModelAnalysis analysis;
     analysis.mesh.format = "obj";
     analysis.viewpoints = static_cast<int>(sphere.size());
-    analysis.vmi_sphere = model.vmi;
-    analysis.saliency_sphere = model.saliency;
-    analysis.features = features_of(basis, model, ingest.similarity);
+    analysis.descriptor = member(a, b, sphere, random, 0.02);
+    analysis.signature = comparer.signature(analysis.descriptor);
+    analysis.features = comparer.features(analysis.signature);
     char id[17];
     std::snprintf(id, sizeof id, "%016zx", i);
     const std::string hash = std::string(id) + "hash";
     const auto job = store.create_job(id, "synthetic", hash, "obj", {});
     store.complete_job(job.id,
                        model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
-                       {}, analysis);
-    index.insert(id, analysis.features);
+                       {}, analysis, comparer.signature_key());
+    index.insert(id, index_features(analysis.features));
   }
   const double load_seconds = bench::now_seconds() - load_start;
 
   // The same queries for each prefilter size K; exhaustive registration is the ground truth.
-  const SimilaritySearch exhaustive(level, ingest.similarity, 1, store, index);
+  const SimilaritySearch exhaustive(level, similarity, 1, store, index);
   std::vector<QueryDescriptor> queries;
   for (std::size_t q = 0; q < query_count; ++q) {
-    const auto& [vmi, saliency] = fields[q % classes];
-    const SyntheticModel model = member(vmi, saliency, sphere, random, 0.02);
-    queries.push_back(exhaustive.from_spheres(model.vmi, model.saliency,
-                                              features_of(basis, model, ingest.similarity)));
+    const auto& [a, b] = fields[q % classes];
+    queries.push_back(
+        exhaustive.from_signature(comparer.signature(member(a, b, sphere, random, 0.02))));
   }
   std::vector<std::set<std::string>> truth;
   const double exhaustive_start = bench::now_seconds();
@@ -159,7 +145,7 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
   const double exhaustive_ms =
       1000 * (bench::now_seconds() - exhaustive_start) / static_cast<double>(recall_queries);
   for (const std::size_t candidates : {10, 20, 50}) {
-    const SimilaritySearch search(level, ingest.similarity, candidates, store, index);
+    const SimilaritySearch search(level, similarity, candidates, store, index);
     std::vector<double> latencies;
     double recall_sum = 0;
     for (std::size_t q = 0; q < query_count; ++q) {
@@ -186,6 +172,8 @@ void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t
 }
 
 void bench_ingestion(const char* label, const IngestSettings& settings) {
+  const Comparer comparer(level_for_viewpoint_count(settings.channel.viewpoints),
+                          SimilaritySettings{});
   const std::vector<std::pair<const char*, Mesh>> meshes = {
       {"torus", make_torus(1.0, 0.35, 48, 24)},
       {"cup", make_cup(1.0, 1.2, 0.1, 48)},
@@ -207,7 +195,7 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
   std::filesystem::remove_all(dir);
   const double start = bench::now_seconds();
   for (const std::string& file : files) {
-    ingest_mesh(std::as_bytes(std::span(file.data(), file.size())), "obj", settings);
+    ingest_mesh(std::as_bytes(std::span(file.data(), file.size())), "obj", settings, comparer);
   }
   const double seconds = bench::now_seconds() - start;
   std::printf("ingest   %s: %zu meshes (%zu triangles) in %.2f s: %.2f models/s\n", label,

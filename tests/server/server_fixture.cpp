@@ -25,11 +25,11 @@ ServerFixture::ServerFixture(ServiceSettings settings, const std::string& databa
     : settings_(std::move(settings)) {
   store_ = std::make_unique<Store>(database);
   index_ = std::make_unique<FeatureIndex>();
-  index_->rebuild(store_->all_features());
   metrics_ = std::make_unique<Metrics>();
   search_ = std::make_unique<SimilaritySearch>(
-      level_for_viewpoint_count(settings_.ingest.channel.viewpoints), settings_.ingest.similarity,
+      level_for_viewpoint_count(settings_.ingest.channel.viewpoints), settings_.similarity,
       settings_.prefilter_candidates, *store_, *index_);
+  prepare_index(*store_, *index_, search_->comparer());
   services_ = std::make_unique<Services>(
       Services{settings_, *store_, *index_, *search_, *metrics_, nullptr});
   workers_ = std::make_unique<WorkerPool>(

@@ -240,10 +240,45 @@ TEST(Routes, ModelsStoredWithoutToursUnstabilityOrPmiStillAnswer) {
   EXPECT_FALSE(views.contains("tours"));
   const json descriptor = body(server.request("GET", "/api/models/" + id + "/descriptor"));
   EXPECT_EQ(descriptor["vmi"].size(), 162u);
-  EXPECT_FALSE(descriptor.contains("unstability"));
+  EXPECT_EQ(descriptor["unstability"].size(), 162u);  // from the descriptor record
   const json ao = body(server.request("GET", "/api/models/" + id + "/ao"));
   EXPECT_FALSE(ao["values"].empty());
   EXPECT_FALSE(ao.contains("pmi"));
+}
+
+// Models stored before the descriptor record (schema version 3) have none: the server queues a
+// reanalysis of each from its stored file at start-up, shows them on /api/jobs, and they answer
+// queries again when done; nothing else of theirs changes.
+TEST(Routes, ModelsWithoutADescriptorRecordAreReanalysedFromTheirFiles) {
+  const auto path = (vp::test::temporary_directory("routes") / "reanalysis.db").string();
+  std::string torus, cube;
+  json before;
+  {
+    ServerFixture server(small_settings(), path);
+    torus = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
+    cube = server.ingest(obj_text(make_cube()), "cube.obj");
+    before = body(server.request("GET", "/api/models/" + torus + "/descriptor"));
+  }
+  Database(path).execute("DELETE FROM descriptors");  // what the migration leaves older models
+  ServerFixture server(small_settings(), path);
+  server.workers().wait_idle();
+  const json jobs = body(server.request("GET", "/api/jobs"));
+  std::size_t reanalyses = 0;
+  for (const auto& job : jobs) {
+    if (job["kind"] == "reanalyze") {
+      EXPECT_EQ(job["state"], "done") << job;
+      ++reanalyses;
+    }
+  }
+  EXPECT_EQ(reanalyses, 2u);
+  const json after = body(server.request("GET", "/api/models/" + torus + "/descriptor"));
+  EXPECT_EQ(after["spheres"].size(), all_sphere_kinds.size());
+  EXPECT_EQ(after["vmi"], before["vmi"]);  // the same analysis of the same file
+  const json similar = body(server.request("GET", "/api/models/" + torus + "/similar?k=5"));
+  ASSERT_EQ(similar.size(), 2u);
+  EXPECT_EQ(similar[0]["id"], torus);
+  EXPECT_EQ(similar[1]["id"], cube);
+  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 2u);
 }
 
 TEST(Routes, SameContentTwiceReturnsTheExistingModel) {
@@ -411,14 +446,19 @@ TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
   ModelAnalysis coarse;
   coarse.mesh.format = "obj";
   coarse.viewpoints = 12;
-  coarse.vmi_sphere.assign(12, 0.1);
-  coarse.saliency_sphere.assign(12, 1.0);
-  coarse.features = body(server.request("GET", "/api/models/" + id + "/descriptor"))["features"]
-                        .get<std::vector<double>>();
+  coarse.descriptor.settings.viewpoints = 12;
+  for (SphereKind kind : all_sphere_kinds) {
+    coarse.descriptor.set(kind,
+                          {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1, 1.1f, 1.2f});
+  }
+  coarse.signature = Comparer(0, SimilaritySettings{}).signature(coarse.descriptor);
+  const auto features = body(server.request("GET", "/api/models/" + id + "/descriptor"))["features"]
+                            .get<std::vector<double>>();
   const auto job = server.store().create_job("00000000000000aa", "coarse", "hash-aa", "obj", {});
-  server.store().complete_job(
-      job.id, model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse), {}, coarse);
-  server.index().insert("00000000000000aa", coarse.features);
+  server.store().complete_job(job.id,
+                              model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse), {},
+                              coarse, "12-viewpoint key");
+  server.index().insert("00000000000000aa", features);
   const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=10"));
   ASSERT_EQ(similar.size(), 1u);  // not comparable: left out, not mis-ranked
   EXPECT_EQ(similar[0]["id"], id);

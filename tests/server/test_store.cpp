@@ -10,23 +10,33 @@
 namespace vp::server {
 namespace {
 
+// A comparer for 12-viewpoint descriptors (what the small analyses' signatures are made with).
+const Comparer& small_comparer() {
+  static const Comparer comparer(0, SimilaritySettings{});
+  return comparer;
+}
+
 ModelAnalysis small_analysis(std::size_t viewpoints) {
   ModelAnalysis a;
   a.mesh.format = "obj";
   a.mesh.triangles = 12;
   a.mesh.vertices = 8;
   a.viewpoints = static_cast<int>(viewpoints);
-  for (std::size_t v = 0; v < viewpoints; ++v) {
-    a.vmi_sphere.push_back(0.01 * static_cast<double>(v));
-    a.saliency_sphere.push_back(1.0 + static_cast<double>(v));
+  a.descriptor.settings.viewpoints = viewpoints;
+  for (SphereKind kind : all_sphere_kinds) {
+    std::vector<float> values;
+    for (std::size_t v = 0; v < viewpoints; ++v) {
+      values.push_back(static_cast<float>(v % 5) + 0.1f * static_cast<float>(kind));
+    }
+    a.descriptor.set(kind, values);
   }
-  a.features = {1, 2, 3, 4};
+  a.signature = small_comparer().signature(a.descriptor);
+  a.features = small_comparer().features(a.signature);
   a.best_views = {{3, {0, 0, 3}, 0.5, 0.25}, {7, {3, 0, 0}, 0.1, 0.05}};
   a.thumbnail_png = {0x89, 'P', 'N', 'G'};
   a.vertex_saliency = std::vector<double>(8, 0.5);
   a.vertex_ao = std::vector<double>(8, 0.25);
   a.vertex_pmi = std::vector<double>(8, 0.125);
-  a.unstability_sphere = std::vector<double>(viewpoints, 0.75);
   a.guided_tour = {3, 1, 7};
   a.exploratory_tour = {3, 4};
   return a;
@@ -81,6 +91,62 @@ TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
   EXPECT_FALSE(store.vertex_values("0123456789abcdef", "ao"));
 }
 
+// A database of version 2 upgrades to the descriptor record losing nothing: the old spheres stay
+// (legacy_descriptors) until a reanalysis job writes the record, which then replaces them.
+TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
+  const auto path = (vp::test::temporary_directory("store") / "v2.db").string();
+  {
+    Database db(path);
+    EXPECT_EQ(apply_migrations(db, embedded_migrations().first(2)), 2);
+    db.execute(
+        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
+        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
+        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
+        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    db.prepare(
+          "INSERT INTO descriptors (model_id, vmi_sphere, saliency_sphere, features) "
+          "VALUES ('0123456789abcdef', ?, ?, ?)")
+        .bind_blob(1, doubles_to_blob(std::vector<double>(12, 0.5)))
+        .bind_blob(2, doubles_to_blob(std::vector<double>(12, 2.0)))
+        .bind_blob(3, doubles_to_blob(std::vector<double>(4, 1.0)))
+        .run();
+  }
+  Store store(path);  // applies 003
+  EXPECT_TRUE(store.find_model("0123456789abcdef"));
+  EXPECT_FALSE(store.descriptor("0123456789abcdef"));
+  EXPECT_TRUE(store.all_signatures().empty());
+  const auto waiting = store.models_without_descriptor();
+  ASSERT_EQ(waiting.size(), 1u);
+  const JobRecord job = store.create_reanalysis_job(waiting.front());
+  EXPECT_EQ(store.find_job(job.id)->kind, JobKind::reanalyze);
+  EXPECT_EQ(store.active_reanalysis("0123456789abcdef")->id, job.id);
+  EXPECT_FALSE(store.active_job_for_hash("h"));  // a reanalysis is no upload of that content
+  const ModelAnalysis analysis = small_analysis(12);
+  store.complete_reanalysis(job.id, "0123456789abcdef", analysis, "key");
+  EXPECT_TRUE(store.descriptor("0123456789abcdef"));
+  EXPECT_TRUE(store.models_without_descriptor().empty());
+  EXPECT_EQ(store.find_job(job.id)->state, JobState::done);
+  EXPECT_FALSE(store.active_reanalysis("0123456789abcdef"));
+  EXPECT_TRUE(store.viewpoint_values("0123456789abcdef", "unstability"));
+  EXPECT_EQ(store.recent_jobs(10).front().id, job.id);
+}
+
+TEST(Store, SignaturesAreReplacedInPlace) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(10);
+  const ModelAnalysis analysis = small_analysis(12);
+  const JobRecord job = store.create_job("0123456789abcdef", "a", "hash", "obj", file);
+  store.complete_job(job.id, model_record("0123456789abcdef", "a", "hash", 10, analysis), file,
+                     analysis, "old key");
+  HarmonicSignature changed = analysis.signature;
+  changed.coefficients[1] += 1;
+  store.replace_signature("0123456789abcdef", changed, "new key");
+  const auto rows = store.all_signatures();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].signature_key, "new key");
+  EXPECT_EQ(rows[0].signature.coefficients, changed.coefficients);
+}
+
 TEST(Transaction, RollsBackUnlessCommitted) {
   Database db(":memory:");
   db.execute("CREATE TABLE t (x INTEGER)");
@@ -129,20 +195,27 @@ TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
   const ModelAnalysis analysis = small_analysis(12);
   store.mark_job_running(job.id);
   store.complete_job(job.id, model_record("0123456789abcdef", "cube", "hash", 100, analysis), file,
-                     analysis);
+                     analysis, "key");
   const auto model = store.find_model("0123456789abcdef");
   ASSERT_TRUE(model);
   EXPECT_EQ(model->name, "cube");
   EXPECT_EQ(model->triangles, 12);
-  EXPECT_EQ(store.descriptor(model->id)->vmi_sphere, analysis.vmi_sphere);
-  EXPECT_EQ(store.descriptor(model->id)->saliency_sphere, analysis.saliency_sphere);
+  const auto stored = store.descriptor(model->id);
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(encode_descriptor(stored->descriptor), encode_descriptor(analysis.descriptor));
+  EXPECT_EQ(encode_signature(stored->signature), encode_signature(analysis.signature));
+  EXPECT_EQ(stored->signature_key, "key");
+  ASSERT_EQ(store.all_signatures().size(), 1u);
+  EXPECT_TRUE(store.models_without_descriptor().empty());
   EXPECT_EQ(store.best_views(model->id).size(), 2u);
   EXPECT_EQ(store.best_views(model->id)[1].viewpoint, 7u);
   EXPECT_EQ(store.thumbnail(model->id)->size(), 4u);
   EXPECT_EQ(*store.original_file(model->id), file);
   EXPECT_EQ(*store.vertex_values(model->id, "ao"), analysis.vertex_ao);
   EXPECT_EQ(*store.vertex_values(model->id, "pmi"), analysis.vertex_pmi);
-  EXPECT_EQ(*store.viewpoint_values(model->id, "unstability"), analysis.unstability_sphere);
+  const auto unstability = analysis.descriptor.sphere(SphereKind::unstability);
+  EXPECT_EQ(*store.viewpoint_values(model->id, "unstability"),
+            std::vector<double>(unstability.begin(), unstability.end()));
   EXPECT_EQ(*store.tour(model->id, "guided"), analysis.guided_tour);
   EXPECT_EQ(*store.tour(model->id, "exploratory"), analysis.exploratory_tour);
   const auto done = store.find_job(job.id);
@@ -167,7 +240,7 @@ TEST(Store, AFailedWriteLeavesNoPartialModel) {
   store.mark_job_running(job.id);
   EXPECT_THROW(
       store.complete_job(job.id, model_record("fedcba9876543210", "b", "hash", 10, analysis), file,
-                         analysis),
+                         analysis, "key"),
       Error);
   EXPECT_FALSE(store.find_model("fedcba9876543210"));
   EXPECT_FALSE(store.descriptor("fedcba9876543210"));
@@ -185,7 +258,7 @@ TEST(Store, DeleteRemovesEveryRow) {
   const ModelAnalysis analysis = small_analysis(12);
   const JobRecord job = store.create_job("0123456789abcdef", "a", "hash", "obj", file);
   store.complete_job(job.id, model_record("0123456789abcdef", "a", "hash", 10, analysis), file,
-                     analysis);
+                     analysis, "key");
   EXPECT_TRUE(store.delete_model("0123456789abcdef"));
   EXPECT_FALSE(store.delete_model("0123456789abcdef"));
   EXPECT_FALSE(store.descriptor("0123456789abcdef"));
@@ -196,7 +269,7 @@ TEST(Store, DeleteRemovesEveryRow) {
   EXPECT_FALSE(store.viewpoint_values("0123456789abcdef", "unstability"));
   EXPECT_FALSE(store.tour("0123456789abcdef", "guided"));
   EXPECT_TRUE(store.best_views("0123456789abcdef").empty());
-  EXPECT_TRUE(store.all_features().empty());
+  EXPECT_TRUE(store.all_signatures().empty());
 }
 
 TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {

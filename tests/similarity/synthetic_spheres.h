@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "similarity/descriptor.h"
 #include "similarity/rotation.h"
 #include "sphere/viewpoint_sphere.h"
 
@@ -51,6 +52,24 @@ inline Matrix3 random_rotation(unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal;
   return rotation_from_quaternion(normal(rng), normal(rng), normal(rng), normal(rng));
+}
+
+/// A descriptor whose every sphere is a smooth function (bumps of its own seed), the model turned
+/// by `rotation`, the saliency sphere scaled by `saliency_scale` (as a finer mesh would).
+inline Descriptor synthetic_descriptor(const ViewpointSphere& sphere, unsigned seed,
+                                       const Matrix3& rotation = {}, double saliency_scale = 1) {
+  Descriptor d;
+  d.settings.viewpoints = sphere.size();
+  for (SphereKind kind : all_sphere_kinds) {
+    const unsigned k = static_cast<unsigned>(kind);
+    auto values =
+        sample_sphere(sphere, random_bumps(seed + 1000 * k, 4 + static_cast<int>(k % 3)), rotation);
+    if (kind == SphereKind::saliency) {
+      for (auto& v : values) v = static_cast<float>(v * saliency_scale);
+    }
+    d.set(kind, std::move(values));
+  }
+  return d;
 }
 
 }  // namespace vp::test

@@ -22,6 +22,7 @@ ChannelSettings small_settings() {
 }
 
 double coefficient_of_variation(const std::vector<float>& v) {
+  if (v.empty()) return 0;
   const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
   double var = 0;
   for (float x : v) var += (x - mean) * (x - mean);
@@ -36,10 +37,14 @@ Mesh rotated(Mesh mesh, const Matrix3& r) {
 TEST(ComputeDescriptor, SphereDescriptorIsNearlyConstant) {
   const Mesh sphere = normalize_to_unit_sphere(make_icosphere(3));
   const Descriptor d = compute_descriptor(sphere, small_settings());
-  ASSERT_EQ(d.vmi.size(), 162u);
-  ASSERT_EQ(d.saliency.size(), 162u);
-  EXPECT_LT(coefficient_of_variation(d.vmi), 0.05);
-  EXPECT_LT(coefficient_of_variation(d.saliency), 0.05);
+  ASSERT_EQ(d.spheres.size(), all_sphere_kinds.size());
+  // A sphere looks the same from everywhere: every measure is (nearly) constant over V.
+  for (SphereKind kind : {SphereKind::vmi, SphereKind::saliency, SphereKind::area,
+                          SphereKind::entropy, SphereKind::heuristic, SphereKind::kullback}) {
+    const auto values = d.sphere(kind);
+    ASSERT_EQ(values.size(), 162u);
+    EXPECT_LT(coefficient_of_variation({values.begin(), values.end()}), 0.05) << sphere_name(kind);
+  }
 }
 
 TEST(ComputeDescriptor, RotatedModelRegistersToNearlyZero) {
@@ -50,19 +55,18 @@ TEST(ComputeDescriptor, RotatedModelRegistersToNearlyZero) {
     return c;
   }());
   const Mesh a = normalize_to_unit_sphere(box);
-  // A rotation of the thesis grid: the floating model is rotated by its inverse.
-  const Matrix3 grid_rotation = thesis_rotation(60, 45);
-  const Mesh b = normalize_to_unit_sphere(rotated(box, transpose(grid_rotation)));
+  // Any rotation: the floating model is rotated by its inverse.
+  const Matrix3 turn = rotation_about_axis({1, 2, -0.5}, 1.1);
+  const Mesh b = normalize_to_unit_sphere(rotated(box, transpose(turn)));
   const Mesh other = normalize_to_unit_sphere(make_torus(1.0, 0.3, 24, 12));
   const Descriptor da = compute_descriptor(a, small_settings());
   const Descriptor db = compute_descriptor(b, small_settings());
   const Descriptor dother = compute_descriptor(other, small_settings());
-  SimilaritySettings settings;
-  const Comparer comparer(2, settings);
+  const Comparer comparer(2, SimilaritySettings{});  // the default: SO(3), shared rotation
   const Dissimilarity same = comparer.compare(da, db);
   const Dissimilarity different = comparer.compare(da, dother);
-  EXPECT_LT(same.d, 0.35 * different.d);
-  EXPECT_LT(rotation_angle_between(same.vmi.rotation, grid_rotation), 20.0);
+  EXPECT_LT(same.d, 0.2 * different.d);
+  EXPECT_LT(rotation_angle_between(same.rotation, turn), 5.0);
   EXPECT_EQ(comparer.compare(da, da).d, 0.0);
 }
 

@@ -1,43 +1,50 @@
+// The comparer's properties: collection matrices equal pairwise comparisons, normalizations remove
+// scales, the SO(3) search finds rotated copies as themselves and is symmetric to the last bit, the
+// features bound D from below, and each-own-rotation distances add up as (7.3).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
+#include "common/error.h"
 #include "similarity/dissimilarity.h"
 #include "synthetic_spheres.h"
 
 namespace vp {
 namespace {
 
-Descriptor synthetic_descriptor(const ViewpointSphere& sphere, unsigned seed,
-                                double saliency_scale) {
-  Descriptor d;
-  d.settings.viewpoints = sphere.size();
-  d.vmi = test::sample_sphere(sphere, test::random_bumps(seed), test::random_rotation(seed));
-  d.saliency =
-      test::sample_sphere(sphere, test::random_bumps(seed + 100, 4), test::random_rotation(seed));
-  for (auto& v : d.saliency) v = static_cast<float>(v * saliency_scale);
-  return d;
+std::vector<SphereWeight> three_spheres() {
+  return {{SphereKind::vmi, 0.5, 1}, {SphereKind::kullback, 0.3, 1}, {SphereKind::area, 0.2, 1}};
+}
+
+double feature_distance(const std::vector<float>& a, const std::vector<float>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
 }
 
 TEST(Dissimilarity, CollectionMatricesEqualPairwiseComparisons) {
   const ViewpointSphere sphere = make_viewpoint_sphere(2);
   std::vector<Descriptor> descriptors;
-  for (unsigned s = 0; s < 5; ++s) descriptors.push_back(synthetic_descriptor(sphere, s, 1.0));
+  for (unsigned s = 0; s < 5; ++s) {
+    descriptors.push_back(test::synthetic_descriptor(sphere, s, test::random_rotation(s)));
+  }
   for (auto search : {RotationSearch::thesis_grid, RotationSearch::so3}) {
-    for (auto interpolation : {Interpolation::nearest, Interpolation::barycentric}) {
+    for (bool shared : {false, true}) {
       SimilaritySettings settings;
       settings.registration.search = search;
-      settings.registration.interpolation = interpolation;
+      settings.shared_rotation = shared;
+      settings.weights =
+          search == RotationSearch::so3 || !shared ? three_spheres() : thesis_weights(0.4);
       const Comparer comparer(2, settings);
       const DissimilarityMatrices m = dissimilarity_matrices(comparer, descriptors, 2);
       for (std::size_t i = 0; i < descriptors.size(); ++i) {
         EXPECT_EQ(m.d[i][i], 0.0);
         for (std::size_t j = i + 1; j < descriptors.size(); ++j) {
           const Dissimilarity r = comparer.compare(descriptors[i], descriptors[j]);
-          EXPECT_NEAR(m.d[i][j], r.d, 1e-4 * r.d);
-          EXPECT_NEAR(m.d_vmi[j][i], r.d_vmi, 1e-4 * r.d_vmi);
-          EXPECT_NEAR(m.d_saliency[i][j], r.d_saliency, 1e-4 * r.d_saliency);
+          EXPECT_NEAR(m.d[i][j], r.d, 1e-6 * r.d);
+          EXPECT_NEAR(m.sphere(SphereKind::vmi)[j][i], r.d_vmi, 1e-6 * r.d_vmi);
+          EXPECT_NEAR(m.sphere(SphereKind::saliency)[i][j], r.d_saliency, 1e-6 * r.d_saliency);
         }
       }
     }
@@ -60,30 +67,179 @@ TEST(Dissimilarity, SphereNormalizationsRemoveTheScale) {
   EXPECT_NEAR(mean, 0, 1e-5);
   EXPECT_NEAR(variance / static_cast<double>(z.size()), 1, 1e-4);
   EXPECT_EQ(normalized_sphere(values, ScaleNormalization::none), values);
+  // In harmonic space: z-scoring drops the mean and leaves unit variance over the sphere.
+  std::vector<double> c{3.0, 1.0, -2.0, 0.5}, c40 = c;
+  for (auto& v : c40) v *= 40;
+  normalize_coefficients(c, ScaleNormalization::sphere_zscore);
+  normalize_coefficients(c40, ScaleNormalization::sphere_zscore);
+  EXPECT_EQ(c[0], 0.0);
+  EXPECT_NEAR(c[1] * c[1] + c[2] * c[2] + c[3] * c[3], 4 * std::acos(-1.0), 1e-12);
+  for (std::size_t i = 0; i < c.size(); ++i) EXPECT_NEAR(c[i], c40[i], 1e-12);
 }
 
 // The thesis's raw sum is dominated by whichever sphere has the larger values; normalized, a
 // saliency sphere scaled by 1000 (a finer mesh) weighs as much as before.
 TEST(Dissimilarity, NormalizedCombinationIgnoresTheSaliencyScale) {
   const ViewpointSphere sphere = make_viewpoint_sphere(2);
-  const Descriptor a = synthetic_descriptor(sphere, 1, 1.0),
-                   b = synthetic_descriptor(sphere, 2, 1.0);
-  const Descriptor big_a = synthetic_descriptor(sphere, 1, 1000.0);
-  const Descriptor big_b = synthetic_descriptor(sphere, 2, 1000.0);
-  SimilaritySettings settings;
-  settings.normalization = ScaleNormalization::sphere_zscore;
-  const Comparer normalized(2, settings);
-  EXPECT_NEAR(normalized.compare(a, b).d, normalized.compare(big_a, big_b).d,
-              1e-3 * normalized.compare(a, b).d);
-  settings.normalization = ScaleNormalization::none;
-  const Comparer raw(2, settings);
-  const Dissimilarity r = raw.compare(big_a, big_b);
-  EXPECT_GT(r.d_saliency, 100 * r.d_vmi);
-  // Collection scales: the combined matrix is alpha * D_vmi / mean + (1 - alpha) * D_sal / mean.
-  const std::vector<std::vector<double>> dv{{0, 2}, {2, 0}}, ds{{0, 500}, {500, 0}};
-  const auto c = combine_by_collection_mean(dv, ds, 0.5);
+  for (auto search : {RotationSearch::so3, RotationSearch::thesis_grid}) {
+    const Descriptor a = test::synthetic_descriptor(sphere, 1),
+                     b = test::synthetic_descriptor(sphere, 2);
+    const Descriptor big_a = test::synthetic_descriptor(sphere, 1, {}, 1000.0);
+    const Descriptor big_b = test::synthetic_descriptor(sphere, 2, {}, 1000.0);
+    SimilaritySettings settings;
+    settings.registration.search = search;
+    settings.shared_rotation = search == RotationSearch::so3;
+    settings.weights = thesis_weights(0.5);
+    const Comparer normalized(2, settings);
+    EXPECT_NEAR(normalized.compare(a, b).d, normalized.compare(big_a, big_b).d,
+                1e-3 * normalized.compare(a, b).d);
+    settings.normalization = ScaleNormalization::none;
+    const Comparer raw(2, settings);
+    const Dissimilarity r = raw.compare(big_a, big_b);
+    EXPECT_GT(r.d_saliency, 100 * r.d_vmi);
+  }
+}
+
+TEST(Dissimilarity, CollectionMeanDividesEachSphereByItsMeanDistance) {
+  DissimilarityMatrices m;
+  m.d = {{0, 0}, {0, 0}};
+  m.spheres = {{SphereKind::vmi, {{0, 2}, {2, 0}}}, {SphereKind::saliency, {{0, 500}, {500, 0}}}};
+  std::vector<SphereWeight> w = thesis_weights(0.5);
+  w[0].scale = 2;
+  w[1].scale = 500;
+  const auto c = combine_distances(m, w, false);
   EXPECT_DOUBLE_EQ(c[0][1], 1.0);
   EXPECT_DOUBLE_EQ(c[1][1], 0.0);
+  const auto q = combine_distances(m, w, true);  // sqrt(0.5 * 1 + 0.5 * 1)
+  EXPECT_DOUBLE_EQ(q[1][0], 1.0);
+}
+
+TEST(So3Dissimilarity, FindsARotatedCopyAsItself) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  SimilaritySettings settings;
+  settings.weights = three_spheres();
+  const Comparer comparer(3, settings);
+  for (unsigned seed = 0; seed < 5; ++seed) {
+    const Matrix3 rotation = test::random_rotation(900 + seed);
+    const Descriptor a = test::synthetic_descriptor(sphere, seed);
+    const Descriptor turned = test::synthetic_descriptor(sphere, seed, rotation);
+    const Descriptor other = test::synthetic_descriptor(sphere, seed + 50, rotation);
+    const Dissimilarity same = comparer.compare(a, turned);
+    EXPECT_LT(same.d, 0.05 * comparer.compare(a, other).d) << seed;
+    // R turns the floating (rotated) copy back onto the fixed one.
+    EXPECT_LT(rotation_angle_between(same.rotation, transpose(rotation)), 2.0) << seed;
+    for (const SphereDistance& s : same.spheres) {
+      EXPECT_LT(rotation_angle_between(s.registration.rotation, same.rotation), 1e-4);
+    }
+  }
+}
+
+TEST(So3Dissimilarity, IsSymmetricToTheLastBit) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  for (bool shared : {true, false}) {
+    SimilaritySettings settings;
+    settings.weights = three_spheres();
+    settings.shared_rotation = shared;
+    const Comparer comparer(2, settings);
+    for (unsigned seed = 0; seed < 6; ++seed) {
+      const Descriptor a = test::synthetic_descriptor(sphere, 300 + seed);
+      const Descriptor b =
+          test::synthetic_descriptor(sphere, 400 + seed, test::random_rotation(seed));
+      const Dissimilarity ab = comparer.compare(a, b), ba = comparer.compare(b, a);
+      EXPECT_EQ(ab.d, ba.d);
+      EXPECT_EQ(ab.d_vmi, ba.d_vmi);
+      EXPECT_EQ(ab.d_saliency, ba.d_saliency);
+      EXPECT_LT(rotation_angle_between(ab.rotation, transpose(ba.rotation)), 1e-4);
+    }
+  }
+}
+
+TEST(So3Dissimilarity, MirrorOptionMatchesMirrorImages) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const Matrix3 mirrored = test::random_rotation(5) * mirror_z();
+  const Descriptor a = test::synthetic_descriptor(sphere, 77);
+  const Descriptor image = test::synthetic_descriptor(sphere, 77, mirrored);
+  SimilaritySettings settings;
+  settings.weights = three_spheres();
+  const double without = Comparer(3, settings).compare(a, image).d;
+  settings.registration.mirror = true;
+  const Dissimilarity r = Comparer(3, settings).compare(a, image);
+  EXPECT_LT(determinant(r.rotation), 0);
+  EXPECT_LT(r.d, 0.2 * without);
+  EXPECT_LT(rotation_angle_between(r.rotation, transpose(mirrored)), 2.0);
+}
+
+TEST(So3Dissimilarity, EachRotationAddsTheSpheresOwnDistances) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  const Descriptor a = test::synthetic_descriptor(sphere, 1),
+                   b = test::synthetic_descriptor(sphere, 2);
+  SimilaritySettings settings;
+  settings.weights = three_spheres();
+  settings.shared_rotation = false;
+  const Dissimilarity each = Comparer(2, settings).compare(a, b);
+  double sum = 0;
+  for (const auto& w : three_spheres()) {
+    SimilaritySettings alone;
+    alone.weights = {{w.kind, 1, 1}};
+    const Dissimilarity one = Comparer(2, alone).compare(a, b);
+    EXPECT_NEAR(each.find(w.kind)->distance, one.find(w.kind)->distance, 1e-6 * one.d);
+    sum += w.weight * one.find(w.kind)->distance;
+  }
+  EXPECT_NEAR(each.d, sum, 1e-6 * sum);
+  // One shared rotation cannot beat each sphere's own.
+  settings.shared_rotation = true;
+  const Dissimilarity shared = Comparer(2, settings).compare(a, b);
+  for (const auto& s : shared.spheres) {
+    EXPECT_GE(s.distance, each.find(s.kind)->distance * (1 - 1e-6));
+  }
+}
+
+TEST(So3Dissimilarity, FeaturesBoundTheDissimilarityFromBelow) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  for (bool shared : {true, false}) {
+    SimilaritySettings settings;
+    settings.weights = three_spheres();
+    settings.shared_rotation = shared;
+    const Comparer comparer(2, settings);
+    int informative = 0;
+    for (unsigned seed = 0; seed < 8; ++seed) {
+      const Descriptor a = test::synthetic_descriptor(sphere, seed);
+      const Descriptor b =
+          test::synthetic_descriptor(sphere, seed + 70, test::random_rotation(seed));
+      const auto sa = comparer.signature(a), sb = comparer.signature(b);
+      const double bound = feature_distance(comparer.features(sa), comparer.features(sb));
+      const double d = comparer.compare(sa, sb).d;
+      EXPECT_LE(bound, d * (1 + 1e-6)) << seed;
+      if (bound > 0.3 * d) ++informative;
+    }
+    EXPECT_GE(informative, 4);  // a bound that is not trivially zero
+  }
+  // Invariance: a rotated copy has (nearly) the features of the original.
+  SimilaritySettings settings;
+  settings.weights = three_spheres();
+  const Comparer comparer(2, settings);
+  const auto f = comparer.features(comparer.signature(test::synthetic_descriptor(sphere, 3)));
+  const auto g = comparer.features(
+      comparer.signature(test::synthetic_descriptor(sphere, 3, test::random_rotation(77))));
+  const auto h = comparer.features(comparer.signature(test::synthetic_descriptor(sphere, 90)));
+  EXPECT_LT(feature_distance(f, g), 0.05 * feature_distance(f, h));
+}
+
+TEST(So3Dissimilarity, RefusesSignaturesOfOtherSettings) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  SimilaritySettings settings;
+  const Comparer eight(2, settings);
+  settings.bands = 5;
+  const Comparer five(2, settings);
+  const auto s8 = eight.signature(test::synthetic_descriptor(sphere, 1));
+  const auto s5 = five.signature(test::synthetic_descriptor(sphere, 1));
+  EXPECT_THROW(eight.compare(s8, s5), Error);
+  EXPECT_NE(eight.signature_key(), five.signature_key());
+  Descriptor missing = test::synthetic_descriptor(sphere, 1);
+  missing.spheres.erase(missing.spheres.begin());  // no VMI sphere
+  EXPECT_THROW(eight.signature(missing), Error);
+  settings.weights = {{SphereKind::vmi, 0, 1}};
+  EXPECT_THROW(Comparer(2, settings), Error);  // nothing weighted
 }
 
 }  // namespace

@@ -52,8 +52,8 @@ TEST(ShapeFamilies, CombinedDescriptorRanksFamilyMembersFirst) {
     }
   }
   const RetrievalScores combined = retrieval_scores(matrices.d, labels);
-  const RetrievalScores vmi = retrieval_scores(matrices.d_vmi, labels);
-  const RetrievalScores saliency = retrieval_scores(matrices.d_saliency, labels);
+  const RetrievalScores vmi = retrieval_scores(matrices.sphere(SphereKind::vmi), labels);
+  const RetrievalScores saliency = retrieval_scores(matrices.sphere(SphereKind::saliency), labels);
   std::printf("NN/FT/DCG vmi %.2f %.2f %.2f saliency %.2f %.2f %.2f combined %.2f %.2f %.2f\n",
               vmi.nearest_neighbor, vmi.first_tier, vmi.dcg, saliency.nearest_neighbor,
               saliency.first_tier, saliency.dcg, combined.nearest_neighbor, combined.first_tier,

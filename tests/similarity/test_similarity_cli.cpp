@@ -125,7 +125,18 @@ TEST_F(SimilarityCli, CompareIsZeroOnItselfAndRejectsBadInput) {
   const auto j = nlohmann::json::parse(same.out);
   EXPECT_EQ(j["d"], 0.0);
   EXPECT_EQ(j["d_vmi"], 0.0);
-  EXPECT_TRUE(j["rotation"]["vmi"].contains("theta"));
+  EXPECT_EQ(j["rotation"]["angle"], 0.0);
+  EXPECT_TRUE(j["spheres"].contains("vmi"));
+  const test::CommandResult thesis =
+      test::run_viewpoint("compare " + chair + " " + chair + small + "--search thesis --json");
+  ASSERT_EQ(thesis.status, 0) << thesis.err;
+  EXPECT_TRUE(nlohmann::json::parse(thesis.out)["rotation"].contains("theta"));
+  EXPECT_EQ(
+      test::run_viewpoint("compare " + chair + " " + chair + small + "--search thesis --bands 4")
+          .status,
+      2);
+  EXPECT_EQ(
+      test::run_viewpoint("compare " + chair + " " + chair + small + "--weights vmi:x").status, 2);
 
   const auto garbage = *dir_ / "garbage.obj";
   std::ofstream(garbage) << "this is not a mesh\n";

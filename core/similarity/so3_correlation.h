@@ -1,0 +1,98 @@
+#pragma once
+// The correlation of two band-limited functions on the sphere over every rotation,
+//   C(R) = integral of f(x) g(R^T x) dx = Re sum_l sum_mn conj(f_lm) D^l_mn(R) g_ln,
+// and its maximum over SO(3): the rotation that best registers g onto f in L2, since
+// ||f - R g||^2 = ||f||^2 + ||g||^2 - 2 C(R) (thesis 7.2 with the interpolator replaced by the
+// functions' harmonic expansions, so any rotation is exact).
+//
+// This work is based on: P. J. Kostelec and D. N. Rockmore, "FFTs on the rotation group" (2008)
+// and M. Kazhdan's ShapeSPH (correlation of spherical functions over SO(3) on a grid of Euler
+// angles by Fourier sums in alpha and gamma): a coarse grid of the low bands locates the basins,
+// then Newton's method on the exact band-limited C (analytic gradient and Hessian in the Euler
+// angles) finishes each.
+#include <complex>
+#include <span>
+#include <vector>
+
+#include "similarity/rotation.h"
+#include "similarity/wigner_d.h"
+
+namespace vp {
+
+/// Euler angles of R = R_Z(alpha) R_Y(beta) R_Z(gamma), radians.
+struct EulerZyz {
+  double alpha = 0, beta = 0, gamma = 0;
+};
+
+Matrix3 rotation_from_euler(const EulerZyz& angles);
+
+/// K^l_mn = sum_s w_s conj(f_s,lm) g_s,ln of pairs of real functions given by complex coefficients
+/// (index l^2 + l + m), rows m >= 0 only (by wigner_index): C(R) is a linear function of it.
+class CrossPower {
+ public:
+  explicit CrossPower(int max_band);
+
+  int max_band() const { return max_band_; }
+  /// Adds weight * conj(f_lm) g_ln; f and g hold bands 0..max_band (at least).
+  void add(std::span<const std::complex<double>> fixed,
+           std::span<const std::complex<double>> floating, double weight);
+  /// Adds weight * other (same band).
+  void add(const CrossPower& other, double weight);
+  /// The cross power of g mirrored by z -> -z (the coefficient (l, n) times (-1)^(l+n)).
+  CrossPower mirrored() const;
+  const std::vector<std::complex<double>>& entries() const { return entries_; }
+
+ private:
+  int max_band_ = 0;
+  std::vector<std::complex<double>> entries_;
+};
+
+struct So3SearchSettings {
+  int coarse_band = 8;          ///< bands of the coarse grid
+  int coarse_angle_steps = 24;  ///< alpha and gamma steps of the coarse grid over [0, 2 pi)
+  int coarse_beta_steps = 12;   ///< beta steps over (0, pi)
+  std::size_t peaks = 4;        ///< local maxima of the coarse grid refined
+};
+
+struct CorrelationMaximum {
+  EulerZyz angles;
+  double value = 0;  ///< C at the angles (all bands)
+};
+
+/// The search for one band limit; immutable and safe to share between threads.
+class So3Correlation {
+ public:
+  So3Correlation(int max_band, const So3SearchSettings& settings = {});
+
+  int max_band() const { return max_band_; }
+
+  /// The rotation maximizing C (7.2): coarse grid of the low bands, then Newton on all bands
+  /// from the best `peaks` local maxima.
+  CorrelationMaximum maximize(const CrossPower& k) const;
+
+  /// The same by brute force (a dense grid of all bands, Newton from the `starts` best grid
+  /// points): the reference the fast search is checked against. Slow.
+  CorrelationMaximum maximize_exhaustively(const CrossPower& k, int angle_steps, int beta_steps,
+                                           std::size_t starts) const;
+
+  /// C(R) of each cross power at the angles (all bands).
+  std::vector<double> correlations(std::span<const CrossPower* const> powers,
+                                   const EulerZyz& angles) const;
+
+ private:
+  struct Grid;
+  // Values of C on a grid of (beta, alpha, gamma) for bands 0..band, beta-major; the d-matrices at
+  // the grid's betas from `precomputed` when given.
+  std::vector<double> grid_values(const CrossPower& k, int band, const Grid& grid,
+                                  const std::vector<WignerD>* precomputed) const;
+  std::vector<EulerZyz> best_local_maxima(const std::vector<double>& values, const Grid& grid,
+                                          std::size_t count) const;
+  CorrelationMaximum newton(const CrossPower& k, const EulerZyz& start) const;
+
+  int max_band_ = 0;
+  So3SearchSettings settings_;
+  WignerDTables tables_;
+  std::vector<WignerD> coarse_d_;  // at each coarse beta, bands 0..coarse_band
+};
+
+}  // namespace vp

@@ -1,0 +1,196 @@
+// Wigner d-matrices, harmonic fits and the SO(3) correlation: closed forms, derivatives by finite
+// differences, unitarity, exact reproduction of band-limited functions, the correlation against
+// numerical quadrature, and the fast search against brute force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "common/error.h"
+#include "similarity/so3_correlation.h"
+#include "similarity/spherical_harmonic_fit.h"
+#include "similarity/spherical_harmonics.h"
+#include "synthetic_spheres.h"
+
+namespace vp {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(WignerD, MatchesWignersFormula) {
+  const WignerDTables tables(10);
+  WignerD d;
+  for (double beta : {0.0, 0.3, 1.2, pi / 2, 2.9, pi}) {
+    tables.evaluate(beta, d, false);
+    for (int l = 0; l <= 10; ++l) {
+      for (int m = 0; m <= l; ++m) {
+        for (int n = -l; n <= l; ++n) {
+          EXPECT_NEAR(d.value[wigner_index(l, m, n)], wigner_d_formula(l, m, n, beta), 1e-10)
+              << l << " " << m << " " << n << " beta " << beta;
+        }
+      }
+    }
+  }
+}
+
+TEST(WignerD, DerivativesMatchFiniteDifferences) {
+  const WignerDTables tables(12);
+  WignerD d, plus, minus;
+  const double beta = 0.7, h = 1e-5;
+  tables.evaluate(beta, d, true);
+  tables.evaluate(beta + h, plus, true);
+  tables.evaluate(beta - h, minus, true);
+  for (int l = 0; l <= 12; ++l) {
+    for (int m = 0; m <= l; ++m) {
+      for (int n = -l; n <= l; ++n) {
+        const std::size_t i = wigner_index(l, m, n);
+        EXPECT_NEAR(d.first[i], (plus.value[i] - minus.value[i]) / (2 * h), 1e-6);
+        EXPECT_NEAR(d.second[i], (plus.first[i] - minus.first[i]) / (2 * h), 1e-5);
+      }
+    }
+  }
+}
+
+TEST(WignerD, RowsAreOrthonormal) {
+  const WignerDTables tables(16);
+  WignerD d;
+  tables.evaluate(1.9, d, false);
+  for (int l = 0; l <= 16; ++l) {
+    for (int m = 0; m <= l; ++m) {
+      for (int m2 = 0; m2 <= l; ++m2) {
+        double dot = 0;
+        for (int n = -l; n <= l; ++n)
+          dot += d.value[wigner_index(l, m, n)] * d.value[wigner_index(l, m2, n)];
+        EXPECT_NEAR(dot, m == m2 ? 1.0 : 0.0, 1e-9) << l << " " << m << " " << m2;
+      }
+    }
+  }
+}
+
+std::vector<double> random_coefficients(int max_band, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  std::vector<double> c(harmonic_count(max_band));
+  for (int l = 0; l <= max_band; ++l) {
+    for (int m = -l; m <= l; ++m) c[harmonic_index(l, m)] = normal(rng) / (1.0 + l);
+  }
+  return c;
+}
+
+std::vector<float> sample_harmonics(const ViewpointSphere& sphere, std::span<const double> real,
+                                    int max_band, const Matrix3& rotation = {}) {
+  std::vector<float> values;
+  for (const auto& p : sphere.positions) {
+    values.push_back(static_cast<float>(
+        evaluate_real_harmonics(real, max_band, transpose(rotation) * normalized(p))));
+  }
+  return values;
+}
+
+TEST(SphericalHarmonicFit, ReproducesBandLimitedFunctions) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const SphericalHarmonicFit fit(sphere, 12);
+  const auto truth = random_coefficients(12, 3);
+  const auto fitted = fit.real_coefficients(sample_harmonics(sphere, truth, 12));
+  for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_NEAR(fitted[i], truth[i], 1e-5) << i;
+}
+
+TEST(SphericalHarmonicFit, RefusesMoreBandsThanTheSphereDetermines) {
+  EXPECT_EQ(max_fitted_band(642), 16);
+  EXPECT_EQ(max_fitted_band(162), 8);
+  EXPECT_THROW(SphericalHarmonicFit(make_viewpoint_sphere(2), 9), Error);
+}
+
+TEST(SphericalHarmonicFit, ComplexCoefficientsOfARealFunctionAreConjugateSymmetric) {
+  const auto real = random_coefficients(6, 9);
+  const auto c = complex_coefficients(real);
+  for (int l = 0; l <= 6; ++l) {
+    for (int m = 1; m <= l; ++m) {
+      const double sign = m % 2 == 0 ? 1.0 : -1.0;
+      EXPECT_NEAR(std::abs(c[harmonic_index(l, -m)] - sign * std::conj(c[harmonic_index(l, m)])), 0,
+                  1e-12);
+    }
+  }
+  // Parseval: the complex basis is unitary like the real one.
+  double real_energy = 0, complex_energy = 0;
+  for (double r : real) real_energy += r * r;
+  for (const auto& z : c) complex_energy += std::norm(z);
+  EXPECT_NEAR(real_energy, complex_energy, 1e-12);
+}
+
+// C(R) = integral of f(x) g(R^T x) dx, by quadrature on a fine icosphere.
+double quadrature_correlation(std::span<const double> f, std::span<const double> g, int max_band,
+                              const Matrix3& rotation) {
+  const ViewpointSphere fine = make_viewpoint_sphere(5);
+  const std::vector<double> weights = viewpoint_area_weights(fine);
+  double sum = 0;
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    const Vec3 u = normalized(fine.positions[i]);
+    sum += weights[i] * evaluate_real_harmonics(f, max_band, u) *
+           evaluate_real_harmonics(g, max_band, transpose(rotation) * u);
+  }
+  return sum;
+}
+
+TEST(So3Correlation, EqualsTheIntegralOfTheRotatedProduct) {
+  const int band = 5;
+  const auto f = random_coefficients(band, 11), g = random_coefficients(band, 12);
+  CrossPower k(band);
+  k.add(complex_coefficients(f), complex_coefficients(g), 1.0);
+  const So3Correlation search(band);
+  for (const EulerZyz angles :
+       {EulerZyz{0.3, 1.1, -0.4}, EulerZyz{2.0, 0.05, 1.0}, EulerZyz{-1.0, 2.8, 0.7}}) {
+    const CrossPower* powers[] = {&k};
+    const double fast = search.correlations(powers, angles).front();
+    const double slow = quadrature_correlation(f, g, band, rotation_from_euler(angles));
+    EXPECT_NEAR(fast, slow, 1e-3 * (std::abs(slow) + 1)) << angles.alpha << " " << angles.beta;
+  }
+}
+
+TEST(So3Correlation, FindsTheRotationOfARotatedCopy) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const int band = 10;
+  const SphericalHarmonicFit fit(sphere, band);
+  const So3Correlation search(band);
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const auto bumps = test::random_bumps(40 + seed);
+    const Matrix3 rotation = test::random_rotation(70 + seed);
+    const auto fixed =
+        complex_coefficients(fit.real_coefficients(test::sample_sphere(sphere, bumps, rotation)));
+    const auto floating =
+        complex_coefficients(fit.real_coefficients(test::sample_sphere(sphere, bumps)));
+    CrossPower k(band);
+    k.add(fixed, floating, 1.0);
+    const CorrelationMaximum best = search.maximize(k);
+    EXPECT_LT(rotation_angle_between(rotation_from_euler(best.angles), rotation), 1.0) << seed;
+    double energy = 0;
+    for (const auto& c : fixed) energy += std::norm(c);
+    EXPECT_NEAR(best.value, energy, 1e-3 * energy);
+  }
+}
+
+TEST(So3Correlation, FastSearchFindsTheBruteForceMaximum) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const int band = 12;
+  const SphericalHarmonicFit fit(sphere, band);
+  const So3Correlation search(band);
+  int same = 0, pairs = 0;
+  for (unsigned seed = 0; seed < 12; ++seed) {
+    const auto f = complex_coefficients(
+        fit.real_coefficients(test::sample_sphere(sphere, test::random_bumps(100 + seed, 5))));
+    const auto g = complex_coefficients(fit.real_coefficients(test::sample_sphere(
+        sphere, test::random_bumps(200 + seed, 7), test::random_rotation(seed))));
+    CrossPower k(band);
+    k.add(f, g, 1.0);
+    const double fast = search.maximize(k).value;
+    const double slow = search.maximize_exhaustively(k, 48, 24, 16).value;
+    EXPECT_LE(fast, slow + 1e-9 * std::abs(slow));
+    same += fast >= slow - 1e-6 * std::abs(slow);
+    ++pairs;
+  }
+  EXPECT_EQ(same, pairs);
+}
+
+}  // namespace
+}  // namespace vp
