@@ -13,6 +13,7 @@
 #include "report/precision_recall_plot.h"
 #include "similarity/cross_validation.h"
 #include "similarity/retrieval_metrics.h"
+#include "similarity/shape_distribution.h"
 #include "similarity_cli.h"
 
 namespace vp::cli {
@@ -131,7 +132,9 @@ int run(const std::vector<std::string>& raw) {
   for (const char* o : {"plot", "folds", "fold-by", "cv-spheres", "weight-step", "seed"}) {
     value_options.insert(o);
   }
-  const Arguments args(raw, value_options, similarity_switches());
+  auto switches = similarity_switches();
+  switches.insert("baseline");
+  const Arguments args(raw, value_options, switches);
   args.expect_positional(1, 1);
   const SimilaritySettings settings = similarity_settings_from(args);
   const int folds = static_cast<int>(args.integer_or("folds", 0, 2, 100));
@@ -167,6 +170,21 @@ int run(const std::vector<std::string>& raw) {
         {sphere_name(all_sphere_kinds[k]), &single.sphere(all_sphere_kinds[k]), palette[k]});
   }
   rows.push_back({"combined", &m.d, {220, 40, 40}});
+  // The baseline to beat: the D2 shape distribution of the same meshes.
+  DistanceMatrix d2;
+  if (args.has("baseline")) {
+    std::vector<std::vector<double>> histograms;
+    for (const auto& path : files.paths) {
+      histograms.push_back(shape_distribution(prepare_mesh(path, args).normalized));
+    }
+    d2.assign(histograms.size(), std::vector<double>(histograms.size(), 0.0));
+    for (std::size_t i = 0; i < histograms.size(); ++i) {
+      for (std::size_t j = 0; j < histograms.size(); ++j) {
+        d2[i][j] = shape_distribution_distance(histograms[i], histograms[j]);
+      }
+    }
+    rows.push_back({"d2", &d2, {0, 0, 0}});
+  }
   nlohmann::json scores, curves;
   std::vector<PrecisionRecallSeries> series;
   for (const auto& row : rows) {
@@ -263,7 +281,7 @@ int run(const std::vector<std::string>& raw) {
 
 extern const Command eval_command{
     "eval",
-    "eval DIR [--cache FILE] [--plot pr.png] [--folds K [--fold-by model|class] "
+    "eval DIR [--cache FILE] [--plot pr.png] [--baseline] [--folds K [--fold-by model|class] "
     "[--cv-spheres vmi,saliency,...] [--weight-step 0.25] [--seed 1]] [--search so3|thesis] "
     "[--weights vmi:0.5,...] [--normalization sphere_zscore] [--viewpoints 642] "
     "[--resolution 640x480] [--json]",

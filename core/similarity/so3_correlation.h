@@ -27,12 +27,14 @@ struct EulerZyz {
 Matrix3 rotation_from_euler(const EulerZyz& angles);
 
 /// K^l_mn = sum_s w_s conj(f_s,lm) g_s,ln of pairs of real functions given by complex coefficients
-/// (index l^2 + l + m), rows m >= 0 only (by wigner_index): C(R) is a linear function of it.
+/// (index l^2 + l + m), rows m >= 0 only, by a WignerLayout (real and imaginary parts apart): C(R)
+/// is a linear function of it.
 class CrossPower {
  public:
   explicit CrossPower(int max_band);
 
-  int max_band() const { return max_band_; }
+  int max_band() const { return layout_.max_band(); }
+  const WignerLayout& layout() const { return layout_; }
   /// Adds weight * conj(f_lm) g_ln; f and g hold bands 0..max_band (at least).
   void add(std::span<const std::complex<double>> fixed,
            std::span<const std::complex<double>> floating, double weight);
@@ -40,11 +42,12 @@ class CrossPower {
   void add(const CrossPower& other, double weight);
   /// The cross power of g mirrored by z -> -z (the coefficient (l, n) times (-1)^(l+n)).
   CrossPower mirrored() const;
-  const std::vector<std::complex<double>>& entries() const { return entries_; }
+  const std::vector<double>& real() const { return real_; }
+  const std::vector<double>& imaginary() const { return imaginary_; }
 
  private:
-  int max_band_ = 0;
-  std::vector<std::complex<double>> entries_;
+  WignerLayout layout_;
+  std::vector<double> real_, imaginary_;
 };
 
 struct So3SearchSettings {
@@ -81,10 +84,10 @@ class So3Correlation {
 
  private:
   struct Grid;
-  // Values of C on a grid of (beta, alpha, gamma) for bands 0..band, beta-major; the d-matrices at
-  // the grid's betas from `precomputed` when given.
-  std::vector<double> grid_values(const CrossPower& k, int band, const Grid& grid,
-                                  const std::vector<WignerD>* precomputed) const;
+  // Values of C on a grid of (beta, alpha, gamma) for the bands of `tables`, beta-major; the
+  // d-matrices at the grid's betas from `precomputed` when given.
+  std::vector<double> grid_values(const CrossPower& k, const WignerDTables& tables,
+                                  const Grid& grid, const std::vector<WignerD>* precomputed) const;
   std::vector<EulerZyz> best_local_maxima(const std::vector<double>& values, const Grid& grid,
                                           std::size_t count) const;
   CorrelationMaximum newton(const CrossPower& k, const EulerZyz& start) const;
@@ -92,6 +95,7 @@ class So3Correlation {
   int max_band_ = 0;
   So3SearchSettings settings_;
   WignerDTables tables_;
+  WignerDTables coarse_tables_;
   std::vector<WignerD> coarse_d_;  // at each coarse beta, bands 0..coarse_band
 };
 

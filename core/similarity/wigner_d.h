@@ -8,24 +8,37 @@
 // l = max(|m|, |n|) by closed forms -- and the ladder form of the derivative,
 // d/dbeta <lm|exp(-i beta J_y)|ln> = <lm|exp(-i beta J_y) (J_- - J_+) / 2|ln>.
 #include <cstddef>
+#include <cstdlib>
 #include <vector>
 
 namespace vp {
 
-/// Entries of bands 0..l-1 before band l: sum of (2k+1)^2 = l (2l-1) (2l+1) / 3.
-constexpr std::size_t wigner_band_offset(int l) {
-  const auto k = static_cast<std::size_t>(l);
-  return k * (2 * k - 1) * (2 * k + 1) / 3;
-}
+/// Where the entries of (l, m, n), 0 <= m <= l, |n| <= l, l <= L live: by column (m, n), each
+/// holding l = max(m, |n|) .. L contiguously (the recurrence runs down a column and the
+/// correlation sums over l), columns m-major then n. Only rows m >= 0: the others follow from
+/// d^l_{-m,-n} = (-1)^(m-n) d^l_mn, and the correlation of real functions needs only those.
+class WignerLayout {
+ public:
+  explicit WignerLayout(int max_band);
 
-/// Index of (l, m, n), |m|, |n| <= l: band l is a (2l+1) x (2l+1) row-major block, rows m.
-constexpr std::size_t wigner_index(int l, int m, int n) {
-  return wigner_band_offset(l) + static_cast<std::size_t>((m + l) * (2 * l + 1) + (n + l));
-}
+  int max_band() const { return max_band_; }
+  std::size_t size() const { return size_; }
+  static int first_band(int m, int n) { return m > std::abs(n) ? m : std::abs(n); }
+  /// Index of (first_band(m, n), m, n); column entries follow it by l.
+  std::size_t column(int m, int n) const {
+    return columns_[static_cast<std::size_t>(m * (2 * max_band_ + 1) + n + max_band_)];
+  }
+  std::size_t index(int l, int m, int n) const {
+    return column(m, n) + static_cast<std::size_t>(l - first_band(m, n));
+  }
 
-/// d^l_mn(beta) for l = 0..max_band by wigner_index, and (when asked) d/dbeta and d^2/dbeta^2.
-/// Only the rows m >= 0 are filled: the others follow from d^l_{-m,-n} = (-1)^(m-n) d^l_mn, and
-/// the correlation of real functions needs only those (its terms come in conjugate pairs).
+ private:
+  int max_band_ = 0;
+  std::size_t size_ = 0;
+  std::vector<std::size_t> columns_;
+};
+
+/// d^l_mn(beta) by a WignerLayout, and (when asked) d/dbeta and d^2/dbeta^2.
 struct WignerD {
   std::vector<double> value, first, second;
 };
@@ -35,26 +48,28 @@ class WignerDTables {
  public:
   explicit WignerDTables(int max_band);
 
-  int max_band() const { return max_band_; }
+  int max_band() const { return layout_.max_band(); }
+  const WignerLayout& layout() const { return layout_; }
   /// Fills `out` for this angle; the derivatives only when `derivatives`.
   void evaluate(double beta, WignerD& out, bool derivatives) const;
 
  private:
-  int max_band_ = 0;
-  // Per (m, n) with l0 = max(|m|, |n|): the seed's coefficient and exponents of cos(beta/2) and
-  // sin(beta/2), then for l = l0..L-1 the recurrence's A_l, B_l and mn / (l (l+1)).
+  WignerLayout layout_;
+  // Per column (m, n): the seed d^{l0}_mn = seed cos(beta/2)^p sin(beta/2)^q, then for l = l0..L-1
+  // the recurrence's A_l, B_l and mn / (l (l+1)) (in the layout's order, one step per entry).
   struct Column {
-    int m = 0, n = 0, l0 = 0;
     double seed = 0;
     int cos_power = 0, sin_power = 0;
-    std::size_t first_step = 0;  ///< index of l0's step in steps_
   };
   struct Step {
     double a = 0, b = 0, c = 0;
   };
   std::vector<Column> columns_;
-  std::vector<Step> steps_;
-  std::vector<double> ladder_;  ///< by wigner_index: sqrt((l+n)(l-n+1)) / 2
+  std::vector<Step>
+      steps_;  ///< by layout index: the step that produced that entry from the two before
+  // Ladder coefficients sqrt((l+n)(l-n+1)) / 2 by layout index (down) and for -n (up).
+  std::vector<double> down_, up_;
+  std::vector<std::size_t> down_index_, up_index_;  ///< layout index of (l, m, n-1), (l, m, n+1)
 };
 
 /// d^l_mn(beta) of one entry by Wigner's closed formula (a sum; for tests).

@@ -20,13 +20,14 @@ constexpr double pi = std::numbers::pi;
 
 TEST(WignerD, MatchesWignersFormula) {
   const WignerDTables tables(10);
+  const WignerLayout& layout = tables.layout();
   WignerD d;
   for (double beta : {0.0, 0.3, 1.2, pi / 2, 2.9, pi}) {
     tables.evaluate(beta, d, false);
     for (int l = 0; l <= 10; ++l) {
       for (int m = 0; m <= l; ++m) {
         for (int n = -l; n <= l; ++n) {
-          EXPECT_NEAR(d.value[wigner_index(l, m, n)], wigner_d_formula(l, m, n, beta), 1e-10)
+          EXPECT_NEAR(d.value[layout.index(l, m, n)], wigner_d_formula(l, m, n, beta), 1e-10)
               << l << " " << m << " " << n << " beta " << beta;
         }
       }
@@ -44,7 +45,7 @@ TEST(WignerD, DerivativesMatchFiniteDifferences) {
   for (int l = 0; l <= 12; ++l) {
     for (int m = 0; m <= l; ++m) {
       for (int n = -l; n <= l; ++n) {
-        const std::size_t i = wigner_index(l, m, n);
+        const std::size_t i = tables.layout().index(l, m, n);
         EXPECT_NEAR(d.first[i], (plus.value[i] - minus.value[i]) / (2 * h), 1e-6);
         EXPECT_NEAR(d.second[i], (plus.first[i] - minus.first[i]) / (2 * h), 1e-5);
       }
@@ -60,8 +61,9 @@ TEST(WignerD, RowsAreOrthonormal) {
     for (int m = 0; m <= l; ++m) {
       for (int m2 = 0; m2 <= l; ++m2) {
         double dot = 0;
-        for (int n = -l; n <= l; ++n)
-          dot += d.value[wigner_index(l, m, n)] * d.value[wigner_index(l, m2, n)];
+        for (int n = -l; n <= l; ++n) {
+          dot += d.value[tables.layout().index(l, m, n)] * d.value[tables.layout().index(l, m2, n)];
+        }
         EXPECT_NEAR(dot, m == m2 ? 1.0 : 0.0, 1e-9) << l << " " << m << " " << m2;
       }
     }
