@@ -20,11 +20,11 @@ add_library(vp_server STATIC
   http/http_server.cpp
   routes/router.cpp routes/responses.cpp routes/target.cpp routes/multipart.cpp
   routes/model_json.cpp routes/model_routes.cpp routes/query_routes.cpp routes/report_routes.cpp
-  routes/ops_routes.cpp routes/static_routes.cpp
+  routes/ops_routes.cpp routes/static_routes.cpp routes/compare_routes.cpp
   store/database.cpp store/migrations.cpp store/store.cpp store/content_hash.cpp
   ${vp_migrations_cpp}
   index/feature_index.cpp
-  jobs/worker_pool.cpp jobs/ingestion_job.cpp
+  jobs/worker_pool.cpp jobs/ingestion_job.cpp jobs/thumbnail_job.cpp
   query/similarity_search.cpp
   ops/metrics.cpp ops/access_log.cpp)
 target_include_directories(vp_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -137,6 +137,14 @@ std::vector<Option> options() {
          s.service.ingest.channel.visibility.height =
              static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
        }},
+      {"--up-axis", "VIEWPOINT_UP_AXIS", true,
+       "up in the pictures of models uploaded without ?up=: +X, -X, +Y, -Y, +Z or -Z (default: "
+       "the format's convention, STL +Z, the others +Y)",
+       [](S& s, V v) {
+         const auto axis = parse_up_axis(v);
+         if (!axis) bad("--up-axis", v, std::string("must be ") + up_axis_choices);
+         s.service.ingest.up_axis = axis;
+       }},
       {"--thumbnail-size", nullptr, true, "thumbnail side in pixels (default 256)",
        [](S& s, V v) {
          s.service.ingest.thumbnail_size =

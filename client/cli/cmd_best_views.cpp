@@ -18,7 +18,7 @@ namespace vp::cli {
 namespace {
 
 int run(const std::vector<std::string>& raw) {
-  const Arguments args(raw, with_channel_options({"count", "ratio", "neighbours", "sheet", "size"}),
+  const Arguments args(raw, with_channel_options({"count", "ratio", "neighbours", "sheet", "size", "up-axis"}),
                        {"json", "saliency", "clusters"});
   args.expect_positional(1, 1);
   const Neighbourhood neighbourhood = saliency_neighbourhood(args);
@@ -43,10 +43,11 @@ int run(const std::vector<std::string>& raw) {
 
   if (const auto sheet = args.value("sheet")) {
     const EmbreeScene scene(mesh.normalized);
+    const Vec3 up = up_vector(picture_up_axis(args, mesh.loaded.format));
     std::vector<Image> views;
     for (const std::uint32_t id : ids) {
-      const Camera camera =
-          make_viewpoint_camera(analysis.sphere.positions[id], sheet_width, sheet_height);
+      const Camera camera = make_viewpoint_camera(analysis.sphere.positions[id], sheet_width,
+                                                  sheet_height, 1.0, up);
       views.push_back(render_view(mesh.normalized, scene, camera));
     }
     write_png(contact_sheet(views, 3), *sheet);
@@ -96,7 +97,8 @@ extern const Command best_views_command{
     "best-views",
     "best-views MESH [--count 6] [--ratio 0.1] [--saliency] [--neighbours edge|vertex] "
     "[--clusters] "
-    "[--sheet views.png] [--size 320x240] [channel options] [--json]",
+    "[--sheet views.png] [--size 320x240] [--up-axis +X|-X|+Y|-Y|+Z|-Z] [channel options] "
+    "[--json]",
     "the N most representative views by greedy VMI merging (optionally saliency-driven)", run};
 
 }  // namespace vp::cli

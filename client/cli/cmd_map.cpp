@@ -10,6 +10,7 @@
 #include "render/render_view.h"
 #include "report/html_report.h"
 #include "similarity_cli.h"
+#include "view_options.h"
 #include "visibility/camera.h"
 
 namespace vp::cli {
@@ -33,8 +34,9 @@ std::vector<std::uint8_t> best_view_thumbnail(const std::filesystem::path& path,
   const auto best = static_cast<std::size_t>(
       std::min_element(descriptor.vmi.begin(), descriptor.vmi.end()) - descriptor.vmi.begin());
   const EmbreeScene scene(mesh.normalized);
-  const Camera camera =
-      make_viewpoint_camera(sphere.positions[best], thumbnail_size, thumbnail_size);
+  const Camera camera = make_viewpoint_camera(sphere.positions[best], thumbnail_size,
+                                              thumbnail_size, 1.0,
+                                              up_vector(picture_up_axis(args, mesh.loaded.format)));
   return encode_png(render_view(mesh.normalized, scene, camera));
 }
 
@@ -46,6 +48,7 @@ nlohmann::json matrices_json(const std::vector<std::string>& names,
 int run(const std::vector<std::string>& raw) {
   auto value_options = similarity_value_options();
   value_options.insert("out");
+  value_options.insert("up-axis");
   const Arguments args(raw, value_options, similarity_switches());
   args.expect_positional(2);
   const SimilaritySettings settings = similarity_settings_from(args);
@@ -104,7 +107,8 @@ int run(const std::vector<std::string>& raw) {
 extern const Command map_command{
     "map",
     "map MESH MESH... [--out report.html|.svg|.png|.json|.csv]... [--cache FILE] "
-    "[--search thesis|so3] [--normalization sphere_zscore] [--viewpoints 642] [--json]",
+    "[--search thesis|so3] [--normalization sphere_zscore] [--viewpoints 642] "
+    "[--up-axis +X|-X|+Y|-Y|+Z|-Z] [--json]",
     "dissimilarity map of several meshes (VMI, saliency, combined) with nearest models", run};
 
 }  // namespace vp::cli

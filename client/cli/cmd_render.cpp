@@ -18,7 +18,7 @@ namespace {
 
 int run(const std::vector<std::string>& raw) {
   const Arguments args(
-      raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours"}), {"json"});
+      raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours", "up-axis"}), {"json"});
   args.expect_positional(1, 1);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out view.png is required");
@@ -37,6 +37,7 @@ int run(const std::vector<std::string>& raw) {
   const auto [width, height] = picture_size(args, "size", 640, 480);
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const Mesh& normalized = mesh.normalized;
+  const UpAxis up = picture_up_axis(args, mesh.loaded.format);
 
   // The channel only when the best view or a field is asked for.
   std::optional<ChannelAnalysis> analysis;
@@ -68,7 +69,8 @@ int run(const std::vector<std::string>& raw) {
   }
   options.vertex_values = vertex_values;
   const EmbreeScene scene(normalized);
-  const Camera camera = make_viewpoint_camera(sphere.positions[*viewpoint], width, height);
+  const Camera camera =
+      make_viewpoint_camera(sphere.positions[*viewpoint], width, height, 1.0, up_vector(up));
   write_png(render_view(normalized, scene, camera, options), *out);
 
   if (args.has("json")) {
@@ -77,7 +79,8 @@ int run(const std::vector<std::string>& raw) {
                 {"position", vec3_json(sphere.positions[*viewpoint])},
                 {"width", width},
                 {"height", height},
-                {"color", color}});
+                {"color", color},
+                {"up_axis", up_axis_name(up)}});
   } else {
     std::printf("%s: viewpoint %u -> %s (%dx%d)\n", mesh.path.c_str(), *viewpoint, out->c_str(),
                 width, height);
@@ -90,7 +93,7 @@ int run(const std::vector<std::string>& raw) {
 extern const Command render_command{
     "render",
     "render MESH --viewpoint ID|best --out view.png [--color saliency|ao|pmi] [--size 640x480] "
-    "[channel options] [--json]",
+    "[--up-axis +X|-X|+Y|-Y|+Z|-Z] [channel options] [--json]",
     "a shaded PNG of the mesh from a viewpoint, optionally coloured by saliency, AO or PMI", run};
 
 }  // namespace vp::cli

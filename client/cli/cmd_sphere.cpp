@@ -50,7 +50,7 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
 }
 
 int run(const std::vector<std::string>& raw) {
-  const Arguments args(raw, with_channel_options({"measure", "out", "size", "count", "neighbours"}),
+  const Arguments args(raw, with_channel_options({"measure", "out", "size", "count", "neighbours", "up-axis"}),
                        {"json"});
   args.expect_positional(1, 1);
   const auto out = args.value("out");
@@ -72,7 +72,10 @@ int run(const std::vector<std::string>& raw) {
   const std::vector<std::uint32_t> marked =
       marks > 0 ? selected_ids(select_best_views(analysis.channel, {marks, 0.0}))
                 : std::vector<std::uint32_t>{};
-  write_png(render_sphere_map(analysis.sphere, measure.values, measure.sense, marked, size), *out);
+  const UpAxis up = picture_up_axis(args, mesh.loaded.format);
+  write_png(render_sphere_map(analysis.sphere, measure.values, measure.sense, marked, size,
+                              up_vector(up)),
+            *out);
 
   if (args.has("json")) {
     print_json({{"out", *out}, {"measure", name}, {"values", measure.values}, {"marked", marked}});
@@ -88,7 +91,7 @@ int run(const std::vector<std::string>& raw) {
 extern const Command sphere_command{
     "sphere",
     "sphere MESH --measure vmi|ve|vkl|hm|saliency|unstability --out map.png [--size 320] "
-    "[--count 6] [channel options] [--json]",
+    "[--count 6] [--up-axis +X|-X|+Y|-Y|+Z|-Z] [channel options] [--json]",
     "a viewpoint measure on the sphere as a PNG (red best, blue worst), best views marked", run};
 
 }  // namespace vp::cli

@@ -7,6 +7,7 @@
 
 #include "arguments.h"
 #include "mesh/adjacency.h"
+#include "render/up_axis.h"
 #include "selection/best_views.h"
 
 namespace vp::cli {
@@ -42,6 +43,16 @@ inline std::vector<std::uint32_t> selected_ids(const BestViewSelection& selectio
   std::vector<std::uint32_t> ids;
   for (const auto& view : selection.views) ids.push_back(view.id);
   return ids;
+}
+
+/// --up-axis +X|-X|+Y|-Y|+Z|-Z: what points up in pictures; by default the convention of the mesh's
+/// `format` (format_up_axis: STL +Z, the others +Y).
+inline UpAxis picture_up_axis(const Arguments& args, const std::string& format) {
+  const auto text = args.value("up-axis");
+  if (!text) return format_up_axis(format);
+  const auto axis = parse_up_axis(*text);
+  if (!axis) throw UsageError(std::string("--up-axis must be ") + up_axis_choices + ", got '" + *text + "'");
+  return *axis;
 }
 
 /// --name WxH for a picture size, within 8..8192 per side.

@@ -58,13 +58,36 @@ std::vector<double> unstability_of(const ChannelAnalysis& analysis) {
   return unstability;
 }
 
-std::vector<std::uint8_t> thumbnail_of(const Mesh& mesh, const Vec3& eye, int size) {
-  const EmbreeScene scene(mesh);
-  const Camera camera = make_viewpoint_camera(eye, size, size);
-  return encode_png(render_view(mesh, scene, camera));
+}  // namespace
+
+std::optional<BestView> picture_view(std::span<const BestView> views, UpAxis up) {
+  if (views.empty()) return std::nullopt;
+  // Below about 20 degrees under the horizon a person sees the underside rather than the shape.
+  constexpr double lowest_elevation_sine = -0.34;
+  const Vec3 u = up_vector(up);
+  for (const BestView& view : views) {
+    if (dot(normalized(view.position), u) >= lowest_elevation_sine) return view;
+  }
+  return views.front();
 }
 
-}  // namespace
+std::vector<std::uint8_t> render_thumbnail(const Mesh& normalized_mesh,
+                                           std::span<const BestView> views, UpAxis up, int size) {
+  const auto view = picture_view(views, up);
+  if (!view) return {};
+  const EmbreeScene scene(normalized_mesh);
+  const Camera camera = make_viewpoint_camera(view->position, size, size, 1.0, up_vector(up));
+  return encode_png(render_view(normalized_mesh, scene, camera));
+}
+
+std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> bytes,
+                                                   std::string_view format,
+                                                   const LoadOptions& load,
+                                                   std::span<const BestView> views, UpAxis up,
+                                                   int size) {
+  const LoadedMesh loaded = load_mesh_memory(bytes, format, load);
+  return render_thumbnail(normalize_to_unit_sphere(loaded.mesh), views, up, size);
+}
 
 std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
                                     std::span<const double> saliency,
@@ -92,6 +115,7 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
 
   ModelAnalysis result;
   result.mesh = summarize(loaded, mesh, original);
+  result.up_axis = settings.up_axis.value_or(format_up_axis(loaded.format));
   result.viewpoints = static_cast<int>(analysis.sphere.size());
   result.width = settings.channel.visibility.width;
   result.height = settings.channel.visibility.height;
@@ -120,10 +144,8 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
   }
   result.unstability_sphere = unstability_of(analysis);
   report(progress, 0.8);
-  if (!result.best_views.empty()) {
-    result.thumbnail_png =
-        thumbnail_of(mesh, result.best_views.front().position, settings.thumbnail_size);
-  }
+  result.thumbnail_png =
+      render_thumbnail(mesh, result.best_views, result.up_axis, settings.thumbnail_size);
   report(progress, 0.9);
   result.vertex_saliency = area_weighted_vertex_values(mesh, polygon_saliency);
   result.vertex_ao =

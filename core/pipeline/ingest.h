@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@
 #include "channel/viewpoint_measures.h"
 #include "mesh/bounding_sphere.h"
 #include "mesh/load_mesh.h"
+#include "render/up_axis.h"
 #include "similarity/dissimilarity.h"
 #include "sphere/viewpoint_sphere.h"
 #include "visibility/visibility.h"
@@ -28,6 +30,8 @@ struct IngestSettings {
   /// Best views, and the exploratory tour, stop when I(v^,O)/I(V,O) falls below this.
   double best_view_ratio = 0.1;
   int thumbnail_size = 256;  ///< thumbnail width = height, pixels
+  /// Up in the thumbnail; nullopt: the format's convention (format_up_axis).
+  std::optional<UpAxis> up_axis;
   /// How queries compare descriptors; the prefilter features are normalized and weighted the same
   /// way.
   SimilaritySettings similarity;
@@ -53,6 +57,7 @@ struct BestView {
 
 struct ModelAnalysis {
   MeshSummary mesh;
+  UpAxis up_axis = UpAxis::plus_y;  ///< the thumbnail's up (the setting, or the format's)
   int viewpoints = 0;
   int width = 0;
   int height = 0;
@@ -78,6 +83,24 @@ using IngestProgress = std::function<void(double)>;
 std::vector<double> sphere_features(const ViewpointSphere& sphere, std::span<const double> vmi,
                                     std::span<const double> saliency,
                                     const SimilaritySettings& similarity);
+
+/// The best view a picture of the model is taken from: the first of `views` (best first) that does
+/// not look from well below the model (a chair is shown from its side or above, not by its legs),
+/// or the first when all do; nullopt when there is none.
+std::optional<BestView> picture_view(std::span<const BestView> views, UpAxis up);
+
+/// The thumbnail of a normalized mesh: a size x size PNG from picture_view(views, up), `up` up;
+/// empty when there is no view.
+std::vector<std::uint8_t> render_thumbnail(const Mesh& normalized, std::span<const BestView> views,
+                                           UpAxis up, int size);
+
+/// The thumbnail of a stored mesh file, read and normalized as ingestion does (to draw it again
+/// with another up axis).
+std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> bytes,
+                                                   std::string_view format,
+                                                   const LoadOptions& load,
+                                                   std::span<const BestView> views, UpAxis up,
+                                                   int size);
 
 /// Loads, validates, normalizes and analyzes a mesh given as file bytes (`format_hint` an extension
 /// or empty to sniff).

@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "render/color_map.h"
+#include "visibility/camera.h"
 
 namespace vp {
 
@@ -54,7 +55,8 @@ double interpolate(const ViewpointSphere& sphere,
 }  // namespace
 
 Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> values,
-                        MeasureSense sense, std::span<const std::uint32_t> marked, int size) {
+                        MeasureSense sense, std::span<const std::uint32_t> marked, int size,
+                        const Vec3& up) {
   VP_CHECK(values.size() == sphere.size() && size > 0);
   std::vector<double> t = normalize_range(values);
   if (sense == MeasureSense::lower_is_better) {
@@ -65,8 +67,10 @@ Image render_sphere_map(const ViewpointSphere& sphere, std::span<const double> v
     for (const std::uint32_t v : sphere.faces[f]) faces_of[v].push_back(f);
   }
 
-  const SphereView views[2] = {{{1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
-                               {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}}};
+  // With Z up: from -Y (x to the right) and from +Y; the same frame turned onto `up`.
+  const Vec3 back = up_fallback(up);
+  const Vec3 right = cross(back, up);
+  const SphereView views[2] = {{right, up, -back}, {-right, up, back}};
   Image image(2 * size, size);
   const double radius = 0.47 * size;
   const double centre = 0.5 * size;

@@ -6,7 +6,16 @@
 
 namespace vp {
 
-Camera make_viewpoint_camera(const Vec3& eye, int width, int height, double enclosed_radius) {
+Vec3 up_fallback(const Vec3& world_up) {
+  // +-Z keep the +Y of the original camera; +-Y are the images of +-Z under the quarter turn about
+  // X that takes +Z onto them; +-X (a quarter turn about Y) leave Y alone.
+  const Vec3 a{std::abs(world_up.x), std::abs(world_up.y), std::abs(world_up.z)};
+  if (a.y >= a.x && a.y >= a.z) return {0, 0, world_up.y > 0 ? -1.0 : 1.0};
+  return {0, 1, 0};
+}
+
+Camera make_viewpoint_camera(const Vec3& eye, int width, int height, double enclosed_radius,
+                             const Vec3& world_up) {
   const double distance = norm(eye);
   if (width < 1 || height < 1 || width > 16384 || height > 16384) {
     throw Error(ErrorCode::invalid_argument, "image resolution must be within 1..16384 per side");
@@ -19,8 +28,9 @@ Camera make_viewpoint_camera(const Vec3& eye, int width, int height, double encl
   c.width = width;
   c.height = height;
   c.forward = -eye / distance;
-  const Vec3 world_up = std::abs(c.forward.z) > 0.999 ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-  c.right = normalized(cross(c.forward, world_up));
+  const Vec3 up = normalized(world_up);
+  const Vec3 image_up = std::abs(dot(c.forward, up)) > 0.999 ? up_fallback(up) : up;
+  c.right = normalized(cross(c.forward, image_up));
   c.up = cross(c.right, c.forward);
   // The vertical half field of view just encloses the sphere: sin(half) = r / d.
   const double half_height = std::tan(std::asin(enclosed_radius / distance));

@@ -18,8 +18,16 @@ struct Camera {
   double pixel_size = 0;  ///< side of a pixel on the image plane at distance 1 from the eye
 };
 
-/// The camera at `eye` looking at the origin. Up is world +Z projected, or +Y when looking along Z.
-Camera make_viewpoint_camera(const Vec3& eye, int width, int height, double enclosed_radius = 1.0);
+/// The camera at `eye` looking at the origin. Image up is `world_up` (unit) projected onto the
+/// image plane or, when looking along it, up_fallback(world_up). The visibility of the channel
+/// keeps +Z; pictures pass the model's up axis.
+Camera make_viewpoint_camera(const Vec3& eye, int width, int height, double enclosed_radius = 1.0,
+                             const Vec3& world_up = {0, 0, 1});
+
+/// The image up of a camera that looks along the unit `world_up`: the picture's up axis turned
+/// as +Z would be turned onto `world_up` (+Y for +-Z and +-X, -Z for +Y, +Z for -Y), so a view
+/// from straight above shows the model's back at the top whatever its up axis.
+Vec3 up_fallback(const Vec3& world_up);
 
 /// Unnormalized direction through the centre of pixel (column, row).
 Vec3 pixel_direction(const Camera& camera, int column, int row);

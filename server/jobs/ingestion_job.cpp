@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "common/error.h"
+#include "jobs/thumbnail_job.h"
 #include "pipeline/ingest.h"
 
 namespace vp::server {
@@ -19,6 +20,7 @@ void run_ingestion_job(std::int64_t job_id, Services& services,
                        const std::function<bool()>& stopping) {
   const auto job = services.store.find_job(job_id);
   if (!job || job->state == JobState::done || job->state == JobState::failed) return;
+  if (job->kind == "thumbnail") return run_thumbnail_job(*job, services);
   const auto started = std::chrono::steady_clock::now();
   const auto upload = services.store.job_upload(job_id);
   if (!upload) {
@@ -33,8 +35,10 @@ void run_ingestion_job(std::int64_t job_id, Services& services,
       services.store.mark_job_done(job_id);
       return;
     }
+    IngestSettings settings = services.settings.ingest;
+    if (job->up_axis) settings.up_axis = parse_up_axis(*job->up_axis);
     const ModelAnalysis analysis =
-        ingest_mesh(*upload, job->format_hint, services.settings.ingest, [&](double fraction) {
+        ingest_mesh(*upload, job->format_hint, settings, [&](double fraction) {
           if (stopping()) throw Abandoned{};
           services.store.set_job_progress(job_id, 0.95 * fraction);
         });

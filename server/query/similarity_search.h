@@ -20,6 +20,7 @@ struct Match {
   double d = 0;
   double d_vmi = 0;
   double d_saliency = 0;
+  Matrix3 rotation;  ///< turns the match onto the query (the match's sphere at R^T x lands on x)
 };
 
 struct QueryDescriptor {

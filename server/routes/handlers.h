@@ -8,6 +8,7 @@ namespace vp::server {
 Response upload_model(const RouteCall& call, Services& services);
 Response list_models(const RouteCall& call, Services& services);
 Response get_model(const RouteCall& call, Services& services);
+Response update_model(const RouteCall& call, Services& services);
 Response delete_model(const RouteCall& call, Services& services);
 Response get_descriptor(const RouteCall& call, Services& services);
 Response get_views(const RouteCall& call, Services& services);
@@ -21,6 +22,7 @@ Response get_job(const RouteCall& call, Services& services);
 Response similar_models(const RouteCall& call, Services& services);
 Response query_by_mesh(const RouteCall& call, Services& services);
 Response dissimilarity_report(const RouteCall& call, Services& services);
+Response compare_models(const RouteCall& call, Services& services);
 
 Response health(const RouteCall& call, Services& services);
 Response metrics(const RouteCall& call, Services& services);

@@ -8,6 +8,7 @@ nlohmann::json model_json(const ModelRecord& m) {
       {"id", m.id},
       {"name", m.name},
       {"format", m.format},
+      {"up", m.up_axis},
       {"created_at", m.created_at},
       {"file_size", m.file_size},
       {"content_hash", m.content_hash},

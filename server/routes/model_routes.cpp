@@ -12,6 +12,8 @@
 #include "routes/multipart.h"
 #include "routes/responses.h"
 #include "sphere/viewpoint_sphere.h"
+#include "pipeline/ingest.h"
+#include "render/up_axis.h"
 #include "store/content_hash.h"
 
 namespace vp::server {
@@ -68,6 +70,17 @@ std::string checked_name(const std::string& name) {
   return name;
 }
 
+/// An up axis sent by a client; a "+" decoded as a space (an unencoded "?up=+Y") counts as "+".
+UpAxis checked_up_axis(std::string text) {
+  if (text.size() == 2 && text[0] == ' ') text[0] = '+';
+  const auto axis = parse_up_axis(text);
+  if (!axis) {
+    throw HttpError(400, "invalid_argument",
+                    "up must be " + std::string(up_axis_choices) + ", got '" + text + "'");
+  }
+  return *axis;
+}
+
 /// The model id of a path parameter; anything that cannot be an id is simply not found.
 std::string model_id(const RouteCall& call) {
   const std::string& id = call.parameters.at(0);
@@ -118,6 +131,9 @@ Response upload_model(const RouteCall& call, Services& services) {
     name = it->second;
   }
   name = checked_name(name);
+  if (const auto up = call.target.query.find("up"); up != call.target.query.end()) {
+    (void)checked_up_axis(up->second);  // a bad axis is refused before any work
+  }
   if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
   const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
   std::string format = lowercase(call.target.query.count("format") ? call.target.query.at("format")
@@ -149,7 +165,13 @@ Response upload_model(const RouteCall& call, Services& services) {
   if (services.workers->queued() >= services.workers->capacity()) {
     throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
   }
-  const JobRecord job = services.store.create_job(id, name, hash, format, bytes);
+  // The up axis of its pictures: ?up=, else the server's --up-axis, else the format's convention.
+  const auto up_parameter = call.target.query.find("up");
+  const UpAxis up = up_parameter != call.target.query.end()
+                        ? checked_up_axis(up_parameter->second)
+                        : services.settings.ingest.up_axis.value_or(format_up_axis(format));
+  const JobRecord job =
+      services.store.create_job(id, name, hash, format, bytes, up_axis_name(up));
   if (!services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
     throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
@@ -167,6 +189,48 @@ Response list_models(const RouteCall&, Services& services) {
 
 Response get_model(const RouteCall& call, Services& services) {
   return json_response(200, model_json(existing_model(call, services)));
+}
+
+Response update_model(const RouteCall& call, Services& services) {
+  const ModelRecord model = existing_model(call, services);
+  nlohmann::json body;
+  try {
+    body = nlohmann::json::parse(call.request.body);
+  } catch (const nlohmann::json::exception&) {
+    throw HttpError(400, "invalid_argument", "the body must be a JSON object such as {\"up\":\"+Y\"}");
+  }
+  if (!body.is_object() || body.empty()) {
+    throw HttpError(400, "invalid_argument", "the body must be a JSON object with \"up\" or \"name\"");
+  }
+  for (const auto& [key, value] : body.items()) {
+    if (key != "up" && key != "name") {
+      throw HttpError(400, "invalid_argument", "unknown field '" + key + "' (up, name)");
+    }
+    if (!value.is_string()) throw HttpError(400, "invalid_argument", key + " must be a string");
+  }
+  // Everything is checked before anything is written.
+  const std::optional<UpAxis> up =
+      body.contains("up") ? std::optional(checked_up_axis(body["up"].get<std::string>()))
+                          : std::nullopt;
+  std::optional<std::string> name;
+  if (body.contains("name")) {
+    name = checked_name(body["name"].get<std::string>());
+    if (name->empty()) throw HttpError(400, "invalid_argument", "name must not be empty");
+  }
+  if (name) services.store.rename_model(model.id, *name);
+  nlohmann::json thumbnail_job = nullptr;
+  if (up && up_axis_name(*up) != model.up_axis) {
+    services.store.set_up_axis(model.id, up_axis_name(*up));
+    // The thumbnail follows in the worker pool; one pending job per model bounds the queue.
+    if (services.workers) {
+      const JobRecord job = services.store.thumbnail_job(model);
+      services.workers->submit_unbounded(job.id);
+      thumbnail_job = job.id;
+    }
+  }
+  nlohmann::json answer = model_json(existing_model(call, services));
+  answer["thumbnail_job"] = thumbnail_job;
+  return json_response(200, answer);
 }
 
 Response delete_model(const RouteCall& call, Services& services) {
@@ -200,13 +264,18 @@ Response get_descriptor(const RouteCall& call, Services& services) {
 Response get_views(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   nlohmann::json views = nlohmann::json::array();
-  for (const BestView& view : services.store.best_views(model.id)) {
+  const std::vector<BestView> stored_views = services.store.best_views(model.id);
+  for (const BestView& view : stored_views) {
     views.push_back({{"viewpoint", view.viewpoint},
                      {"position", {view.position.x, view.position.y, view.position.z}},
                      {"vmi_merged", view.vmi_merged},
                      {"ratio", view.ratio}});
   }
   nlohmann::json answer = {{"id", model.id}, {"I_VO", model.totals.I_VO}, {"views", views}};
+  // The view its pictures are taken from (thumbnail, the web viewer's first view).
+  if (const auto up = parse_up_axis(model.up_axis)) {
+    if (const auto view = picture_view(stored_views, *up)) answer["picture_view"] = view->viewpoint;
+  }
   // Models stored before tours were computed (or that no viewpoint sees) answer without them.
   const auto guided = services.store.tour(model.id, "guided");
   const auto exploratory = services.store.tour(model.id, "exploratory");
@@ -218,8 +287,14 @@ Response get_thumbnail(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   const auto png = services.store.thumbnail(model.id);
   if (!png) throw HttpError(404, "not_found", "no thumbnail for " + model.id);
-  Response response = binary_response("image/png", as_string(*png));
-  response.headers.emplace_back("Cache-Control", "max-age=86400");
+  // Revalidated on every use: a change of up axis draws it again under the same URL.
+  const std::string etag = "\"" + content_hash(*png).substr(0, 16) + "\"";
+  Response response = call.request.header("if-none-match") == etag
+                          ? binary_response("image/png", "")
+                          : binary_response("image/png", as_string(*png));
+  if (call.request.header("if-none-match") == etag) response.status = 304;
+  response.headers.emplace_back("Cache-Control", "no-cache");
+  response.headers.emplace_back("ETag", etag);
   return response;
 }
 

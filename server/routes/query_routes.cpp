@@ -16,7 +16,8 @@ nlohmann::json matches_json(const std::vector<Match>& matches) {
                    {"name", m.name},
                    {"d", m.d},
                    {"d_vmi", m.d_vmi},
-                   {"d_saliency", m.d_saliency}});
+                   {"d_saliency", m.d_saliency},
+                   {"rotation", m.rotation.m}});
   }
   return out;
 }

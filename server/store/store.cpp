@@ -9,7 +9,7 @@ namespace {
 constexpr const char* kModelColumns =
     "id, name, content_hash, format, created_at, file_size, triangles, vertices, area, "
     "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, width, "
-    "height, h_o, h_o_given_v, i_vo";
+    "height, h_o, h_o_given_v, i_vo, up_axis";
 
 ModelRecord read_model(const Statement& s) {
   ModelRecord m;
@@ -30,6 +30,7 @@ ModelRecord read_model(const Statement& s) {
   m.width = static_cast<int>(s.column_int(16));
   m.height = static_cast<int>(s.column_int(17));
   m.totals = {s.column_double(18), s.column_double(19), s.column_double(20)};
+  m.up_axis = s.column_text(21);
   return m;
 }
 
@@ -42,7 +43,7 @@ JobState parse_state(const std::string& text) {
 }
 
 constexpr const char* kJobColumns =
-    "id, model_id, name, content_hash, format_hint, state, progress, error";
+    "id, model_id, name, content_hash, format_hint, state, progress, error, kind, up_axis";
 
 JobRecord read_job(const Statement& s) {
   JobRecord j;
@@ -54,6 +55,8 @@ JobRecord read_job(const Statement& s) {
   j.state = parse_state(s.column_text(5));
   j.progress = s.column_double(6);
   if (!s.column_is_null(7)) j.error = s.column_text(7);
+  j.kind = s.column_text(8);
+  if (!s.column_is_null(9)) j.up_axis = s.column_text(9);
   return j;
 }
 
@@ -195,14 +198,45 @@ std::optional<std::vector<std::uint32_t>> Store::tour(const std::string& id,
   return path;
 }
 
+bool Store::set_up_axis(const std::string& id, const std::string& up_axis) {
+  std::lock_guard lock(mutex_);
+  db_.prepare("UPDATE models SET up_axis = ? WHERE id = ?").bind(1, up_axis).bind(2, id).run();
+  return db_.changes() > 0;
+}
+
+bool Store::rename_model(const std::string& id, const std::string& name) {
+  std::lock_guard lock(mutex_);
+  db_.prepare("UPDATE models SET name = ? WHERE id = ?").bind(1, name).bind(2, id).run();
+  return db_.changes() > 0;
+}
+
+bool Store::replace_thumbnail(const std::string& id, std::span<const std::uint8_t> png,
+                              const std::string& drawn_with) {
+  std::lock_guard lock(mutex_);
+  db_.prepare(
+         "UPDATE thumbnails SET png = ? WHERE model_id = ? AND "
+         "(SELECT up_axis FROM models WHERE id = ?) = ?")
+      .bind_blob(1, std::as_bytes(png))
+      .bind(2, id)
+      .bind(3, id)
+      .bind(4, drawn_with)
+      .run();
+  return db_.changes() > 0;
+}
+
 JobRecord Store::create_job(const std::string& model_id, const std::string& name,
                             const std::string& content_hash, const std::string& format_hint,
-                            std::span<const std::byte> upload) {
+                            std::span<const std::byte> upload, const std::string& up_axis) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(
-      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, upload) "
-      "VALUES (?, ?, ?, ?, 'pending', ?)");
+      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, upload, up_axis) "
+      "VALUES (?, ?, ?, ?, 'pending', ?, ?)");
   s.bind(1, model_id).bind(2, name).bind(3, content_hash).bind(4, format_hint).bind_blob(5, upload);
+  if (up_axis.empty()) {
+    s.bind_null(6);
+  } else {
+    s.bind(6, up_axis);
+  }
   s.run();
   JobRecord job;
   job.id = db_.last_insert_rowid();
@@ -210,6 +244,34 @@ JobRecord Store::create_job(const std::string& model_id, const std::string& name
   job.name = name;
   job.content_hash = content_hash;
   job.format_hint = format_hint;
+  if (!up_axis.empty()) job.up_axis = up_axis;
+  return job;
+}
+
+JobRecord Store::thumbnail_job(const ModelRecord& model) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  auto pending = db_.prepare(std::string("SELECT ") + kJobColumns +
+                             " FROM jobs WHERE model_id = ? AND kind = 'thumbnail' AND "
+                             "state = 'pending' ORDER BY id LIMIT 1");
+  pending.bind(1, model.id);
+  if (pending.step()) return read_job(pending);
+  db_.prepare(
+         "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, kind) "
+         "VALUES (?, ?, ?, ?, 'pending', 'thumbnail')")
+      .bind(1, model.id)
+      .bind(2, model.name)
+      .bind(3, model.content_hash)
+      .bind(4, model.format)
+      .run();
+  JobRecord job;
+  job.id = db_.last_insert_rowid();
+  job.model_id = model.id;
+  job.name = model.name;
+  job.content_hash = model.content_hash;
+  job.format_hint = model.format;
+  job.kind = "thumbnail";
+  transaction.commit();
   return job;
 }
 
@@ -224,8 +286,8 @@ std::optional<JobRecord> Store::find_job(std::int64_t id) {
 std::optional<JobRecord> Store::active_job_for_hash(const std::string& hash) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE content_hash = ? AND state IN ('pending', 'running') "
-                       "ORDER BY id LIMIT 1");
+                       " FROM jobs WHERE content_hash = ? AND kind = 'ingest' AND "
+                       "state IN ('pending', 'running') ORDER BY id LIMIT 1");
   s.bind(1, hash);
   if (!s.step()) return std::nullopt;
   return read_job(s);
@@ -234,7 +296,8 @@ std::optional<JobRecord> Store::active_job_for_hash(const std::string& hash) {
 std::optional<JobRecord> Store::last_done_job_for_model(const std::string& model_id) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE model_id = ? AND state = 'done' ORDER BY id DESC LIMIT 1");
+                       " FROM jobs WHERE model_id = ? AND kind = 'ingest' AND state = 'done' "
+                       "ORDER BY id DESC LIMIT 1");
   s.bind(1, model_id);
   if (!s.step()) return std::nullopt;
   return read_job(s);
@@ -298,7 +361,7 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
   {
     auto s = db_.prepare(std::string("INSERT INTO models (") + kModelColumns +
                          ") VALUES (?, ?, ?, ?, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'), ?, ?, ?, ?, "
-                         "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                         "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     s.bind(1, m.id).bind(2, m.name).bind(3, m.content_hash).bind(4, m.format);
     s.bind(5, m.file_size).bind(6, m.triangles).bind(7, m.vertices).bind(8, m.area);
     s.bind(9, m.input_triangles).bind(10, m.degenerate_dropped);
@@ -306,6 +369,7 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
     s.bind(15, std::int64_t{m.viewpoints}).bind(16, std::int64_t{m.width});
     s.bind(17, std::int64_t{m.height});
     s.bind(18, m.totals.H_O).bind(19, m.totals.H_O_given_V).bind(20, m.totals.I_VO);
+    s.bind(21, m.up_axis);
     s.run();
   }
   db_.prepare("INSERT INTO model_files (model_id, bytes) VALUES (?, ?)")
@@ -408,6 +472,7 @@ ModelRecord model_record(const std::string& id, const std::string& name, const s
   m.width = a.width;
   m.height = a.height;
   m.totals = a.totals;
+  m.up_axis = up_axis_name(a.up_axis);
   return m;
 }
 

@@ -32,6 +32,7 @@ struct ModelRecord {
   int width = 0;
   int height = 0;
   ChannelTotals totals;
+  std::string up_axis = "+Y";  ///< up in its pictures: "+X", "-X", "+Y", "-Y", "+Z" or "-Z"
 };
 
 struct StoredDescriptor {
@@ -52,6 +53,8 @@ struct JobRecord {
   JobState state = JobState::pending;
   double progress = 0;
   std::optional<std::string> error;
+  std::string kind = "ingest";         ///< "ingest" an upload, or draw a "thumbnail" again
+  std::optional<std::string> up_axis;  ///< ingest: the thumbnail's up axis (else the format's)
 };
 
 class Store {
@@ -78,16 +81,26 @@ class Store {
                                                       const std::string& kind);
   /// kind: "guided" or "exploratory"; the viewpoint ids in tour order.
   std::optional<std::vector<std::uint32_t>> tour(const std::string& id, const std::string& kind);
+  /// Sets a model's up axis ("+Y", ...) or name; false if there is no such model.
+  bool set_up_axis(const std::string& id, const std::string& up_axis);
+  bool rename_model(const std::string& id, const std::string& name);
+  /// Replaces the thumbnail if the model's up axis is still `drawn_with` (a later change of axis
+  /// has its own job); false when it was not replaced.
+  bool replace_thumbnail(const std::string& id, std::span<const std::uint8_t> png,
+                         const std::string& drawn_with);
 
   // Jobs.
   /// A new pending job holding the upload.
   JobRecord create_job(const std::string& model_id, const std::string& name,
                        const std::string& content_hash, const std::string& format_hint,
-                       std::span<const std::byte> upload);
+                       std::span<const std::byte> upload, const std::string& up_axis = "");
+  /// A pending job that draws a stored model's thumbnail again; an already pending one for the
+  /// model is returned instead (it reads the axis when it runs).
+  JobRecord thumbnail_job(const ModelRecord& model);
   std::optional<JobRecord> find_job(std::int64_t id);
-  /// The pending or running job for this content, if any.
+  /// The pending or running ingestion job for this content, if any.
   std::optional<JobRecord> active_job_for_hash(const std::string& hash);
-  /// The most recent finished job that produced this model.
+  /// The most recent finished ingestion job that produced this model.
   std::optional<JobRecord> last_done_job_for_model(const std::string& model_id);
   /// After a restart: running jobs become pending again; returns every pending job id, oldest
   /// first.

@@ -59,6 +59,10 @@ export async function post_json(url, body, content_type = 'application/octet-str
   return (await request('POST', url, body, content_type)).json();
 }
 
+export async function patch_json(url, body) {
+  return (await request('PATCH', url, JSON.stringify(body), 'application/json')).json();
+}
+
 /// POST a body with XMLHttpRequest so the upload progress can be shown; resolves to the parsed JSON.
 /// `on_progress(fraction)` gets 0..1 as bytes leave the browser.
 export function post_with_progress(url, body, on_progress) {

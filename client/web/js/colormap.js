@@ -58,7 +58,26 @@ export function normalize_values(values, range = value_range(values)) {
 
 /// A CSS linear-gradient of a colour map, for legends.
 export function gradient_css(map = viridis) {
+  return `linear-gradient(to right, ${gradient_stops(map).map(([offset, colour]) => `${colour} ${offset}%`).join(', ')})`;
+}
+
+/// [[offset percent, css colour]] at 11 stops: for CSS and SVG gradients alike.
+export function gradient_stops(map = viridis) {
   const stops = [];
-  for (let i = 0; i <= 10; ++i) stops.push(`${css_color(map(i / 10))} ${i * 10}%`);
-  return `linear-gradient(to right, ${stops.join(', ')})`;
+  for (let i = 0; i <= 10; ++i) stops.push([i * 10, css_color(map(i / 10))]);
+  return stops;
+}
+
+/// The same colour map run backwards (so the better end of a lower-is-better measure is bright).
+export const reversed = (map) => (t) => map(1 - t);
+
+/// Blue (negative) through near-white (0) to red (positive), for signed differences; t in 0..1
+/// with 0.5 at zero.
+export function diverging(t) {
+  const x = Math.max(0, Math.min(1, Number.isFinite(t) ? t : 0.5));
+  const blue = [0.19, 0.40, 0.74];
+  const white = [0.96, 0.96, 0.96];
+  const red = [0.75, 0.18, 0.16];
+  const [a, b, f] = x < 0.5 ? [blue, white, x / 0.5] : [white, red, (x - 0.5) / 0.5];
+  return [0, 1, 2].map((i) => a[i] + f * (b[i] - a[i]));
 }

@@ -25,8 +25,9 @@ export function viewpoint_measures(descriptor) {
   return { viewpoints, measures };
 }
 
-/// Best views [{id, position, vmi_merged, ratio}] in rank order, and the tours {guided, exploratory}
-/// as viewpoint id lists when the server gives them, from /views.
+/// Best views [{id, position, vmi_merged, ratio}] in rank order, the tours {guided, exploratory}
+/// as viewpoint id lists when the server gives them, and the viewpoint its pictures are taken from
+/// (`picture_view`, else the first best view; null when there is none), from /views.
 export function best_views_and_tours(doc) {
   const best = (doc.views || []).map((v) => ({ id: v.viewpoint, position: v.position, vmi_merged: v.vmi_merged, ratio: v.ratio }));
   const tours = {};
@@ -34,7 +35,8 @@ export function best_views_and_tours(doc) {
     const tour = doc.tours && doc.tours[name];
     if (Array.isArray(tour) && tour.length) tours[name] = tour;
   }
-  return { best, tours };
+  const opening = Number.isInteger(doc.picture_view) ? doc.picture_view : best.length ? best[0].id : null;
+  return { best, tours, opening };
 }
 
 export async function fetch_model_page_data(id) {

@@ -1,18 +1,31 @@
 // The three.js model viewer: the normalized mesh (unit sphere at the origin, as the server analyses it),
 // per-vertex colours, the viewpoint sphere of radius 3 around it, and camera flights between viewpoints.
+// Positions given to it (viewpoints, camera stops) are in the model's frame; the model stands on its
+// up axis in the viewer's world (three.js +Y up), and a mesh may be turned further (a match turned
+// onto its query by the registration's rotation).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { viridis, normalize_values, quantile_range } from './colormap.js';
+import { world_rotation } from './up_axis.js';
 
 const PLAIN_COLOR = new THREE.Color().setRGB(0.78, 0.78, 0.8, THREE.SRGBColorSpace);
 /// Half the field of view that just encloses the unit sphere seen from distance 3 (server camera).
 const VIEWPOINT_RADIUS = 3;
 const FOV_DEGREES = (2 * Math.asin(1 / VIEWPOINT_RADIUS) * 180) / Math.PI;
 
-/// A camera "up" that is never parallel to the viewing direction.
+/// A camera "up" that is never parallel to the viewing direction: world +Y, or -Z when looking
+/// straight along Y (the server's cameras do the same, so pictures and viewer agree).
 function up_for(direction) {
-  return Math.abs(direction.clone().normalize().y) > 0.99 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(0, 1, 0);
+  return Math.abs(direction.clone().normalize().y) > 0.999 ? new THREE.Vector3(0, 0, -1) : new THREE.Vector3(0, 1, 0);
 }
+
+/// A THREE.Matrix4 of a row-major 3x3 matrix.
+function matrix4_of(m) {
+  return new THREE.Matrix4().set(m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1);
+}
+
+/// How much of the view the framed model fills (1 = touching the edges).
+const FRAME_FILL = 0.9;
 
 /// The point a fraction t along the great-circle arc from a to b, with the radius interpolated.
 function arc_point(a, b, t) {
@@ -58,20 +71,30 @@ export class Viewer {
     this.headlight = new THREE.DirectionalLight(0xffffff, 1.6);
     this.camera.add(this.headlight);
     this.scene.add(this.camera);
+    // model_root stands the model on its up axis; mesh_holder turns the mesh alone.
+    this.model_root = new THREE.Group();
+    this.mesh_holder = new THREE.Group();
+    this.model_root.add(this.mesh_holder);
+    this.scene.add(this.model_root);
 
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
-    this.controls.minDistance = 1.2;
+    this.controls.minDistance = 1.05;
     this.controls.maxDistance = 30;
     this.controls.listenToKeyEvents(this.canvas);
-    this.controls.addEventListener('change', () => this.request_render());
+    this.controls.addEventListener('change', () => {
+      this.request_render();
+      if (this.on_camera_change) this.on_camera_change(this);
+    });
     this.controls.addEventListener('start', () => this.stop_animation());
 
     this.mesh = null;
+    this.sphere_visible = true;
     this.markers = null;
     this.best_markers = null;
     this.viewpoints = [];
     this.on_viewpoint_click = null;
+    this.on_camera_change = null;
     this.animation = null;
     this.render_pending = false;
     this.setup_picking();
@@ -113,7 +136,7 @@ export class Viewer {
   /// Shows an indexed geometry normalized by the server's enclosing sphere {center:[x,y,z], radius}.
   set_mesh(geometry, sphere) {
     if (this.mesh) {
-      this.scene.remove(this.mesh);
+      this.mesh_holder.remove(this.mesh);
       this.mesh.geometry.dispose();
     }
     const center = new THREE.Vector3().fromArray(sphere.center);
@@ -123,8 +146,60 @@ export class Viewer {
     geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(count * 3), 3));
     const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
     this.mesh = new THREE.Mesh(geometry, material);
-    this.scene.add(this.mesh);
+    this.mesh_holder.add(this.mesh);
     this.set_vertex_values(null);
+  }
+
+  /// Stands the model on its up axis ("+Y" ...): that axis points up in the view.
+  set_up_axis(name) {
+    this.model_root.setRotationFromMatrix(matrix4_of(world_rotation(name)));
+    this.model_root.updateMatrixWorld(true);
+    this.up_axis = name;
+    this.request_render();
+  }
+
+  /// Turns the mesh (not the viewpoint sphere) by a row-major 3x3 rotation in the model's frame.
+  set_mesh_rotation(m) {
+    // Set as a matrix, not a quaternion: a registration with mirrors allowed may reflect.
+    this.mesh_holder.matrixAutoUpdate = false;
+    this.mesh_holder.matrix.copy(matrix4_of(m));
+    this.model_root.updateMatrixWorld(true);
+    this.request_render();
+  }
+
+  /// A point of the model's frame in the viewer's world.
+  to_world(position) {
+    this.model_root.updateMatrixWorld(true);
+    return new THREE.Vector3().fromArray(position).applyMatrix4(this.model_root.matrixWorld);
+  }
+
+  /// The camera distance along the world direction `direction` (unit) at which the mesh fills the
+  /// view (FRAME_FILL of its height or width, whichever is tighter), looking at the origin.
+  framing_distance(direction, aspect = this.camera.aspect) {
+    if (!this.mesh) return VIEWPOINT_RADIUS;
+    const w = direction.clone().normalize();
+    const up = up_for(w);
+    const right = new THREE.Vector3().crossVectors(up, w).normalize();
+    const true_up = new THREE.Vector3().crossVectors(w, right);
+    const tan_v = Math.tan((FOV_DEGREES * Math.PI) / 360) * FRAME_FILL;
+    const tan_h = tan_v * aspect;
+    const position = this.mesh.geometry.attributes.position;
+    this.mesh.updateMatrixWorld(true);
+    const to_world = this.mesh.matrixWorld;
+    const p = new THREE.Vector3();
+    let distance = 0;
+    for (let i = 0; i < position.count; ++i) {
+      p.fromBufferAttribute(position, i).applyMatrix4(to_world);
+      const z = p.dot(w);
+      distance = Math.max(distance, z + Math.abs(p.dot(true_up)) / tan_v, z + Math.abs(p.dot(right)) / tan_h);
+    }
+    return Math.max(distance, 1.05);
+  }
+
+  /// Where the camera goes to look from a model-frame position with the mesh framed.
+  framed_position(position) {
+    const direction = this.to_world(position).normalize();
+    return direction.multiplyScalar(this.framing_distance(direction));
   }
 
   get vertex_count() {
@@ -151,13 +226,13 @@ export class Viewer {
   set_viewpoints(viewpoints, values, best_ids = []) {
     for (const object of [this.markers, this.best_markers]) {
       if (object) {
-        this.scene.remove(object);
+        this.model_root.remove(object);
         object.geometry.dispose();
       }
     }
     this.viewpoints = viewpoints;
     const spacing = Math.sqrt((4 * Math.PI * VIEWPOINT_RADIUS * VIEWPOINT_RADIUS) / Math.max(viewpoints.length, 1));
-    const marker_radius = Math.min(0.07, 0.16 * spacing);
+    const marker_radius = Math.min(0.05, 0.12 * spacing);
     const geometry = new THREE.SphereGeometry(marker_radius, 10, 8);
     this.markers = new THREE.InstancedMesh(geometry, new THREE.MeshBasicMaterial(), viewpoints.length);
     const matrix = new THREE.Matrix4();
@@ -165,11 +240,12 @@ export class Viewer {
       matrix.makeTranslation(viewpoint.position[0], viewpoint.position[1], viewpoint.position[2]);
       this.markers.setMatrixAt(i, matrix);
     });
-    this.scene.add(this.markers);
+    this.markers.visible = this.sphere_visible;
+    this.model_root.add(this.markers);
 
     const by_id = new Map(viewpoints.map((viewpoint, i) => [viewpoint.id, i]));
     const best = best_ids.filter((id) => by_id.has(id));
-    const ring = new THREE.TorusGeometry(marker_radius * 2.2, marker_radius * 0.35, 8, 24);
+    const ring = new THREE.TorusGeometry(marker_radius * 1.8, marker_radius * 0.22, 6, 24);
     this.best_markers = new THREE.InstancedMesh(ring, new THREE.MeshBasicMaterial({ color: 0xffffff }), Math.max(best.length, 1));
     this.best_markers.count = best.length;
     best.forEach((id, rank) => {
@@ -178,16 +254,18 @@ export class Viewer {
       matrix.compose(position, orientation, new THREE.Vector3(1, 1, 1));
       this.best_markers.setMatrixAt(rank, matrix);
     });
-    this.scene.add(this.best_markers);
+    this.best_markers.visible = this.sphere_visible;
+    this.model_root.add(this.best_markers);
     this.set_viewpoint_values(values);
   }
 
-  set_viewpoint_values(values) {
+  /// Colours the viewpoint markers by `values` over `range` through `map` (viridis unless given).
+  set_viewpoint_values(values, range = undefined, map = viridis) {
     if (!this.markers) return;
-    const normalized = normalize_values(values);
+    const normalized = normalize_values(values, range);
     const color = new THREE.Color();
     normalized.forEach((t, i) => {
-      const rgb = viridis(t);
+      const rgb = map(t);
       this.markers.setColorAt(i, color.setRGB(rgb[0], rgb[1], rgb[2], THREE.SRGBColorSpace));
     });
     if (this.markers.instanceColor) this.markers.instanceColor.needsUpdate = true;
@@ -195,6 +273,7 @@ export class Viewer {
   }
 
   set_sphere_visible(visible) {
+    this.sphere_visible = visible;
     if (this.markers) this.markers.visible = visible;
     if (this.best_markers) this.best_markers.visible = visible;
     this.request_render();
@@ -219,12 +298,13 @@ export class Viewer {
 
   /// Where viewpoint i lands on the canvas in CSS pixels (null when behind the camera): for tests and hints.
   viewpoint_screen_position(index) {
-    const p = new THREE.Vector3().fromArray(this.viewpoints[index].position).project(this.camera);
+    const p = this.to_world(this.viewpoints[index].position).project(this.camera);
     if (p.z > 1) return null;
     const rect = this.canvas.getBoundingClientRect();
     return { x: ((p.x + 1) / 2) * rect.width, y: ((1 - p.y) / 2) * rect.height };
   }
 
+  /// Puts the camera at a world position, looking at the origin.
   place_camera(position) {
     this.camera.position.copy(position);
     this.camera.up.copy(up_for(position));
@@ -232,11 +312,27 @@ export class Viewer {
     this.controls.target.set(0, 0, 0);
     this.controls.update();
     this.render();
+    if (this.on_camera_change) this.on_camera_change(this);
   }
 
-  /// Puts the camera on the ray from the origin through `position`, at `scale` times its distance.
+  /// Looks from the model-frame `position` with the mesh framed to fill the view.
+  look_from(position) {
+    this.place_camera(this.framed_position(position));
+  }
+
+  /// Puts the camera on the ray from the origin through the model-frame `position`, at `scale`
+  /// times its distance.
   place_camera_at(position, scale = 1) {
-    this.place_camera(new THREE.Vector3().fromArray(position).multiplyScalar(scale));
+    this.place_camera(this.to_world(position).multiplyScalar(scale));
+  }
+
+  /// Copies another viewer's camera (two viewers side by side turn together).
+  copy_camera(other) {
+    this.camera.position.copy(other.camera.position);
+    this.camera.up.copy(other.camera.up);
+    this.camera.quaternion.copy(other.camera.quaternion);
+    this.controls.target.copy(other.controls.target);
+    this.request_render();
   }
 
   stop_animation() {
@@ -247,11 +343,18 @@ export class Viewer {
     }
   }
 
-  /// Flies the camera through the positions ([x,y,z] each) along great circles; resolves true when
-  /// the flight completes, false when interrupted. `on_step(i)` is called on reaching position i.
-  fly_through(positions, { seconds_per_leg = 1.2, on_step = null } = {}) {
+  /// Flies the camera through model-frame positions ([x,y,z] each) along great circles, each stop
+  /// framed to fill the view (or at the position itself with framed: false); resolves true when the
+  /// flight completes, false when interrupted. `on_step(i)` is called on reaching position i.
+  fly_through(positions, { seconds_per_leg = 1.2, on_step = null, framed = true } = {}) {
+    return this.fly_through_world(positions.map((p) => (framed ? this.framed_position(p) : this.to_world(p))),
+      { seconds_per_leg, on_step });
+  }
+
+  /// The same flight through world positions (THREE.Vector3).
+  fly_through_world(world_positions, { seconds_per_leg = 1.2, on_step = null } = {}) {
     this.stop_animation();
-    const stops = [this.camera.position.clone(), ...positions.map((p) => new THREE.Vector3().fromArray(p))];
+    const stops = [this.camera.position.clone(), ...world_positions];
     return new Promise((resolve) => {
       const start = performance.now();
       const step = () => {
@@ -279,7 +382,8 @@ export class Viewer {
   /// Renders the mesh alone from a viewpoint position into a PNG data URL (for the best-views gallery).
   snapshot(position, width = 240, height = 180) {
     const camera = new THREE.PerspectiveCamera(FOV_DEGREES, width / height, 0.05, 100);
-    const p = new THREE.Vector3().fromArray(position);
+    const direction = this.to_world(position).normalize();
+    const p = direction.multiplyScalar(this.framing_distance(direction, width / height));
     camera.position.copy(p);
     camera.up.copy(up_for(p));
     camera.lookAt(0, 0, 0);

@@ -1,8 +1,9 @@
-// Library: the stored models as a grid of thumbnails, a name filter, uploads with progress, delete.
-import { get_json, delete_resource, post_with_progress, wait_for_job, model_url } from '../api.js';
-import { el, set_page, show_error, show_message, describe_error, progress_bar, format_date, format_count } from '../ui.js';
-
-export const MESH_EXTENSIONS = ['obj', 'off', 'ply', 'stl', 'gltf', 'glb'];
+// Library: the stored models as a grid of thumbnails, a name filter, the upload queue (files picked
+// here or dropped anywhere on the page), delete.
+import { get_json, delete_resource, model_url } from '../api.js';
+import { el, set_page, show_error, show_message, format_date, format_count } from '../ui.js';
+import { upload_queue, summarize, MESH_EXTENSIONS, ACTIVE_STATES } from '../upload_queue.js';
+import { UP_AXES } from '../up_axis.js';
 
 /// The list of models from GET /api/models.
 export async function fetch_models() {
@@ -10,23 +11,12 @@ export async function fetch_models() {
   return Array.isArray(doc) ? doc : doc.models || [];
 }
 
-/// Why a file cannot be uploaded before sending it, or null when it may be.
-export function rejection_reason(file) {
-  const extension = extension_of(file);
-  if (!file.name.includes('.') || !MESH_EXTENSIONS.includes(extension)) {
-    return `not a mesh file: the server reads ${MESH_EXTENSIONS.map((e) => e.toUpperCase()).join(', ')}`;
-  }
-  if (file.size === 0) return 'the file is empty';
-  return null;
-}
-
-export const extension_of = (file) => (file.name.split('.').pop() || '').toLowerCase();
-
-export const model_name_of = (file) => file.name.replace(/\.[^.]+$/, '') || file.name;
+/// The thumbnail URL of a model; the up axis in it makes a change of axis a new picture at once.
+export const thumbnail_url = (model) => `${model_url(model.id, 'thumbnail.png')}${model.up ? `?up=${encodeURIComponent(model.up)}` : ''}`;
 
 function model_card(model, on_deleted) {
   const link = el('a', { class: 'card-link', href: `#/model/${encodeURIComponent(model.id)}` },
-    el('img', { class: 'thumbnail', src: model_url(model.id, 'thumbnail.png'), alt: `Best view of ${model.name}`, loading: 'lazy', width: '256', height: '256' }),
+    el('img', { class: 'thumbnail', src: thumbnail_url(model), alt: `Best view of ${model.name}`, loading: 'lazy', width: '256', height: '256' }),
     el('span', { class: 'card-title' }, model.name));
   const remove = el('button', { class: 'button-small button-danger', type: 'button' }, 'Delete');
   let armed = false;
@@ -53,67 +43,97 @@ function model_card(model, on_deleted) {
       show_error(err, `Cannot delete ${model.name}`);
     }
   });
-  return el('li', { class: 'card', dataset: { modelId: model.id, name: model.name } },
+  return el('li', { class: 'card', dataset: { modelId: model.id, name: model.name, up: model.up || '' } },
     link,
     el('dl', { class: 'card-facts' },
       el('dt', {}, 'Triangles'), el('dd', { class: 'triangles' }, format_count(model.mesh ? model.mesh.triangles : undefined)),
+      el('dt', {}, 'Up'), el('dd', { class: 'up' }, model.up || '–'),
       el('dt', {}, 'Added'), el('dd', {}, format_date(model.created_at))),
     remove);
 }
 
-/// Uploads one file, then follows its ingestion job; the row shows both progress bars' states.
-async function upload_one(file, list, on_stored) {
-  const row = el('li', { class: 'upload', dataset: { file: file.name } }, el('span', { class: 'upload-name' }, file.name));
-  list.append(row);
-  const status = el('span', { class: 'upload-status', role: 'status' });
-  const reason = rejection_reason(file);
-  if (reason) {
-    row.classList.add('upload-rejected');
+const STATE_WORDS = {
+  queued: 'Waiting to upload',
+  uploading: 'Uploading',
+  waiting: 'Waiting to be analysed',
+  analysing: 'Analysing',
+  stored: 'Stored',
+  duplicate: 'Already in the library',
+  rejected: 'Rejected',
+  interrupted: 'Not sent',
+};
+
+/// One row of the queue: name, a bar while active, the outcome when done.
+function upload_row(item) {
+  const active = ACTIVE_STATES.includes(item.state);
+  const status = el('span', { class: 'upload-status', role: 'status' }, STATE_WORDS[item.state] || item.state);
+  if (item.state === 'stored' && item.id) {
+    status.append(' · ', el('a', { href: `#/model/${encodeURIComponent(item.id)}` }, 'Open'));
+  } else if (item.state === 'duplicate') {
+    status.replaceChildren(`Already in the library${item.existing_name ? ` as “${item.existing_name}”` : ''} · `,
+      el('a', { href: `#/model/${encodeURIComponent(item.id)}` }, 'Open'));
+  } else if (item.state === 'rejected' || item.state === 'interrupted') {
+    status.replaceChildren(`Rejected: ${item.plain || 'the server refused the file.'}`,
+      item.code ? el('span', { class: 'upload-code' }, ` (server code: ${item.code})`) : '');
+  }
+  const row = el('li', { class: `upload upload-${item.state}`, dataset: { file: item.name, state: item.state } },
+    el('span', { class: 'upload-name', title: item.name }, item.name));
+  if (active) {
+    const bar = el('progress', { max: '1', value: String(item.progress || 0), 'aria-label': `${STATE_WORDS[item.state]} ${item.name}` });
+    if (item.state === 'queued' || item.state === 'waiting') bar.removeAttribute('value');
+    row.append(el('div', { class: 'progress' }, bar), status);
+  } else {
     row.append(status);
-    status.textContent = `Rejected: ${reason}`;
-    return;
   }
-  const bar = progress_bar('Uploading');
-  row.append(bar.root, status);
-  try {
-    const url = `/api/models?name=${encodeURIComponent(model_name_of(file))}&format=${extension_of(file)}`;
-    const accepted = await post_with_progress(url, file, (fraction) => bar.set(fraction));
-    bar.label('Analysing');
-    bar.set(0);
-    // A file already stored answers at once with its model (and the job that made it, if any).
-    if (accepted.job !== undefined && accepted.job !== null) {
-      await wait_for_job(accepted.job, (fraction, job) => {
-        bar.set(fraction);
-        bar.label(job.state === 'pending' ? 'Waiting to analyse' : 'Analysing');
-      });
-    }
-    bar.set(1);
-    bar.label('Stored');
-    row.classList.add('upload-done');
-    status.replaceChildren(el('a', { href: `#/model/${encodeURIComponent(accepted.id)}` }, 'Open'));
-    on_stored();
-  } catch (err) {
-    row.classList.add('upload-rejected');
-    bar.root.remove();
-    status.textContent = `Rejected: ${describe_error(err)}`;
+  if (item.detail && (item.state === 'rejected')) {
+    row.append(el('details', { class: 'upload-detail' }, el('summary', {}, 'What the server said'), el('code', {}, item.detail)));
   }
+  return row;
+}
+
+/// The queue's panel (summary of the last batch and every row), redrawn on each change.
+function queue_panel() {
+  const summary = el('p', { class: 'upload-summary', id: 'upload-summary', 'aria-live': 'polite' });
+  const list = el('ul', { class: 'uploads', id: 'uploads' });
+  const clear = el('button', { type: 'button', class: 'button-small', id: 'uploads-clear' }, 'Clear finished');
+  clear.addEventListener('click', () => upload_queue.clear_finished());
+  const root = el('div', { class: 'upload-queue' }, el('div', { class: 'upload-queue-head' }, summary, clear), list);
+  const draw = () => {
+    const items = upload_queue.items;
+    root.hidden = items.length === 0;
+    const batch = upload_queue.last_batch();
+    const all = summarize(items);
+    const last = batch ? summarize(upload_queue.batch_items(batch)) : null;
+    summary.textContent = last && last.total !== all.total ? `Last batch, ${last.text}. All uploads, ${all.text}.` : `${all.text}.`;
+    summary.dataset.active = String(all.active);
+    clear.hidden = all.active === all.total;
+    list.replaceChildren(...items.map(upload_row));
+  };
+  draw();
+  return { root, draw };
 }
 
 export function show_library() {
   const filter = el('input', { type: 'search', id: 'library-filter', placeholder: 'Filter by name', 'aria-label': 'Filter models by name' });
   const grid = el('ul', { class: 'card-grid', id: 'library-grid', 'aria-live': 'polite' });
   const empty = el('p', { class: 'empty', hidden: true }, 'No models yet: upload a mesh to start.');
+  const count = el('span', { class: 'library-count', id: 'library-count' });
   const picker = el('input', { type: 'file', id: 'upload-input', multiple: true, accept: MESH_EXTENSIONS.map((e) => '.' + e).join(','), class: 'visually-hidden' });
-  const uploads = el('ul', { class: 'uploads', id: 'uploads' });
+  const up_select = el('select', { id: 'upload-up', 'aria-label': 'Up axis of the files to upload' },
+    el('option', { value: '' }, 'format’s convention'), UP_AXES.map((axis) => el('option', { value: axis }, axis)));
   const drop = el('div', { class: 'drop-zone', id: 'drop-zone' },
-    el('p', {}, 'Drop mesh files here (OBJ, OFF, PLY, STL, glTF, GLB), or'),
-    el('label', { for: 'upload-input', class: 'button' }, 'Choose files…'), picker);
+    el('p', {}, 'Drop mesh files anywhere on the page (OBJ, OFF, PLY, STL, glTF, GLB), or'),
+    el('label', { for: 'upload-input', class: 'button button-primary' }, 'Choose files…'), picker,
+    el('p', { class: 'drop-options' }, el('label', { for: 'upload-up' }, 'Up axis: '), up_select,
+      el('span', { class: 'hint' }, ' (STL is +Z up, the other formats +Y, unless you choose)')));
+  const queue = queue_panel();
 
   let models = [];
   const render = () => {
     const needle = filter.value.trim().toLowerCase();
     const shown = models.filter((m) => !needle || String(m.name).toLowerCase().includes(needle));
     grid.replaceChildren(...shown.map((m) => model_card(m, refresh)));
+    count.textContent = needle ? `${shown.length} of ${models.length} models` : `${models.length} model${models.length === 1 ? '' : 's'}`;
     empty.hidden = models.length > 0;
     empty.textContent = 'No models yet: upload a mesh to start.';
     if (models.length > 0 && shown.length === 0) {
@@ -121,40 +141,43 @@ export function show_library() {
       empty.textContent = `No model name contains “${filter.value.trim()}”.`;
     }
   };
+  let disposed = false;
   async function refresh() {
     try {
-      models = await fetch_models();
+      const fresh = await fetch_models();
+      if (disposed) return;
+      models = fresh;
       render();
     } catch (err) {
-      show_error(err, 'Cannot list the models');
+      if (!disposed) show_error(err, 'Cannot list the models');
     }
   }
-  const upload_files = async (files) => {
-    for (const file of files) await upload_one(file, uploads, refresh);
-  };
 
   filter.addEventListener('input', render);
   picker.addEventListener('change', () => {
     const files = [...picker.files];
     picker.value = '';
-    upload_files(files);
+    upload_queue.add(files, up_select.value || null);
   });
-  drop.addEventListener('dragover', (event) => {
-    event.preventDefault();
-    drop.classList.add('drop-active');
-  });
+  // Drops anywhere are taken by main.js; the zone only shows that it is a target.
+  drop.addEventListener('dragover', () => drop.classList.add('drop-active'));
   drop.addEventListener('dragleave', () => drop.classList.remove('drop-active'));
-  drop.addEventListener('drop', (event) => {
-    event.preventDefault();
-    drop.classList.remove('drop-active');
-    upload_files([...event.dataTransfer.files]);
-  });
+  drop.addEventListener('drop', () => drop.classList.remove('drop-active'));
 
   set_page('Library',
-    el('section', { class: 'upload-section', 'aria-label': 'Upload' }, drop, uploads),
+    el('section', { class: 'upload-section', 'aria-label': 'Upload' }, drop, queue.root),
     el('section', { 'aria-label': 'Models' },
-      el('div', { class: 'toolbar' }, filter),
+      el('div', { class: 'toolbar' }, filter, count),
       empty, grid));
+  const unsubscribe = upload_queue.subscribe(queue.draw);
+  const unsubscribe_stored = upload_queue.on_stored(() => refresh());
+  document.body.dataset.uploadUp = '';
+  up_select.addEventListener('change', () => { document.body.dataset.uploadUp = up_select.value; });
   refresh();
-  return null;
+  return () => {
+    disposed = true;
+    unsubscribe();
+    unsubscribe_stored();
+    delete document.body.dataset.uploadUp;
+  };
 }

@@ -1,75 +1,135 @@
-// Search: a query mesh (uploaded, or a stored model) → models ranked by the combined distance D.
+// Search: a query mesh (a stored model, or a file) → models ranked by the combined distance D, each
+// with a "why similar" view. The URL holds the stored query and k (#/search/ID?k=5), so the page
+// reads the same after a reload or from a link.
 import { get_json, post_with_progress, model_url } from '../api.js';
-import { el, set_page, show_error, progress_bar, format_number } from '../ui.js';
-import { fetch_models, rejection_reason, extension_of, MESH_EXTENSIONS } from './library.js';
+import { el, set_page, progress_bar, format_number, describe_error } from '../ui.js';
+import { fetch_models, thumbnail_url } from './library.js';
+import { check_file, extension_of, MESH_EXTENSIONS, upload_queue, plain_reason } from '../upload_queue.js';
+import { info_button } from '../popover.js';
+import { format_hash } from '../hash_route.js';
 
+const DEFAULT_K = 10;
 const results_of = (doc) => (Array.isArray(doc) ? doc : doc.results || []);
 
-function results_table(results, query_label) {
+/// k from text: an integer in 1..100, else the default.
+export function parse_k(text) {
+  const k = Number.parseInt(text, 10);
+  return Number.isInteger(k) && k >= 1 ? Math.min(100, k) : DEFAULT_K;
+}
+
+/// The bar drawn in a distance cell: the share of the largest distance shown.
+function distance_cell(value, largest) {
+  const share = largest > 0 && Number.isFinite(value) ? Math.max(0.02, value / largest) : 0;
+  return el('td', { class: 'num distance' },
+    el('span', { class: 'distance-bar', style: `width: ${(share * 100).toFixed(1)}%`, 'aria-hidden': 'true' }),
+    el('span', { class: 'distance-value' }, format_number(value)));
+}
+
+function results_table(results, query_label, query_id) {
   if (results.length === 0) return el('p', { class: 'empty' }, 'No stored model to compare with.');
-  return el('div', { class: 'table-scroll' }, el('table', { class: 'results', id: 'search-results' },
-    el('caption', {}, `Models most similar to ${query_label}, most similar first`),
-    el('thead', {}, el('tr', {},
-      ['Rank', 'Model', 'D', 'D_VMI', 'D_saliency'].map((h) => el('th', { scope: 'col' }, h)))),
+  const largest = Math.max(...results.map((r) => r.d).filter(Number.isFinite), 0);
+  const header = (label, key) => el('th', { scope: 'col' }, label, key ? info_button(key) : '');
+  return el('div', { class: 'table-scroll' }, el('table', { class: 'results', id: 'search-results', dataset: { k: results.length } },
+    el('caption', {}, `${results.length} model${results.length === 1 ? '' : 's'} most similar to ${query_label}, most similar first (lower D is more similar)`),
+    el('thead', {}, el('tr', {}, header('Rank'), header('Model'), header('D', 'd'), header('D_VMI', 'd_vmi'),
+      header('D_saliency', 'd_saliency'), header('Why similar'))),
     el('tbody', {}, results.map((r, i) => el('tr', { dataset: { modelId: r.id } },
       el('td', {}, i + 1),
       el('td', {}, el('a', { href: `#/model/${encodeURIComponent(r.id)}`, class: 'result-link' },
-        el('img', { src: model_url(r.id, 'thumbnail.png'), alt: '', width: '64', height: '64', loading: 'lazy' }),
+        el('img', { src: thumbnail_url(r), alt: '', width: '64', height: '64', loading: 'lazy' }),
         el('span', { class: 'result-name' }, r.name))),
-      el('td', { class: 'num' }, format_number(r.d)),
+      distance_cell(r.d, largest),
       el('td', { class: 'num' }, format_number(r.d_vmi)),
-      el('td', { class: 'num' }, format_number(r.d_saliency)))))));
+      el('td', { class: 'num' }, format_number(r.d_saliency)),
+      el('td', {}, query_id
+        ? el('a', { href: `#/compare/${encodeURIComponent(query_id)}/${encodeURIComponent(r.id)}`, class: 'why-link' }, 'Compare')
+        : el('span', { class: 'hint' }, '–'))))))));
 }
 
-export function show_search(stored_id) {
-  const k_input = el('input', { type: 'number', id: 'search-k', min: '1', max: '100', value: '10', class: 'narrow' });
+export function show_search(stored_id, params = {}) {
+  const k_input = el('input', { type: 'number', id: 'search-k', min: '1', max: '100', value: String(parse_k(params.k)), class: 'narrow' });
   const stored_select = el('select', { id: 'search-stored' }, el('option', { value: '' }, 'Choose a stored model…'));
-  const stored_button = el('button', { type: 'button', id: 'search-stored-go' }, 'Find similar');
+  const stored_button = el('button', { type: 'button', id: 'search-stored-go', class: 'button-primary' }, 'Find similar');
   const file_input = el('input', { type: 'file', id: 'search-file', accept: MESH_EXTENSIONS.map((e) => '.' + e).join(',') });
   const progress_box = el('div', { class: 'search-progress' });
   const output = el('div', { id: 'search-output', 'aria-live': 'polite' });
-  const k = () => Math.max(1, Math.min(100, Number.parseInt(k_input.value, 10) || 10));
+  const k = () => parse_k(k_input.value);
+  let last_file = null;
+  let search_number = 0;
+
+  /// Shows one error in the results area (and nowhere else).
+  const show_failure = (prefix, err) => {
+    const reason = err.code && err.code.startsWith('client_') ? err : plain_reason(err);
+    output.replaceChildren(el('p', { class: 'search-error', role: 'alert', id: 'search-error' },
+      `${prefix}: ${reason.plain || describe_error(err)}`, reason.code ? ` (server code: ${reason.code})` : ''));
+  };
 
   async function run_stored(id) {
-    const label = stored_select.selectedOptions[0] ? stored_select.selectedOptions[0].textContent : id;
+    const this_search = ++search_number;
+    const label = stored_select.selectedOptions[0] && stored_select.value === id ? stored_select.selectedOptions[0].textContent : id;
+    progress_box.replaceChildren();
     output.replaceChildren(el('p', { class: 'working' }, 'Searching…'));
     try {
       const doc = await get_json(`${model_url(id, 'similar')}?k=${k()}`);
-      output.replaceChildren(results_table(results_of(doc), label));
+      if (this_search !== search_number) return;
+      output.replaceChildren(results_table(results_of(doc), label, id));
     } catch (err) {
-      output.replaceChildren();
-      show_error(err, 'Search failed');
+      if (this_search === search_number) show_failure('Search failed', err);
     }
   }
 
   async function run_upload(file) {
-    const reason = rejection_reason(file);
-    if (reason) {
-      output.replaceChildren(el('p', { class: 'upload-rejected' }, `Rejected ${file.name}: ${reason}`));
+    const this_search = ++search_number;
+    last_file = file;
+    // The results are the file's: the stored-model choice and the URL no longer describe them.
+    stored_select.value = '';
+    if (location.hash !== '#/search') history.replaceState(history.state, '', '#/search');
+    const refusal = check_file(file);
+    if (refusal) {
+      progress_box.replaceChildren();
+      output.replaceChildren(el('p', { class: 'search-error', role: 'alert', id: 'search-error' }, `Rejected ${file.name}: ${refusal.plain}`));
       return;
     }
     const bar = progress_bar(`Uploading ${file.name}`);
     progress_box.replaceChildren(bar.root);
     output.replaceChildren();
     try {
-      const doc = await post_with_progress(`/api/query?k=${k()}&format=${extension_of(file)}`, file, (fraction) => {
+      const doc = await post_with_progress(`/api/query?k=${k()}&format=${extension_of(file.name)}`, file, (fraction) => {
         bar.set(fraction);
         if (fraction >= 1) {
           bar.label(`Analysing ${file.name} and comparing`);
           bar.indeterminate();
         }
       });
+      if (this_search !== search_number) return;
       progress_box.replaceChildren();
-      output.replaceChildren(results_table(results_of(doc), file.name));
+      const add = el('button', { type: 'button', id: 'search-add-file', class: 'button-small' }, 'Add it to the library');
+      add.addEventListener('click', () => {
+        upload_queue.add([file]);
+        add.replaceWith(el('span', { class: 'hint' }, 'Added to the upload queue: once stored, search by it to compare its matches.'));
+      });
+      output.replaceChildren(results_table(results_of(doc), file.name, null),
+        el('p', { class: 'hint' }, `${file.name} is not stored, so its matches cannot be compared side by side. `, add));
     } catch (err) {
+      if (this_search !== search_number) return;
       progress_box.replaceChildren();
-      output.replaceChildren(el('p', { class: 'upload-rejected' }, `Query failed: ${err.message}`));
-      show_error(err, 'Query failed');
+      show_failure('Query failed', err);
     }
   }
 
-  stored_button.addEventListener('click', () => {
-    if (stored_select.value) location.hash = `#/search/${encodeURIComponent(stored_select.value)}`;
+  const go_stored = () => {
+    if (!stored_select.value) return;
+    const target = format_hash(`/search/${encodeURIComponent(stored_select.value)}`, { k: k() });
+    if (location.hash === target) run_stored(stored_select.value);
+    else location.hash = target;
+  };
+  stored_button.addEventListener('click', go_stored);
+  k_input.addEventListener('change', () => {
+    k_input.value = String(k());
+    // The shown results follow the number asked for.
+    if (stored_id && stored_select.value === stored_id) history.replaceState(history.state, '', format_hash(`/search/${encodeURIComponent(stored_id)}`, { k: k() }));
+    if (stored_select.value && stored_select.value === stored_id) run_stored(stored_id);
+    else if (last_file && !stored_select.value) run_upload(last_file);
   });
   file_input.addEventListener('change', () => {
     if (file_input.files[0]) run_upload(file_input.files[0]);
@@ -87,17 +147,34 @@ export function show_search(stored_id) {
         el('label', { for: 'search-file' }, 'Query mesh (not stored)'), file_input, progress_box)),
     output);
 
+  let disposed = false;
+  const fill_models = async () => {
+    const models = await fetch_models();
+    if (disposed) return;
+    const chosen = stored_select.value || stored_id || '';
+    stored_select.replaceChildren(el('option', { value: '' }, 'Choose a stored model…'),
+      ...models.map((m) => el('option', { value: m.id }, m.name)));
+    stored_select.value = models.some((m) => m.id === chosen) ? chosen : '';
+    return models;
+  };
+  // New models (uploads finishing anywhere) join the choice without a reload.
+  const unsubscribe = upload_queue.on_stored(() => { fill_models().catch(() => {}); });
   (async () => {
     try {
-      const models = await fetch_models();
-      stored_select.append(...models.map((m) => el('option', { value: m.id }, m.name)));
+      const models = await fill_models();
       if (stored_id) {
-        stored_select.value = stored_id;
+        if (!models.some((m) => m.id === stored_id)) {
+          output.replaceChildren(el('p', { class: 'search-error', role: 'alert', id: 'search-error' }, `There is no stored model ${stored_id}.`));
+          return;
+        }
         run_stored(stored_id);
       }
     } catch (err) {
-      show_error(err, 'Cannot list the models');
+      show_failure('Cannot list the models', err);
     }
   })();
-  return null;
+  return () => {
+    disposed = true;
+    unsubscribe();
+  };
 }
