@@ -32,7 +32,7 @@ export function heat_map(labels, matrix, { title, measure_label, on_pair = null,
   const left = Math.ceil(longest + 14);
   // Column labels run up at 60°: their height is the label's length times sin(60°).
   const top = Math.ceil(34 + longest * Math.sin(Math.PI / 3) + 8);
-  const scale_height = 58;
+  const scale_height = 62;
   const width = Math.max(left + n * cell + Math.ceil(longest * 0.5) + 12, 360);
   const height = top + n * cell + scale_height;
   const range = off_diagonal_range(matrix);
@@ -83,16 +83,15 @@ export function heat_map(labels, matrix, { title, measure_label, on_pair = null,
   }
   // The colour scale: a gradient bar from the smallest to the largest off-diagonal value.
   const gradient_id = `heatmap-scale-${Math.random().toString(36).slice(2, 8)}`;
-  const bar_width = Math.min(300, width - 16);
-  const bar_y = top + n * cell + 18;
+  const bar_width = Math.min(360, width - 16);
+  const bar_y = top + n * cell + 12;
   map.append(svg('defs', {}, svg('linearGradient', { id: gradient_id },
     ...gradient_stops(HEATMAP_MAP).map(([offset, colour]) => svg('stop', { offset: `${offset}%`, 'stop-color': colour })))));
   map.append(svg('rect', { x: 8, y: bar_y, width: bar_width, height: 10, fill: `url(#${gradient_id})`, class: 'heatmap-scale' }));
-  map.append(svg('text', { x: 8, y: bar_y + 24, class: 'heatmap-label heatmap-scale-low' }, format_number(range.min, 3)));
-  map.append(svg('text', { x: 8 + bar_width, y: bar_y + 24, 'text-anchor': 'end', class: 'heatmap-label heatmap-scale-high' }, format_number(range.max, 3)));
-  map.append(svg('text', { x: 8 + bar_width / 2, y: bar_y + 24, 'text-anchor': 'middle', class: 'heatmap-label' },
-    `${measure_label}: ${sense} (bright)`));
-  map.append(svg('text', { x: 8, y: bar_y - 5, class: 'heatmap-label' }, 'grey diagonal: a model with itself'));
+  map.append(svg('text', { x: 8, y: bar_y + 23, class: 'heatmap-label heatmap-scale-low' }, `${format_number(range.min, 3)} more similar`));
+  map.append(svg('text', { x: 8 + bar_width, y: bar_y + 23, 'text-anchor': 'end', class: 'heatmap-label heatmap-scale-high' }, `less similar ${format_number(range.max, 3)}`));
+  map.append(svg('text', { x: 8, y: bar_y + 39, class: 'heatmap-label' },
+    `${measure_label}, ${sense}; grey diagonal: each model with itself`));
 
   // Arrow keys move between cells (one tab stop for the whole grid).
   map.addEventListener('keydown', (event) => {

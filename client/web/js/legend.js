@@ -18,7 +18,7 @@ export function measure_legend(id) {
     el('span', { class: 'legend-head' }, title, info), bar, low, high, sense);
   return {
     root,
-    show(key, range, { clipped = false, map = viridis, better_is_bright = true } = {}) {
+    show(key, range, { clipped = false, map = viridis, better_is_bright = true, title: own_title = null, sense: own_sense = null } = {}) {
       const measure = MEASURES[key] || { name: key, symbol: '' };
       title.textContent = `${measure.name}${measure.symbol ? ` ${measure.symbol}` : ''}`;
       info.replaceChildren(MEASURES[key] ? info_button(key) : '');
@@ -33,6 +33,11 @@ export function measure_legend(id) {
         sense.classList.toggle('legend-sense-low', better_low);
       } else {
         sense.textContent = '';
+      }
+      if (own_title) title.textContent = own_title;
+      if (own_sense) {
+        sense.textContent = own_sense;
+        sense.classList.remove('legend-sense-low');
       }
       root.title = clipped ? 'Colours span the 2% to 98% quantiles of the values' : 'Colours span all values';
       root.hidden = false;

@@ -24,6 +24,16 @@ export function el(tag, attributes = {}, ...children) {
   return node;
 }
 
+/// Text that may wrap after "_", "-", "." and "/" (file names) rather than in the middle of a word.
+export function breakable(text) {
+  const parts = [];
+  for (const piece of String(text).split(/(?<=[_\-./])/)) {
+    if (parts.length) parts.push(document.createElement('wbr'));
+    parts.push(piece);
+  }
+  return parts;
+}
+
 /// Shows a message in the page-wide message area; errors stay until dismissed.
 export function show_message(text, kind = 'error') {
   const box = document.getElementById('messages');

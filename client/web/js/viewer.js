@@ -12,6 +12,7 @@ const PLAIN_COLOR = new THREE.Color().setRGB(0.78, 0.78, 0.8, THREE.SRGBColorSpa
 /// Half the field of view that just encloses the unit sphere seen from distance 3 (server camera).
 const VIEWPOINT_RADIUS = 3;
 const FOV_DEGREES = (2 * Math.asin(1 / VIEWPOINT_RADIUS) * 180) / Math.PI;
+const SPHERE_VIEW_DISTANCE = 3.2 * VIEWPOINT_RADIUS;
 
 /// A camera "up" that is never parallel to the viewing direction: world +Y, or -Z when looking
 /// straight along Y (the server's cameras do the same, so pictures and viewer agree).
@@ -26,6 +27,8 @@ function matrix4_of(m) {
 
 /// How much of the view the framed model fills (1 = touching the edges).
 const FRAME_FILL = 0.9;
+/// Markers nearer the camera than this are not drawn (they would fill the view).
+const MARKER_CLEARANCE = 1.2;
 
 /// The point a fraction t along the great-circle arc from a to b, with the radius interpolated.
 function arc_point(a, b, t) {
@@ -48,8 +51,8 @@ function arc_point(a, b, t) {
   return direction.normalize().multiplyScalar(ra + (rb - ra) * t);
 }
 
-/// Where the camera starts: far enough to see the whole viewpoint sphere with the server's field of view.
-export const HOME_POSITION = [0, 2.6, 7.6];
+/// Far enough to see the whole viewpoint sphere (radius 3, markers included) with the server's field
+/// of view: sin(half angle) = 1/3, so 3.2 * 3.
 
 const ease = (t) => (t < 0.5 ? 2 * t * t : 1 - 2 * (1 - t) * (1 - t));
 
@@ -66,7 +69,7 @@ export class Viewer {
 
     this.scene = new THREE.Scene();
     this.camera = new THREE.PerspectiveCamera(FOV_DEGREES, 1, 0.05, 100);
-    this.camera.position.fromArray(HOME_POSITION);
+    this.camera.position.set(0, 0, SPHERE_VIEW_DISTANCE);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.1));
     this.headlight = new THREE.DirectionalLight(0xffffff, 1.6);
     this.camera.add(this.headlight);
@@ -91,6 +94,8 @@ export class Viewer {
     this.mesh = null;
     this.sphere_visible = true;
     this.markers = null;
+    this.best_ring_matrices = [];
+    this.marker_camera = null;
     this.best_markers = null;
     this.viewpoints = [];
     this.on_viewpoint_click = null;
@@ -130,7 +135,33 @@ export class Viewer {
   }
 
   render() {
+    this.hide_markers_near_camera();
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /// Markers the camera is about to pass through would cover the view: those nearer than
+  /// MARKER_CLEARANCE are drawn at zero size until the camera moves away.
+  hide_markers_near_camera() {
+    if (!this.markers || !this.markers.visible) return;
+    const camera = this.camera.position;
+    if (this.marker_camera && this.marker_camera.equals(camera)) return;
+    this.marker_camera = camera.clone();
+    this.model_root.updateMatrixWorld(true);
+    // The markers live in the model's frame: bring the camera there once.
+    const local_camera = camera.clone().applyMatrix4(this.model_root.matrixWorld.clone().invert());
+    const matrix = new THREE.Matrix4();
+    const zero = new THREE.Matrix4().makeScale(0, 0, 0);
+    const point = new THREE.Vector3();
+    const near = (position) => point.fromArray(position).distanceTo(local_camera) < MARKER_CLEARANCE;
+    this.viewpoints.forEach((viewpoint, i) => {
+      if (near(viewpoint.position)) this.markers.setMatrixAt(i, zero);
+      else this.markers.setMatrixAt(i, matrix.makeTranslation(...viewpoint.position));
+    });
+    this.markers.instanceMatrix.needsUpdate = true;
+    this.best_ring_matrices.forEach(({ position, matrix: ring }, rank) => {
+      this.best_markers.setMatrixAt(rank, near(position) ? zero : ring);
+    });
+    this.best_markers.instanceMatrix.needsUpdate = true;
   }
 
   /// Shows an indexed geometry normalized by the server's enclosing sphere {center:[x,y,z], radius}.
@@ -248,12 +279,14 @@ export class Viewer {
     const ring = new THREE.TorusGeometry(marker_radius * 1.8, marker_radius * 0.22, 6, 24);
     this.best_markers = new THREE.InstancedMesh(ring, new THREE.MeshBasicMaterial({ color: 0xffffff }), Math.max(best.length, 1));
     this.best_markers.count = best.length;
-    best.forEach((id, rank) => {
+    this.best_ring_matrices = best.map((id, rank) => {
       const position = new THREE.Vector3().fromArray(viewpoints[by_id.get(id)].position);
       const orientation = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), position.clone().normalize());
-      matrix.compose(position, orientation, new THREE.Vector3(1, 1, 1));
-      this.best_markers.setMatrixAt(rank, matrix);
+      const ring = new THREE.Matrix4().compose(position, orientation, new THREE.Vector3(1, 1, 1));
+      this.best_markers.setMatrixAt(rank, ring);
+      return { position: viewpoints[by_id.get(id)].position, matrix: ring };
     });
+    this.marker_camera = null;
     this.best_markers.visible = this.sphere_visible;
     this.model_root.add(this.best_markers);
     this.set_viewpoint_values(values);
@@ -274,6 +307,7 @@ export class Viewer {
 
   set_sphere_visible(visible) {
     this.sphere_visible = visible;
+    this.marker_camera = null;
     if (this.markers) this.markers.visible = visible;
     if (this.best_markers) this.best_markers.visible = visible;
     this.request_render();
@@ -420,4 +454,4 @@ export class Viewer {
   }
 }
 
-export { VIEWPOINT_RADIUS, FOV_DEGREES };
+export { VIEWPOINT_RADIUS, FOV_DEGREES, SPHERE_VIEW_DISTANCE };

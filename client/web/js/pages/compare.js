@@ -102,10 +102,8 @@ export function show_compare(query_id, match_id) {
       panel('query', `Query: ${query.model.name}`, s.query, same_scale, name, { map }),
       panel('match', `Match turned onto the query: ${match.model.name}`, s.match_aligned, same_scale, name, { map }),
       panel('difference', 'Difference, query − turned match', s.difference, { range: { min: -largest, max: largest }, map: diverging },
-        distance_key(name), { map: diverging, better_is_bright: false }));
-    // The difference legend is about a difference, not the distance itself.
-    const difference_legend = plots.querySelector('[data-panel="difference"] .legend-title');
-    if (difference_legend) difference_legend.textContent = 'Query − turned match (white: the same)';
+        distance_key(name), { map: diverging, title: `Query − turned match, ${MEASURES[name] ? MEASURES[name].symbol : name}`,
+          sense: 'white: the same · red: the query’s is higher · blue: the match’s is higher' }));
     const total = norm(s.difference);
     const reported = comparison[distance_key(name)];
     differences.replaceChildren(

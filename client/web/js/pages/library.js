@@ -1,7 +1,7 @@
 // Library: the stored models as a grid of thumbnails, a name filter, the upload queue (files picked
 // here or dropped anywhere on the page), delete.
 import { get_json, delete_resource, model_url } from '../api.js';
-import { el, set_page, show_error, show_message, format_date, format_count } from '../ui.js';
+import { el, set_page, show_error, show_message, format_date, format_count, breakable } from '../ui.js';
 import { upload_queue, summarize, MESH_EXTENSIONS, ACTIVE_STATES } from '../upload_queue.js';
 import { UP_AXES } from '../up_axis.js';
 
@@ -17,7 +17,7 @@ export const thumbnail_url = (model) => `${model_url(model.id, 'thumbnail.png')}
 function model_card(model, on_deleted) {
   const link = el('a', { class: 'card-link', href: `#/model/${encodeURIComponent(model.id)}` },
     el('img', { class: 'thumbnail', src: thumbnail_url(model), alt: `Best view of ${model.name}`, loading: 'lazy', width: '256', height: '256' }),
-    el('span', { class: 'card-title' }, model.name));
+    el('span', { class: 'card-title' }, breakable(model.name)));
   const remove = el('button', { class: 'button-small button-danger', type: 'button' }, 'Delete');
   let armed = false;
   remove.addEventListener('click', async () => {

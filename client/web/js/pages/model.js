@@ -1,7 +1,7 @@
 // Model: the three.js viewer, opening on the model's best view with the mesh framed to fill it;
 // mesh colouring, the viewpoint sphere (hidden until asked), tours with their progress, the up axis,
 // the best-views gallery and the channel figures. The URL holds the model and the viewpoint.
-import { Viewer, HOME_POSITION } from '../viewer.js';
+import { Viewer, SPHERE_VIEW_DISTANCE } from '../viewer.js';
 import { parse_analysed_mesh } from '../analysed_mesh.js';
 import { value_range, quantile_range, viridis, grey, reversed } from '../colormap.js';
 import {
@@ -167,7 +167,7 @@ export function show_model(id, params = {}) {
     if (visible) {
       colour_sphere(sphere_select.value);
       // Step back far enough to see the whole sphere of viewpoints around the model.
-      const out = viewer.camera.position.clone().normalize().multiplyScalar(Math.hypot(...HOME_POSITION));
+      const out = viewer.camera.position.clone().normalize().multiplyScalar(SPHERE_VIEW_DISTANCE);
       viewer.fly_through_world([out], { seconds_per_leg: 0.6 });
     } else {
       sphere_legend.hide();

@@ -41,9 +41,9 @@ function results_table(results, query_label, query_id) {
       distance_cell(r.d, largest),
       el('td', { class: 'num' }, format_number(r.d_vmi)),
       el('td', { class: 'num' }, format_number(r.d_saliency)),
-      el('td', {}, query_id
+      el('td', {}, query_id && r.id !== query_id
         ? el('a', { href: `#/compare/${encodeURIComponent(query_id)}/${encodeURIComponent(r.id)}`, class: 'why-link' }, 'Compare')
-        : el('span', { class: 'hint' }, '–'))))))));
+        : el('span', { class: 'hint' }, r.id === query_id ? 'the query itself' : '–')))))));
 }
 
 export function show_search(stored_id, params = {}) {
