@@ -1,16 +1,20 @@
-// End to end through the web client in headless Chromium: upload meshes through the page, wait for
-// ingestion, find them in the library, view one (the WebGL canvas must show the mesh), colour it by
-// saliency, search by a stored model and by an uploaded mesh (a model is its own nearest neighbour),
-// and open a dissimilarity report. Screenshots go to VP_ARTIFACTS.
+// End to end through the web client in headless Chromium, as a person uses it: upload a batch of
+// meshes through the page (several at once, duplicates and refusals labelled, progress kept across
+// pages and a reload), check that thumbnails stand upright, view a model (best view, framed, sphere
+// on request, shareable URL, tours with their step, explained colours, up axis), search (k kept, one
+// error), compare a match ("why similar"), and read the clustered dissimilarity map with its
+// downloads. Screenshots go to VP_ARTIFACTS, at 1280×800 and 800 px wide.
 'use strict';
 const test = require('node:test');
 const assert = require('node:assert/strict');
-const { spawnSync } = require('node:child_process');
 const fs = require('node:fs');
-const os = require('node:os');
 const path = require('node:path');
 const { launch_chromium } = require('./browser.js');
 const { start_server } = require('./server_process.js');
+const { make_meshes } = require('./meshes.js');
+const {
+  canvas_statistics, canvas_mask, overlap, row_widths, chair_posture, next_frames, in_viewport,
+} = require('./page_probes.js');
 
 const SOURCE = process.env.VP_SOURCE_DIR || path.resolve(__dirname, '..', '..');
 const SERVER_BIN = process.env.VP_SERVER_BIN || path.join(SOURCE, 'build', 'bin', 'viewpoint-server');
@@ -18,64 +22,16 @@ const ARTIFACTS = process.env.VP_ARTIFACTS || path.join(SOURCE, 'build', 'e2e-ar
 const WEB_ROOT = path.join(SOURCE, 'client', 'web');
 const MODULES = path.join(WEB_ROOT, 'node_modules');
 const INGEST_TIMEOUT_MS = 240000;
+const WIDE = { width: 1280, height: 800 };
+const NARROW = { width: 800, height: 800 };
 
-/// Meshes to upload: the npm bunny and teapot as OBJ, an OFF cube, and two files that must be refused.
-function make_meshes() {
-  const directory = fs.mkdtempSync(path.join(os.tmpdir(), 'vp-e2e-meshes-'));
-  const convert = spawnSync(process.execPath, [path.join(SOURCE, 'tests', 'support', 'npm_mesh_to_obj.js'), MODULES, directory]);
-  assert.equal(convert.status, 0, String(convert.stderr));
-  const cube = ['OFF', '8 6 0', '-1 -1 -1', '1 -1 -1', '1 1 -1', '-1 1 -1', '-1 -1 1', '1 -1 1', '1 1 1', '-1 1 1',
-    '4 0 3 2 1', '4 4 5 6 7', '4 0 1 5 4', '4 2 3 7 6', '4 1 2 6 5', '4 0 4 7 3'].join('\n');
-  fs.writeFileSync(path.join(directory, 'cube.off'), cube + '\n');
-  fs.writeFileSync(path.join(directory, 'notes.txt'), 'not a mesh\n');
-  fs.writeFileSync(path.join(directory, 'broken.obj'), 'v 0 0 0\nv 1 0 0\nf 1 2 9\n');
-  return directory;
+async function shoot(page, name, full_page = false) {
+  await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: full_page });
 }
 
-/// Fraction of the viewer canvas's pixels that differ from its background, and how many distinct
-/// (quantized) colours it shows, read back from the WebGL drawing buffer.
-async function canvas_statistics(page) {
-  return page.evaluate(() => {
-    const canvas = document.querySelector('#viewer canvas');
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d');
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const background = [data[0], data[1], data[2]];
-    let differing = 0;
-    const colours = new Set();
-    let saturated = 0;
-    let brightness = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
-      if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) {
-        differing += 1;
-        brightness += (r + g + b) / 3;
-        colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
-        if (Math.max(r, g, b) - Math.min(r, g, b) > 25) saturated += 1;
-      }
-    }
-    const pixels = data.length / 4;
-    const covered_pixels = Math.max(differing, 1);
-    return { covered: differing / pixels, colours: colours.size, saturated: saturated / covered_pixels,
-      brightness: brightness / covered_pixels, background };
-  });
-}
-
-/// Waits until the viewer has drawn the frames requested so far (it renders on animation frames).
-async function next_frames(page) {
-  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-}
-
-async function shoot(page, name) {
-  await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: true });
-}
-
-test('the web client drives the server end to end', { timeout: 600000 }, async (t) => {
+test('the web client drives the server end to end', { timeout: 900000 }, async (t) => {
   fs.mkdirSync(ARTIFACTS, { recursive: true });
-  const meshes = make_meshes();
+  const meshes = make_meshes(SOURCE, MODULES);
   const server = await start_server({ binary: SERVER_BIN, web_root: WEB_ROOT });
   const browser = await launch_chromium(MODULES);
   t.after(async () => {
@@ -84,40 +40,90 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     fs.rmSync(meshes, { recursive: true, force: true });
   });
   const page = browser.context.pages()[0] || (await browser.context.newPage());
+  await page.setViewportSize(WIDE);
   const page_errors = [];
+  const failed_requests = [];
   page.on('pageerror', (err) => page_errors.push(err.message));
+  // The browser logs every 4xx the test provokes on purpose as "Failed to load resource": those are
+  // checked where they happen; any other console error counts.
+  page.on('console', (message) => {
+    if (message.type() === 'error' && !/Failed to load resource/.test(message.text())) page_errors.push(message.text());
+  });
+  page.on('response', (response) => {
+    // 4xx answers the test provokes on purpose are API errors; anything else (a missing file, the
+    // favicon) counts.
+    if (response.status() >= 400 && !response.url().includes('/api/')) failed_requests.push(`${response.status()} ${response.url()}`);
+  });
   const base = server.base_url;
-  const api = async (url) => {
-    const response = await fetch(base + url);
+  const api = async (url, options) => {
+    const response = await fetch(base + url, options);
     assert.ok(response.ok, `${url}: ${response.status}`);
     return response;
   };
+  const file = (name) => path.join(meshes, name);
+  const row = (name) => page.locator(`#uploads li[data-file="${name}"]`);
+  const stored_models = async () => (await (await api('/api/models')).json());
+  const model_named = async (name) => (await stored_models()).find((m) => m.name === name);
 
-  await t.test('library: uploads with progress, rejections explained', async () => {
+  await t.test('the server gives a favicon', async () => {
+    const response = await api('/favicon.ico');
+    assert.match(response.headers.get('content-type'), /image\/x-icon/);
+    const bytes = Buffer.from(await response.arrayBuffer());
+    assert.deepEqual([...bytes.subarray(0, 4)], [0, 0, 1, 0], 'an ICO header');
+  });
+
+  await t.test('library: a batch of files is queued at once, sent several at a time, and every outcome is labelled', async () => {
     await page.goto(`${base}/#/library`);
     await page.locator('#drop-zone').waitFor();
-    await page.setInputFiles('#upload-input', ['bunny.obj', 'teapot.obj', 'cube.off', 'notes.txt', 'broken.obj']
-      .map((name) => path.join(meshes, name)));
-    const row = (name) => page.locator(`#uploads li[data-file="${name}"]`);
+    // Slow every upload down a little so that the ones sent together are seen together.
+    await page.route('**/api/models?*', async (route) => {
+      if (route.request().method() === 'POST') await new Promise((resolve) => setTimeout(resolve, 400));
+      await route.continue();
+    });
+    await page.evaluate(async () => {
+      const { upload_queue } = await import('/js/upload_queue.js');
+      window.most_sending = 0;
+      upload_queue.subscribe((queue) => { window.most_sending = Math.max(window.most_sending, queue.sending); });
+    });
+    const batch = ['bunny.obj', 'teapot.obj', 'cube.off', 'chair.obj', 'chair_z.stl', 'notes.txt', 'broken.obj'];
+    await page.setInputFiles('#upload-input', batch.map(file));
+    // Every file is listed at once, before any is stored.
+    assert.equal(await page.locator('#uploads li').count(), batch.length);
     // The client refuses a file that is no mesh before sending it.
-    await assert.doesNotReject(row('notes.txt').locator('.upload-status', { hasText: 'not a mesh file' }).waitFor());
-    for (const name of ['bunny.obj', 'teapot.obj', 'cube.off']) {
-      await row(name).and(page.locator('.upload-done')).waitFor({ timeout: INGEST_TIMEOUT_MS });
+    await row('notes.txt').locator('.upload-status', { hasText: 'Not a mesh file' }).waitFor();
+    // Leave the page while the batch is on its way, and come back: the queue is still there.
+    await page.locator('#uploads li[data-state="uploading"]').first().waitFor();
+    await page.goto(`${base}/#/search`);
+    await page.locator('#upload-badge:not([hidden])').waitFor();
+    assert.match(await page.locator('#upload-badge').innerText(), /Uploads:/);
+    await page.goto(`${base}/#/library`);
+    assert.equal(await page.locator('#uploads li').count(), batch.length);
+    for (const name of ['bunny.obj', 'teapot.obj', 'cube.off', 'chair.obj', 'chair_z.stl']) {
+      await row(name).and(page.locator('[data-state="stored"]')).waitFor({ timeout: INGEST_TIMEOUT_MS });
     }
-    // The server refuses the broken OBJ (a face with an index out of range) and the page says why.
-    const broken = row('broken.obj').and(page.locator('.upload-rejected'));
+    await page.unroute('**/api/models?*');
+    assert.ok(await page.evaluate(() => window.most_sending) >= 2, 'several uploads were on their way at once');
+    // The server refuses the broken OBJ (a face with an index out of range) in plain words, with its code.
+    const broken = row('broken.obj').and(page.locator('[data-state="rejected"]'));
     await broken.waitFor({ timeout: INGEST_TIMEOUT_MS });
     const reason = await broken.locator('.upload-status').innerText();
-    assert.match(reason, /^Rejected: .{10,}/);
+    assert.match(reason, /^Rejected: A face of the file refers to a vertex the file does not have\. \(server code: bad_input\)/);
+    assert.equal(await broken.locator('details').count(), 1, 'the server’s own words are one click away');
+    // The library lists the new models without a reload.
+    await page.locator('#library-grid li[data-name="chair_z"]').waitFor();
+    assert.equal(await page.locator('#library-grid li').count(), 5);
+    assert.match(await page.locator('#upload-summary').innerText(), /^7 files: 5 stored, 2 rejected\.$/);
     await shoot(page, '01-library-uploaded');
 
-    await page.locator('#library-grid li[data-name="bunny"]').waitFor();
-    assert.equal(await page.locator('#library-grid li').count(), 3);
+    // The same file again is labelled a duplicate of the stored model.
+    await page.setInputFiles('#upload-input', [file('bunny.obj')]);
+    await page.locator('#uploads li[data-state="duplicate"]').waitFor({ timeout: INGEST_TIMEOUT_MS });
+    assert.match(await page.locator('#uploads li[data-state="duplicate"] .upload-status').innerText(), /Already in the library as “bunny”/);
+    assert.match(await page.locator('#upload-summary').innerText(), /Last batch, 1 file: 0 stored, 1 already in the library/);
+    assert.equal(await page.locator('#library-grid li').count(), 5, 'a duplicate adds no model');
+
     const triangles = await page.locator('#library-grid li[data-name="bunny"] .triangles').innerText();
     assert.equal(triangles.replace(/,/g, ''), '3674');
-    const thumbnail = page.locator('#library-grid li[data-name="bunny"] img.thumbnail');
-    await page.waitForFunction((img) => img.complete && img.naturalWidth > 0, await thumbnail.elementHandle());
-
     await page.fill('#library-filter', 'bun');
     assert.equal(await page.locator('#library-grid li').count(), 1);
     await page.fill('#library-filter', 'no such model');
@@ -126,11 +132,75 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await page.fill('#library-filter', '');
   });
 
-  const models = await (await api('/api/models')).json();
-  const list = Array.isArray(models) ? models : models.models;
-  const bunny = list.find((m) => m.name === 'bunny');
-  const cube = list.find((m) => m.name === 'cube');
-  assert.ok(bunny && cube, 'bunny and cube are stored');
+  await t.test('library: files dropped anywhere on the page are uploaded, and a reload keeps following their jobs', async () => {
+    await page.goto(`${base}/#/reports`);
+    await page.locator('#report-make').waitFor();
+    const drop = async (names) => {
+      const contents = names.map((name) => [name, fs.readFileSync(file(name), 'utf8')]);
+      const transfer = await page.evaluateHandle((files) => {
+        const data = new DataTransfer();
+        for (const [name, text] of files) data.items.add(new File([text], name));
+        return data;
+      }, contents);
+      // On the page's heading, far from the library's drop zone.
+      await page.dispatchEvent('h1', 'dragenter', { dataTransfer: transfer });
+      assert.ok(await page.locator('#drop-overlay').isVisible(), 'the page shows where a drop goes');
+      await page.dispatchEvent('h1', 'drop', { dataTransfer: transfer });
+    };
+    await drop(['chair_turned.obj', 'bunny_turned.obj', 'a_model_with_a_rather_long_name_that_used_to_be_cut.off']);
+    await page.locator('#upload-badge[data-active]:not([data-active="0"])').waitFor();
+    // Reload as soon as the files are sent: their jobs are followed from sessionStorage.
+    await page.goto(`${base}/#/library`);
+    await page.waitForFunction(() => [...document.querySelectorAll('#uploads li')].filter((li) =>
+      ['chair_turned.obj', 'bunny_turned.obj', 'a_model_with_a_rather_long_name_that_used_to_be_cut.off'].includes(li.dataset.file))
+      .every((li) => li.dataset.state !== 'queued' && li.dataset.state !== 'uploading'));
+    await page.reload();
+    await page.locator('#uploads li[data-file="bunny_turned.obj"]').waitFor();
+    for (const name of ['chair_turned.obj', 'bunny_turned.obj', 'a_model_with_a_rather_long_name_that_used_to_be_cut.off']) {
+      await row(name).and(page.locator('[data-state="stored"]')).waitFor({ timeout: INGEST_TIMEOUT_MS });
+    }
+    await page.locator('#library-grid li[data-name="bunny_turned"]').waitFor();
+    assert.equal(await page.locator('#library-grid li').count(), 8);
+  });
+
+  await t.test('thumbnails stand on the format’s up axis, or on ?up=, and a change of axis draws them again', async () => {
+    // A chair stands when its legs are at the bottom of the picture: the OBJ is +Y up, the STL +Z.
+    for (const name of ['chair', 'chair_z', 'chair_turned']) {
+      const model = await model_named(name);
+      assert.equal(model.up, name === 'chair_z' ? '+Z' : '+Y');
+      const posture = chair_posture(await row_widths(page, `/api/models/${model.id}/thumbnail.png`));
+      assert.ok(posture.upright, `${name} stands upright in its thumbnail (${JSON.stringify(posture)})`);
+    }
+    // Uploaded with the wrong axis, the chair lies on its back; the model page sets it right.
+    const accepted = await (await api('/api/models?name=chair_wrong_up&format=obj&up=%2BZ', {
+      method: 'POST', body: fs.readFileSync(file('chair_wrong_up.obj')) })).json();
+    for (;;) {
+      const job = await (await api(`/api/jobs/${accepted.job}`)).json();
+      if (job.state === 'done') break;
+      assert.notEqual(job.state, 'failed');
+      await new Promise((resolve) => setTimeout(resolve, 200));
+    }
+    const wrong = await (await api(`/api/models/${accepted.id}`)).json();
+    assert.equal(wrong.up, '+Z');
+    const before = await (await api(`/api/models/${accepted.id}/descriptor`)).json();
+    assert.ok(!chair_posture(await row_widths(page, `/api/models/${accepted.id}/thumbnail.png`)).upright, 'with +Z up the chair lies down');
+    await page.goto(`${base}/#/model/${accepted.id}`);
+    await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('#up-axis').inputValue(), '+Z');
+    await page.selectOption('#up-axis', '+Y');
+    await page.locator('#viewer[data-up="+Y"][data-thumbnail="done"]').waitFor({ timeout: 60000 });
+    const after = await (await api(`/api/models/${accepted.id}`)).json();
+    assert.equal(after.up, '+Y');
+    assert.ok(chair_posture(await row_widths(page, `/api/models/${accepted.id}/thumbnail.png`)).upright, 'the thumbnail is drawn again upright');
+    const descriptor = await (await api(`/api/models/${accepted.id}/descriptor`)).json();
+    assert.deepEqual(descriptor.vmi, before.vmi, 'the axis changes pictures, never descriptors');
+    await page.goto(`${base}/#/library`);
+    await page.locator(`#library-grid li[data-model-id="${accepted.id}"] img.thumbnail`).waitFor();
+    await shoot(page, '02-library-upright', true);
+  });
+
+  const bunny = await model_named('bunny');
+  const chair = await model_named('chair');
 
   await t.test('the viewer draws the mesh the server analysed, in every format, so per-vertex values line up', async () => {
     // In the page: the bunny as the server analysed it (/geometry) is written as binary PLY, binary
@@ -193,185 +263,331 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     }
   });
 
-  await t.test('model: the viewer shows the mesh and colours it by saliency', async () => {
-    await page.click('#library-grid li[data-name="bunny"] a.card-link');
+  await t.test('model: opens at the top on the best view, framed, sphere hidden, controls and tours in sight', async () => {
+    // From the bottom of a long library page.
+    await page.goto(`${base}/#/library`);
+    await page.locator('#library-grid li').first().waitFor();
+    await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+    await page.click(`#library-grid li[data-model-id="${chair.id}"] a.card-link`);
     await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
-    assert.equal(await page.locator('h1').innerText(), 'bunny');
-    const plain = await canvas_statistics(page);
-    assert.ok(plain.covered > 0.02, `the canvas shows the mesh and sphere (covered ${plain.covered})`);
-    assert.ok(plain.colours > 8, `the canvas is shaded, not flat (${plain.colours} colours)`);
-    await shoot(page, '02-model-plain');
-
-    // Hide the viewpoint sphere so only the mesh's colours count.
-    await page.uncheck('#sphere-visible');
+    assert.equal(await page.evaluate(() => window.scrollY), 0, 'the model page opens at its top');
+    assert.equal(await page.locator('h1').innerText(), 'chair');
+    const views = await (await api(`/api/models/${chair.id}/views`)).json();
+    assert.ok(Number.isInteger(views.picture_view));
+    assert.equal(await page.locator('#viewer').getAttribute('data-viewpoint'), String(views.picture_view));
+    assert.match(await page.locator('#viewpoint-info').innerText(), /best view #\d/);
+    assert.match(page.url(), new RegExp(`#/model/${chair.id}\\?view=${views.picture_view}$`));
+    assert.equal(await page.isChecked('#sphere-visible'), false, 'the viewpoint sphere waits to be asked for');
     await next_frames(page);
-    const mesh_only = await canvas_statistics(page);
-    assert.ok(mesh_only.saturated < 0.05, `plain shading is grey (saturated ${mesh_only.saturated})`);
+    const framed = await canvas_statistics(page);
+    assert.ok(framed.saturated < 0.05, `only the grey mesh is drawn (saturated ${framed.saturated})`);
+    assert.ok(framed.covered > 0.2, `the model fills the viewer (covered ${framed.covered})`);
+    for (const control of ['#mesh-colouring', '#sphere-visible', '#viewpoint-id', '#tour-best', '#tour-guided', '#tour-exploratory', '#tour-stop', '#up-axis']) {
+      assert.ok(await in_viewport(page, control), `${control} is visible without scrolling at 1280×800`);
+    }
+    assert.ok(await in_viewport(page, '#viewer canvas'));
+    await shoot(page, '03-model-opened');
+
+    // The colours say what they show and which end is better.
+    await page.check('#sphere-visible');
+    await page.locator('#sphere-legend:not([hidden])').waitFor();
+    assert.match(await page.locator('#sphere-legend').innerText(), /Viewpoint mutual information VMI I\(v,O\)[\s\S]*lower is a better view/);
+    await page.waitForTimeout(900);
+    const with_sphere = await canvas_statistics(page);
+    assert.ok(with_sphere.saturated > framed.saturated + 0.02, 'the coloured viewpoints appear');
+    await shoot(page, '04-model-sphere');
+    await page.selectOption('#sphere-measure', 'saliency');
+    assert.match(await page.locator('#sphere-legend').innerText(), /Viewpoint saliency S\(v\)[\s\S]*higher shows more salient parts/);
+    await page.uncheck('#sphere-visible');
     await page.selectOption('#mesh-colouring', 'saliency');
     await page.locator('#viewer[data-colouring="saliency"]').waitFor();
     await next_frames(page);
     const salient = await canvas_statistics(page);
-    assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
-    assert.ok(salient.saturated > 0.8,
-      `saliency colours the mesh (saturated ${mesh_only.saturated} -> ${salient.saturated})`);
-    assert.ok(!(await page.locator('#mesh-legend').isHidden()));
-    await shoot(page, '03-model-saliency');
+    assert.ok(salient.saturated > 0.8, `saliency colours the mesh (saturated ${salient.saturated})`);
+    assert.match(await page.locator('#mesh-legend').innerText(), /Mesh saliency S\(o\)[\s\S]*higher is more salient/);
     await page.selectOption('#mesh-colouring', 'ao');
     await page.locator('#viewer[data-colouring="ao"]').waitFor();
     await next_frames(page);
     const shaded = await canvas_statistics(page);
     assert.ok(shaded.saturated < 0.05 && shaded.colours > 8, `AO shades the mesh in grey (${shaded.colours} tones)`);
-    assert.ok(Math.abs(shaded.brightness - mesh_only.brightness) > 8,
-      `AO shading differs from plain shading (brightness ${mesh_only.brightness} -> ${shaded.brightness})`);
+    assert.match(await page.locator('#mesh-legend').innerText(), /ambient occlusion[\s\S]*lighter is more open/);
+    await page.selectOption('#mesh-colouring', 'pmi');
+    await page.locator('#viewer[data-colouring="pmi"]').waitFor();
+    assert.match(await page.locator('#mesh-legend').innerText(), /Polygonal mutual information PMI I\(o,V\)/);
     assert.equal(await page.locator('#messages .message-error').count(), 0, await page.locator('#messages').innerText());
-    await shoot(page, '03-model-ao');
-    await page.check('#sphere-visible');
 
-    // The channel figures and the best-view gallery are there.
-    assert.match(await page.locator('#channel-figures').innerText(), /I\(V,O\)\s+\d/);
-    const gallery = page.locator('#best-views .gallery-item');
-    assert.ok((await gallery.count()) >= 1);
+    // Every measure has its plain explanation a click away; Escape closes it.
+    for (const key of ['pmi', 'I_VO', 'H_O_given_V', 'ratio']) {
+      await page.click(`[data-explains="${key}"].info-button >> nth=0`);
+      const popover = page.locator(`.popover[data-explains="${key}"]`);
+      await popover.waitFor();
+      assert.ok((await popover.innerText()).length > 80, `${key} is explained`);
+      const box = await popover.boundingBox();
+      assert.ok(box.x >= 0 && box.x + box.width <= WIDE.width, `${key}: the explanation fits the window`);
+      if (key === 'I_VO') await shoot(page, '05-model-explained');
+      await page.keyboard.press('Escape');
+      await popover.waitFor({ state: 'detached' });
+    }
+    await page.selectOption('#mesh-colouring', 'plain');
+  });
 
-    // Keyboard: look from a viewpoint by number.
+  await t.test('model: the URL holds the viewpoint, and tours show their step with the viewpoint box kept current', async () => {
     await page.fill('#viewpoint-id', '5');
     await page.press('#viewpoint-id', 'Enter');
-    await page.locator('#viewpoint-info', { hasText: 'Viewpoint 5' }).waitFor();
-    await page.waitForTimeout(1200);
-    await shoot(page, '04-model-viewpoint-5');
+    await page.locator('#viewpoint-info', { hasText: 'Viewpoint 5 ' }).waitFor();
+    await page.waitForFunction(() => location.hash.endsWith('?view=5'));
+    const shared = page.url();
+    await page.goto(`${base}/#/library`);
+    await page.goto(shared);
+    await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('#viewer').getAttribute('data-viewpoint'), '5', 'the link opens on its viewpoint');
+    assert.equal(await page.inputValue('#viewpoint-id'), '5');
 
-    // Clicking a viewpoint marker looks from it: from the home position, the marker nearest the line
-    // of sight sits in front of the mesh; project it with the viewer's camera settings and click it.
-    await page.click('#reset-view');
-    await page.waitForTimeout(1200);
-    const target = await page.evaluate(async () => {
-      const THREE = await import('three');
-      const { HOME_POSITION, FOV_DEGREES } = await import('/js/viewer.js');
-      const canvas = document.querySelector('#viewer canvas');
-      const rect = canvas.getBoundingClientRect();
-      const camera = new THREE.PerspectiveCamera(FOV_DEGREES, rect.width / rect.height, 0.05, 100);
-      camera.position.fromArray(HOME_POSITION);
-      camera.lookAt(0, 0, 0);
-      camera.updateMatrixWorld();
-      const id = location.hash.split('/').pop();
-      const { positions } = await (await fetch(`/api/models/${id}/descriptor`)).json();
-      const direction = camera.position.clone().normalize();
-      let front = 0;
-      positions.forEach((p, i) => { if (new THREE.Vector3(...p).dot(direction) > new THREE.Vector3(...positions[front]).dot(direction)) front = i; });
-      const screen = new THREE.Vector3(...positions[front]).project(camera);
-      return { id: front, x: rect.left + ((screen.x + 1) / 2) * rect.width, y: rect.top + ((1 - screen.y) / 2) * rect.height };
-    });
-    await page.mouse.click(target.x, target.y);
-    await page.locator('#viewpoint-info', { hasText: `Viewpoint ${target.id} ` }).waitFor();
-
-    // A best view from the gallery puts the camera there.
-    await gallery.first().click();
-    await page.locator('#viewpoint-info', { hasText: 'best view #1' }).waitFor();
-
-    // The flight through the best views ends on the last one; Stop interrupts a flight.
-    const best_count = await gallery.count();
-    await page.click('#tour-best');
-    await page.locator('#viewer[data-tour="best-done"]').waitFor({ timeout: 60000 });
-    await page.locator('#viewpoint-info', { hasText: `best view #${best_count}` }).waitFor();
-    if (best_count > 1) {
+    const views = await (await api(`/api/models/${chair.id}/views`)).json();
+    const tour = views.tours.guided;
+    await page.click('#tour-guided');
+    const seen = new Set();
+    const deadline = Date.now() + 120000;
+    while (Date.now() < deadline) {
+      const state = await page.evaluate(() => ({
+        status: document.querySelector('#tour-status').textContent,
+        step: Number(document.querySelector('#tour-status').dataset.step),
+        box: document.querySelector('#viewpoint-id').value,
+        info: document.querySelector('#viewpoint-info').textContent,
+        tour: document.querySelector('#viewer').dataset.tour,
+      }));
+      if (state.step > 0) {
+        assert.match(state.status, new RegExp(`^Guided tour: step ${state.step} of ${tour.length}`));
+        assert.equal(state.box, String(tour[state.step - 1]), `step ${state.step}: the viewpoint box shows the tour's viewpoint`);
+        assert.ok(state.info.startsWith(`Viewpoint ${tour[state.step - 1]} `), state.info);
+        seen.add(state.step);
+        if (seen.size === 2) await shoot(page, '06-model-tour');
+      }
+      if (state.tour === 'guided-done') break;
+      await page.waitForTimeout(150);
+    }
+    assert.equal(await page.locator('#viewer').getAttribute('data-tour'), 'guided-done');
+    assert.ok(seen.size >= Math.min(3, tour.length), `the step was shown as the tour went (${[...seen]})`);
+    assert.match(await page.locator('#tour-status').innerText(), new RegExp(`step ${tour.length} of ${tour.length}`));
+    assert.ok(page.url().endsWith(`?view=${tour[tour.length - 1]}`), 'the URL follows the tour');
+    // The exploratory tour and a stopped flight through the best views.
+    await page.click('#tour-exploratory');
+    await page.locator('#viewer[data-tour="exploratory-done"]').waitFor({ timeout: 120000 });
+    if (views.views.length > 1) {
       await page.click('#tour-best');
       await page.click('#tour-stop');
       await page.locator('#viewer[data-tour="best-stopped"]').waitFor();
-    }
-    // The thesis's guided and exploratory tours: the server computes both at ingestion.
-    for (const name of ['guided', 'exploratory']) {
-      assert.ok(await page.locator(`#tour-${name}`).isEnabled(), `the ${name} tour is offered`);
-      await page.click(`#tour-${name}`);
-      await page.locator(`#viewer[data-tour="${name}-done"]`).waitFor({ timeout: 120000 });
+      assert.match(await page.locator('#tour-status').innerText(), /\(stopped\)/);
     }
   });
 
-  await t.test('model: a narrow window stacks the viewer above the analysis', async () => {
+  await t.test('model: at 800 px the controls stay beside the viewer, narrower windows stack them', async () => {
+    await page.setViewportSize(NARROW);
+    await page.waitForTimeout(400);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    assert.equal(overflow, 0, 'nothing sticks out at 800 px');
+    for (const control of ['#mesh-colouring', '#tour-guided', '#tour-best']) {
+      assert.ok(await in_viewport(page, control), `${control} is visible without scrolling at 800 px`);
+    }
+    await shoot(page, '07-model-800px');
     await page.setViewportSize({ width: 420, height: 860 });
     await page.waitForTimeout(300);
     const viewer_box = await page.locator('#viewer').boundingBox();
-    const facts_box = await page.locator('#model-facts').boundingBox();
-    assert.ok(viewer_box.width <= 420 && facts_box.y > viewer_box.y + viewer_box.height - 1);
-    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
-    assert.equal(overflow, 0, 'nothing sticks out of a narrow window');
-    await shoot(page, '05-model-narrow');
-    await page.setViewportSize({ width: 1280, height: 860 });
+    const controls_box = await page.locator('#model-controls').boundingBox();
+    assert.ok(viewer_box.width <= 420 && controls_box.y > viewer_box.y + viewer_box.height - 1);
+    assert.equal(await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth), 0);
+    await shoot(page, '07-model-420px');
+    await page.setViewportSize(WIDE);
   });
 
-  await t.test('search: a stored model is first for its own query', async () => {
-    await page.goto(`${base}/#/search/${encodeURIComponent(bunny.id)}`);
-    const first = page.locator('#search-results tbody tr').first();
-    await first.waitFor({ timeout: 60000 });
-    assert.equal(await first.getAttribute('data-model-id'), bunny.id);
-    await shoot(page, '06-search-stored');
+  await t.test('search: k is honoured and kept, results carry their rotation, an error is shown once', async () => {
+    await page.goto(`${base}/#/search/${encodeURIComponent(bunny.id)}?k=3`);
+    await page.locator('#search-results tbody tr').first().waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('#search-results tbody tr').count(), 3);
+    assert.equal(await page.inputValue('#search-k'), '3');
+    assert.equal(await page.locator('#search-results tbody tr').first().getAttribute('data-model-id'), bunny.id);
+    // A new k re-runs the search and goes into the URL, which a reload keeps.
+    await page.fill('#search-k', '2');
+    await page.press('#search-k', 'Enter');
+    await page.locator('#search-results[data-k="2"]').waitFor();
+    assert.ok(page.url().endsWith('?k=2'));
+    await page.reload();
+    await page.locator('#search-results[data-k="2"]').waitFor({ timeout: 60000 });
+    assert.equal(await page.inputValue('#search-k'), '2');
+    await page.fill('#search-k', '4');
+    await page.press('#search-k', 'Enter');
+    await page.locator('#search-results[data-k="4"]').waitFor();
+    await shoot(page, '08-search-stored');
+    const results = await (await api(`/api/models/${bunny.id}/similar?k=4`)).json();
+    for (const r of results) {
+      assert.equal(r.rotation.length, 9);
+      const m = r.rotation;
+      const rows = [m.slice(0, 3), m.slice(3, 6), m.slice(6, 9)];
+      for (let i = 0; i < 3; ++i) {
+        for (let j = 0; j < 3; ++j) {
+          const d = rows[i].reduce((s, v, k) => s + v * rows[j][k], 0);
+          assert.ok(Math.abs(d - (i === j ? 1 : 0)) < 1e-6, `${r.name}: the rotation is orthonormal`);
+        }
+      }
+    }
 
-    // An uploaded query mesh (the bunny's own file) also finds the bunny first.
-    await page.setInputFiles('#search-file', path.join(meshes, 'bunny.obj'));
+    // An uploaded query mesh (the bunny's own file) finds the bunny first; the stored choice clears.
+    await page.setInputFiles('#search-file', file('bunny.obj'));
     await page.locator('#search-results caption', { hasText: 'bunny.obj' }).waitFor({ timeout: INGEST_TIMEOUT_MS });
-    const top = page.locator('#search-results tbody tr').first();
-    assert.equal(await top.getAttribute('data-model-id'), bunny.id);
-    await shoot(page, '07-search-upload');
-    await top.locator('a.result-link').click();
-    await page.locator('#viewer[data-ready="true"]').waitFor({ timeout: 60000 });
-    assert.equal(await page.locator('h1').innerText(), 'bunny');
+    assert.equal(await page.locator('#search-results tbody tr').count(), 4);
+    assert.equal(await page.locator('#search-results tbody tr').first().getAttribute('data-model-id'), bunny.id);
+    assert.equal(await page.inputValue('#search-stored'), '', 'the stored-model choice no longer describes the results');
+    assert.ok(page.url().endsWith('#/search'));
+    await shoot(page, '09-search-upload');
+    // A refused query is explained once, in the results.
+    await page.setInputFiles('#search-file', file('broken.obj'));
+    await page.locator('#search-error').waitFor({ timeout: 60000 });
+    assert.equal(await page.locator('#search-error').count(), 1);
+    assert.match(await page.locator('#search-error').innerText(), /^Query failed: A face of the file refers to a vertex the file does not have\. \(server code: bad_input\)$/);
+    assert.equal(await page.locator('#messages .message').count(), 0, 'and not a second time in the message area');
+    // A model stored while the page is open joins the choice.
+    assert.equal(await page.locator('#search-stored option', { hasText: 'cube_again' }).count(), 0);
+    await page.evaluate(async (text) => {
+      const { upload_queue } = await import('/js/upload_queue.js');
+      upload_queue.add([new File([text], 'cube_again.off')]);
+    }, fs.readFileSync(file('cube.off'), 'utf8').replace('-1 -1 -1', '-1 -1 -1.5'));
+    await page.locator('#search-stored option', { hasText: 'cube_again' }).waitFor({ timeout: INGEST_TIMEOUT_MS, state: 'attached' });
+    await page.setViewportSize(NARROW);
+    await page.goto(`${base}/#/search/${encodeURIComponent(bunny.id)}?k=4`);
+    await page.locator('#search-results tbody tr').first().waitFor({ timeout: 60000 });
+    await shoot(page, '09-search-800px');
+    await page.setViewportSize(WIDE);
   });
 
-  await t.test('reports: the dissimilarity map of all models, with downloads', async () => {
+  await t.test('why similar: the match is turned onto the query by the rotation the search found', async () => {
+    const turned = await model_named('bunny_turned');
+    await page.goto(`${base}/#/search/${encodeURIComponent(bunny.id)}?k=4`);
+    const link = page.locator(`#search-results tr[data-model-id="${turned.id}"] a.why-link`);
+    await link.click();
+    await page.locator('#viewer-match[data-ready="true"]').waitFor({ timeout: 60000 });
+    assert.match(await page.locator('h1').innerText(), /Why “bunny_turned” is similar to “bunny”/);
+    const comparison = await (await api(`/api/models/${bunny.id}/compare/${turned.id}`)).json();
+    const similar = (await (await api(`/api/models/${bunny.id}/similar?k=8`)).json()).find((r) => r.id === turned.id);
+    assert.deepEqual(comparison.rotation, similar.rotation, 'the comparison and the search found one rotation');
+    assert.ok(Math.abs(comparison.d - similar.d) < 1e-9);
+    // The bunny was turned a quarter about Z: the rotation turns it back, (x, y, z) -> (y, -x, z), to
+    // within the spacing of the test's coarse sphere (42 viewpoints, about 30° apart).
+    const expected = [0, 1, 0, -1, 0, 0, 0, 0, 1];
+    const r = comparison.rotation;
+    const trace = [0, 1, 2].reduce((sum, i) => sum + [0, 1, 2].reduce((s, k) => s + expected[3 * k + i] * r[3 * k + i], 0), 0);
+    const degrees = (Math.acos(Math.max(-1, Math.min(1, (trace - 1) / 2))) * 180) / Math.PI;
+    assert.ok(degrees < 16, `the rotation is ${degrees.toFixed(1)}° from the quarter turn: ${JSON.stringify(r)}`);
+    // Seen from the same viewpoint, the turned match covers the query's silhouette; as stored it does not.
+    await next_frames(page);
+    const query_mask = await canvas_mask(page, '#viewer-query canvas');
+    const turned_overlap = overlap(query_mask, await canvas_mask(page, '#viewer-match canvas'));
+    await shoot(page, '10-why-similar', true);
+    await page.uncheck('#compare-turn');
+    await page.locator('#viewer-match[data-turned="false"]').waitFor();
+    await next_frames(page);
+    const stored_overlap = overlap(query_mask, await canvas_mask(page, '#viewer-match canvas'));
+    assert.ok(turned_overlap > 0.8 && turned_overlap > stored_overlap + 0.1,
+      `turned ${turned_overlap.toFixed(3)} against as stored ${stored_overlap.toFixed(3)}`);
+    await page.check('#compare-turn');
+    // One panel set per sphere the server compares; the difference's size is that sphere's distance.
+    assert.deepEqual(await page.locator('#compare-sphere option').evaluateAll((o) => o.map((x) => x.value)), Object.keys(comparison.spheres).sort((a, b) => (a === 'vmi' ? -1 : b === 'vmi' ? 1 : a.localeCompare(b))));
+    for (const panel of ['query', 'match', 'difference']) {
+      assert.equal(await page.locator(`#sphere-plots [data-panel="${panel}"] .sphere-dot`).count(), comparison.viewpoints.length);
+    }
+    const difference = comparison.spheres.vmi.difference;
+    const size = Math.sqrt(difference.reduce((s, v) => s + v * v, 0));
+    assert.ok(Math.abs(size - comparison.d_vmi) <= 1e-4 * comparison.d_vmi, `‖difference‖ ${size} = D_VMI ${comparison.d_vmi}`);
+    assert.match(await page.locator('#compare-differences').innerText(), /is the D_VMI of the registration/);
+    // A click on a sphere dot looks from that viewpoint in both viewers.
+    await page.click('#sphere-plots [data-panel="difference"] .sphere-dot[data-viewpoint="7"]', { force: true });
+    assert.equal(await page.locator('#viewer-query').getAttribute('data-viewpoint'), '7');
+    assert.match(await page.locator('#compare-readout').innerText(), /^Viewpoint 7:/);
+    await page.selectOption('#compare-sphere', 'saliency');
+    assert.match(await page.locator('#sphere-plots [data-panel="query"] .legend').innerText(), /Viewpoint saliency/);
+    await page.setViewportSize(NARROW);
+    await page.waitForTimeout(400);
+    assert.equal(await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth), 0);
+    await shoot(page, '10-why-similar-800px', true);
+    await page.setViewportSize(WIDE);
+  });
+
+  await t.test('reports: a clustered map, scaled to the pairs, with full labels, downloads and a way into each pair', async () => {
     await page.goto(`${base}/#/reports`);
     await page.locator('#report-models input[type=checkbox]').first().waitFor();
     await page.click('#report-all');
     await page.click('#report-make');
     await page.locator('#heatmap').waitFor({ timeout: 120000 });
-    assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), 9);
+    const models = await stored_models();
+    const n = models.length;
+    assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), n * n);
+    // Full names on both axes, never cut.
+    const long_name = 'a_model_with_a_rather_long_name_that_used_to_be_cut';
+    assert.equal(await page.locator('#heatmap text.heatmap-label', { hasText: long_name }).count(), 2);
+    for (const label of await page.locator('#heatmap text.heatmap-label').evaluateAll((texts) => texts.map((t) => {
+      const box = t.getBBox();
+      const svg = t.ownerSVGElement.getBoundingClientRect();
+      const r = t.getBoundingClientRect();
+      return { text: t.textContent, inside: r.left >= svg.left - 1 && r.top >= svg.top - 1 && r.right <= svg.right + 1 && box.width > 0 };
+    }))) assert.ok(label.inside, `“${label.text}” lies wholly inside the map`);
+    // The colour scale spans the pairs, not the zero diagonal.
+    const doc = await (await api(`/api/reports/dissimilarity?ids=${models.map((m) => m.id).join(',')}&format=json`)).json();
+    const off_diagonal = doc.d.flatMap((r, i) => r.filter((_, j) => j !== i));
+    const figure = page.locator('.heatmap-figure');
+    assert.ok(Math.abs(Number(await figure.getAttribute('data-min')) - Math.min(...off_diagonal)) < 1e-9);
+    assert.ok(Math.abs(Number(await figure.getAttribute('data-max')) - Math.max(...off_diagonal)) < 1e-9);
+    // Clustered: the closest pair sits side by side, and neighbours are closer than in upload order.
+    const order = (await figure.getAttribute('data-order')).split(',');
+    const at = (a, b) => doc.d[doc.models.findIndex((m) => m.id === a)][doc.models.findIndex((m) => m.id === b)];
+    const path_length = (ids) => ids.slice(1).reduce((sum, id, k) => sum + at(ids[k], id), 0);
+    const listed = doc.models.map((m) => m.id);
+    assert.ok(path_length(order) < path_length(listed), `clustered ${path_length(order)} against listed ${path_length(listed)}`);
+    let closest = [0, 1];
+    for (let i = 0; i < n; ++i) for (let j = i + 1; j < n; ++j) if (doc.d[i][j] < doc.d[closest[0]][closest[1]]) closest = [i, j];
+    const [p, q] = closest.map((i) => order.indexOf(listed[i]));
+    assert.equal(Math.abs(p - q), 1, 'the most similar pair is side by side');
+    const index_of = new Map(doc.models.map((m, i) => [m.id, i]));
+    const cells = await page.locator('#heatmap rect.heatmap-cell').evaluateAll((rects) =>
+      rects.map((c) => [Number(c.dataset.row), Number(c.dataset.col), Number(c.getAttribute('aria-label').split('= ').pop())]));
+    for (const [i, j, value] of cells) {
+      const expected = doc.d[index_of.get(order[i])][index_of.get(order[j])];
+      assert.ok(Math.abs(value - expected) <= 1e-4 * Math.max(expected, 1e-9) + 1e-9, `cell ${i},${j}`);
+    }
     await page.hover('#heatmap rect[data-row="0"][data-col="1"]');
     assert.match(await page.locator('#heatmap-readout').innerText(), /↔ .*= \d/);
-    // The keyboard walks the cells too.
     await page.focus('#heatmap rect[data-row="0"][data-col="0"]');
     await page.keyboard.press('ArrowDown');
     await page.keyboard.press('ArrowRight');
     assert.equal(await page.evaluate(() => document.activeElement.dataset.row + document.activeElement.dataset.col), '11');
-    // A model is at distance 0 from itself and the map is symmetric (registration is symmetric).
-    const values = await page.locator('#heatmap rect.heatmap-cell').evaluateAll((cells) =>
-      cells.map((c) => [Number(c.dataset.row), Number(c.dataset.col), Number(c.getAttribute('aria-label').split('= ').pop())]));
-    const at = (i, j) => values.find(([r, c]) => r === i && c === j)[2];
-    for (let i = 0; i < 3; ++i) {
-      assert.ok(Math.abs(at(i, i)) < 1e-9, `D(${i},${i}) = ${at(i, i)}`);
-      for (let j = 0; j < 3; ++j) assert.ok(Math.abs(at(i, j) - at(j, i)) <= 1e-3 * Math.max(at(i, j), 1e-9) + 1e-9);
-    }
-    await page.selectOption('#report-measure', 'd_vmi');
-    await page.locator('#heatmap').waitFor();
-    await shoot(page, '08-report');
-    const signatures = { png: (b) => b.subarray(1, 4).toString() === 'PNG', svg: (b) => b.toString().includes('<svg'),
-      csv: (b) => b.toString().startsWith('model,') && b.toString().trim().split('\n').length === 4, html: (b) => b.toString().includes('<table') };
-    for (const [format, looks_right] of Object.entries(signatures)) {
+    await shoot(page, '11-report', true);
+
+    // Downloads: the map with its title and scale (SVG, PNG), the values (CSV, HTML), the server's report.
+    const downloaded = {};
+    for (const format of ['png', 'svg', 'csv', 'html', 'server-html']) {
       const [download] = await Promise.all([page.waitForEvent('download'), page.click(`#report-downloads [data-format="${format}"]`)]);
-      const file = await download.path();
-      const bytes = fs.readFileSync(file);
-      assert.ok(looks_right(bytes), `${format} download: ${bytes.subarray(0, 40).toString()}`);
-      fs.copyFileSync(file, path.join(ARTIFACTS, `report-d_vmi.${format}`));
+      downloaded[format] = fs.readFileSync(await download.path());
+      fs.copyFileSync(await download.path(), path.join(ARTIFACTS, `report-d.${format === 'server-html' ? 'server.html' : format}`));
     }
+    assert.equal(downloaded.png.subarray(1, 4).toString(), 'PNG');
+    const svg_text = downloaded.svg.toString();
+    assert.ok(svg_text.includes('Dissimilarity map: Combined D') && svg_text.includes(long_name) && svg_text.includes('more similar'));
+    assert.equal(downloaded.csv.toString().trim().split('\n').length, n + 1);
+    assert.ok(downloaded.html.toString().includes('<table') && downloaded.html.toString().includes(long_name));
+    assert.ok(downloaded['server-html'].toString().includes('data:image/png;base64'), 'the server report carries thumbnails');
+
+    // A click on a cell opens "why similar" for that pair.
+    await page.click('#heatmap rect[data-row="0"][data-col="1"]');
+    await page.waitForFunction((expected) => location.hash === expected, `#/compare/${order[0]}/${order[1]}`);
+    await page.locator('#viewer-match[data-ready="true"]').waitFor({ timeout: 60000 });
   });
 
   await t.test('server errors reach the user', async () => {
     await page.goto(`${base}/#/model/0123456789abcdef`);
     await page.locator('#messages .message-error', { hasText: 'no model 0123456789abcdef' }).waitFor();
-    await shoot(page, '10-error-message');
-  });
-
-  await t.test('library: files dropped on the page are uploaded', async () => {
-    await page.goto(`${base}/#/library`);
-    await page.locator('#drop-zone').waitFor();
-    const tetrahedron = 'OFF\n4 4 0\n1 1 1\n-1 -1 1\n-1 1 -1\n1 -1 -1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n';
-    const transfer = await page.evaluateHandle((text) => {
-      const data = new DataTransfer();
-      data.items.add(new File([text], 'tetrahedron.off'));
-      return data;
-    }, tetrahedron);
-    await page.dispatchEvent('#drop-zone', 'drop', { dataTransfer: transfer });
-    await page.locator('#uploads li[data-file="tetrahedron.off"].upload-done').waitFor({ timeout: INGEST_TIMEOUT_MS });
-    await page.locator('#library-grid li[data-name="tetrahedron"]').waitFor();
+    await shoot(page, '12-error-message');
   });
 
   await t.test('library: delete asks once more, then removes the model', async () => {
+    const cube = await model_named('cube');
     await page.goto(`${base}/#/library`);
     const card = page.locator('#library-grid li[data-name="cube"]');
     await card.waitFor();
@@ -380,8 +596,8 @@ test('the web client drives the server end to end', { timeout: 600000 }, async (
     await card.waitFor({ state: 'detached' });
     const gone = await fetch(`${base}/api/models/${encodeURIComponent(cube.id)}`);
     assert.equal(gone.status, 404);
-    await shoot(page, '09-library-after-delete');
   });
 
   assert.deepEqual(page_errors, []);
+  assert.deepEqual(failed_requests, []);
 });

@@ -39,7 +39,7 @@ export function plain_reason(err) {
     plain = said(/triangle/i) ? 'The mesh has more triangles than this server analyses.' : 'The file is larger than this server accepts.';
   } else if (code === 'unsupported_format' || status === 415) {
     plain = 'This is not a mesh format the server reads (OBJ, OFF, PLY, STL, glTF, GLB).';
-  } else if (said(/mNumMeshes is 0|no mesh|no triangles|no faces|zero area|degenerate/i)) {
+  } else if (said(/mNumMeshes is 0|no mesh|no scene|no triangles|no faces|zero area|degenerate/i)) {
     plain = 'The file holds no triangles that could be analysed.';
   } else if (said(/out of range|index/i)) {
     plain = 'A face of the file refers to a vertex the file does not have.';
