@@ -6,7 +6,7 @@ info:
     Shape retrieval by the viewpoint channel. Uploads are analyzed by a worker pool; stored models are
     compared by spherical registration of their VMI and saliency spheres, with a FLANN prefilter over
     rotation-invariant features. Errors are {"error":{"code","message"}}. With an API key configured,
-    writes (upload, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads). The web
+    writes (upload, change, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads). The web
     client is served at "/" (files of client/web; /vendor/three/... from node_modules/three).
 servers:
   - url: http://127.0.0.1:8080
@@ -42,6 +42,16 @@ components:
       schema:
         type: boolean
         default: false
+    Up:
+      name: up
+      in: query
+      required: false
+      description: >-
+        the axis that points up in the model's pictures (thumbnail, best-view pictures, the web viewer);
+        default the server's --up-axis, else the format's convention (STL +Z; glTF, GLB, OBJ, PLY, OFF +Y).
+        Send "+" as %2B; a "+" decoded as a space is read as "+". Descriptors do not depend on it.
+      schema:
+        $ref: "#/components/schemas/UpAxis"
   responses:
     Error:
       description: an error
@@ -50,6 +60,19 @@ components:
           schema:
             $ref: "#/components/schemas/Error"
   schemas:
+    UpAxis:
+      type: string
+      enum: ["+X", "-X", "+Y", "-Y", "+Z", "-Z"]
+    Rotation:
+      type: array
+      description: >-
+        row-major 3x3 matrix R that turns the match onto the query: the match's sphere rotated by R has
+        the value g(R^T x) at direction x, and R applied to the match's normalized mesh aligns it with
+        the query's (the registration of the VMI spheres)
+      minItems: 9
+      maxItems: 9
+      items:
+        type: number
     Error:
       type: object
       required: [error]
@@ -106,6 +129,8 @@ components:
         format:
           type: string
           enum: [obj, off, ply, stl, gltf, glb]
+        up:
+          $ref: "#/components/schemas/UpAxis"
         created_at:
           type: string
         file_size:
@@ -173,6 +198,8 @@ components:
         d_saliency:
           type: number
           description: registered L2 distance of the saliency spheres, eq. (7.2)
+        rotation:
+          $ref: "#/components/schemas/Rotation"
     Matches:
       type: array
       items:
@@ -244,6 +271,7 @@ paths:
           description: obj, off, ply, stl, gltf or glb (else from the name's extension, else sniffed)
           schema:
             type: string
+        - $ref: "#/components/parameters/Up"
       requestBody:
         required: true
         content:
@@ -304,6 +332,47 @@ paths:
             application/json:
               schema:
                 $ref: "#/components/schemas/Model"
+        "404":
+          $ref: "#/components/responses/Error"
+    patch:
+      summary: change a model's up axis (its thumbnail is drawn again in the worker pool) or its name
+      description: >-
+        Only pictures change with the axis: descriptors, distances and rankings stay as they were. The
+        answer is the model as stored now, with "thumbnail_job", the job that draws the thumbnail again
+        (poll /api/jobs/{id}), or null when the axis did not change.
+      security:
+        - bearer: []
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              type: object
+              additionalProperties: false
+              properties:
+                up:
+                  $ref: "#/components/schemas/UpAxis"
+                name:
+                  type: string
+                  minLength: 1
+                  maxLength: 200
+      responses:
+        "200":
+          description: the model, changed
+          content:
+            application/json:
+              schema:
+                allOf:
+                  - $ref: "#/components/schemas/Model"
+                  - type: object
+                    properties:
+                      thumbnail_job:
+                        type: integer
+                        nullable: true
+        "400":
+          $ref: "#/components/responses/Error"
+        "401":
+          $ref: "#/components/responses/Error"
         "404":
           $ref: "#/components/responses/Error"
     delete:
@@ -400,6 +469,11 @@ paths:
                           type: number
                         ratio:
                           type: number
+                  picture_view:
+                    type: integer
+                    description: >-
+                      the viewpoint the model's pictures are taken from and the web viewer opens on: the first
+                      best view that does not look from well below the model (by its up axis), else the first
                   tours:
                     type: object
                     description: guided (4.2.1) and exploratory (4.2.2) tours as viewpoint ids; absent for models stored without them
@@ -418,8 +492,13 @@ paths:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
-      summary: picture of the model from its best view
+      summary: picture of the model from its picture_view, standing on its up axis
+      description: >-
+        Sent with "Cache-Control: no-cache" and an ETag: a change of up axis draws it again under the same
+        URL; If-None-Match with the ETag answers 304.
       responses:
+        "304":
+          description: not changed since the ETag given in If-None-Match
         "200":
           description: PNG
           content:
@@ -508,6 +587,87 @@ paths:
         "400":
           $ref: "#/components/responses/Error"
         "404":
+          $ref: "#/components/responses/Error"
+  /api/models/{id}/compare/{other}:
+    parameters:
+      - $ref: "#/components/parameters/ModelId"
+      - name: other
+        in: path
+        required: true
+        description: the match, 16 lowercase hex digits
+        schema:
+          type: string
+          pattern: "^[0-9a-f]{16}$"
+    get:
+      summary: why two models are (dis)similar - the registration of the match {other} onto the query {id}
+      description: >-
+        The distances and rotation of /similar for this pair, the viewpoint directions, and for each sphere
+        of the stored descriptor (vmi, saliency; more named spheres may come) the query's values, the
+        match's values turned by the rotation onto the query's viewpoints (match_aligned[i] = the match's
+        value at R^T v_i, by the server's interpolation) and their difference, all on the scale
+        registration compares them (the server's normalization). The L2 norm of a difference is that
+        sphere's registered distance when the sphere was registered by this rotation.
+      responses:
+        "200":
+          description: the comparison
+          content:
+            application/json:
+              schema:
+                type: object
+                required: [d, d_vmi, d_saliency, rotation, viewpoints, spheres]
+                properties:
+                  query:
+                    type: object
+                    properties:
+                      id:
+                        type: string
+                      name:
+                        type: string
+                      up:
+                        $ref: "#/components/schemas/UpAxis"
+                  match:
+                    type: object
+                    properties:
+                      id:
+                        type: string
+                      name:
+                        type: string
+                      up:
+                        $ref: "#/components/schemas/UpAxis"
+                  d:
+                    type: number
+                  d_vmi:
+                    type: number
+                  d_saliency:
+                    type: number
+                  rotation:
+                    $ref: "#/components/schemas/Rotation"
+                  viewpoints:
+                    type: array
+                    items:
+                      type: array
+                      items:
+                        type: number
+                  spheres:
+                    type: object
+                    additionalProperties:
+                      type: object
+                      properties:
+                        query:
+                          type: array
+                          items:
+                            type: number
+                        match_aligned:
+                          type: array
+                          items:
+                            type: number
+                        difference:
+                          type: array
+                          items:
+                            type: number
+        "404":
+          $ref: "#/components/responses/Error"
+        "409":
           $ref: "#/components/responses/Error"
   /api/jobs/{id}:
     parameters:

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -195,6 +197,47 @@ TEST(CliPictures, RenderAndSphereWritePngsOfTheRequestedSize) {
   }
   EXPECT_EQ(
       test::run_viewpoint(f.with("sphere") + " --measure beauty --out " + map.string()).status, 2);
+}
+
+void write_ascii_stl(const Mesh& mesh, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  out << "solid shape\n";
+  for (const auto& t : mesh.triangles) {
+    out << "facet normal 0 0 0\nouter loop\n";
+    for (const auto i : t) {
+      out << "vertex " << mesh.vertices[i].x << ' ' << mesh.vertices[i].y << ' ' << mesh.vertices[i].z << '\n';
+    }
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid shape\n";
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(CliPictures, PicturesStandOnTheFormatsUpAxisOrTheOneGiven) {
+  const auto& f = fixture();
+  const auto view = f.dir / "up.png";
+  // OBJ is +Y up by convention, STL +Z.
+  const auto stl = f.dir / "shape.stl";
+  write_ascii_stl(f.shape, stl);
+  EXPECT_EQ(json_of(f.with("render") + " --viewpoint 5 --size 64x48 --json --out " + view.string())["up_axis"], "+Y");
+  const std::string y_up = read_file(view);
+  EXPECT_EQ(json_of("render " + stl.string() + f.small + " --viewpoint 5 --size 64x48 --json --out " +
+                    view.string())["up_axis"],
+            "+Z");
+  EXPECT_EQ(json_of(f.with("render") + " --viewpoint 5 --size 64x48 --up-axis +Z --json --out " +
+                    view.string())["up_axis"],
+            "+Z");
+  EXPECT_NE(read_file(view), y_up) << "another up axis turns the picture";
+  for (const std::string& command :
+       {"render --viewpoint 5 --out " + view.string(), "sphere --out " + view.string(),
+        "best-views --sheet " + view.string()}) {
+    EXPECT_EQ(test::run_viewpoint(f.with(command) + " --up-axis -X").status, 0) << command;
+    EXPECT_EQ(test::run_viewpoint(f.with(command) + " --up-axis sideways").status, 2) << command;
+  }
 }
 
 TEST(CliViews, MissingMeshFailsWithExitOne) {

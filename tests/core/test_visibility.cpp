@@ -28,6 +28,31 @@ TEST(Camera, EnclosesTheUnitSphereAndIsOrthonormal) {
   EXPECT_NEAR(std::acos(dot(top, c.forward)), std::asin(1.0 / 3.0), 1e-12);
 }
 
+TEST(Camera, ImageUpFollowsTheWorldUpAndFallsBackWhenLookingAlongIt) {
+  // The default is +Z, as the channel has always used.
+  const Camera z = make_viewpoint_camera({3, 0, 0}, 64, 48);
+  EXPECT_NEAR(dot(z.up, Vec3{0, 0, 1}), 1.0, 1e-12);
+  for (const Vec3 up : {Vec3{0, 1, 0}, Vec3{0, -1, 0}, Vec3{1, 0, 0}, Vec3{0, 0, -1}}) {
+    // From the side, image up is the world up projected: exactly the axis here.
+    const Vec3 side = std::abs(up.x) > 0 ? Vec3{0, 0, 3} : Vec3{3, 0, 0};
+    const Camera c = make_viewpoint_camera(side, 64, 48, 1.0, up);
+    EXPECT_NEAR(dot(c.up, up), 1.0, 1e-12);
+    EXPECT_NEAR(dot(c.right, c.up), 0.0, 1e-12);
+    EXPECT_NEAR(dot(cross(c.right, c.up), -c.forward), 1.0, 1e-12) << "right-handed";
+    // Looking straight down the axis, image up is the fallback, still orthonormal.
+    const Camera above = make_viewpoint_camera(up * 3.0, 64, 48, 1.0, up);
+    const Vec3 fallback = up_fallback(up);
+    EXPECT_NEAR(dot(fallback, up), 0.0, 1e-12);
+    EXPECT_NEAR(dot(above.up, fallback), 1.0, 1e-12);
+    EXPECT_NEAR(dot(above.right, above.forward), 0.0, 1e-12);
+  }
+  // +Z keeps the camera's old rule: +Y when looking along Z.
+  EXPECT_NEAR(dot(make_viewpoint_camera({0, 0, 3}, 64, 48).up, Vec3{0, 1, 0}), 1.0, 1e-12);
+  // A slanted up is projected, and a tilt of the eye does not change the image's up direction.
+  const Camera slanted = make_viewpoint_camera({0, 3, 0.5}, 64, 48, 1.0, {0, 1, 0});
+  EXPECT_GT(dot(slanted.up, Vec3{0, 1, 0}), 0.1);
+}
+
 TEST(Camera, PixelSolidAnglesSumToTheImage) {
   const Camera c = make_viewpoint_camera({1, 2, 2}, 64, 48);
   const auto omega = pixel_solid_angles(c);

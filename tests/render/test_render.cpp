@@ -11,6 +11,7 @@
 #include "render/png.h"
 #include "render/render_view.h"
 #include "render/sphere_map.h"
+#include "render/up_axis.h"
 #include "sphere/viewpoint_sphere.h"
 #include "support/test_paths.h"
 
@@ -71,6 +72,68 @@ TEST(RenderView, ShadedViewDecodesWithTheRequestedSizeAndShowsTheObject) {
   EXPECT_GT(object, 160u * 120u / 10);
   EXPECT_LT(object, 160u * 120u);
   EXPECT_EQ(decoded.at(0, 0), (Rgb8{255, 255, 255}));  // the corner is background
+}
+
+TEST(UpAxis, NamesRoundTripAndFormatsHaveTheirConventions) {
+  for (const UpAxis axis : {UpAxis::plus_x, UpAxis::minus_x, UpAxis::plus_y, UpAxis::minus_y,
+                            UpAxis::plus_z, UpAxis::minus_z}) {
+    EXPECT_EQ(parse_up_axis(up_axis_name(axis)), axis);
+    EXPECT_NEAR(norm(up_vector(axis)), 1.0, 1e-12);
+  }
+  EXPECT_EQ(parse_up_axis("y"), UpAxis::plus_y);
+  EXPECT_EQ(parse_up_axis("-z"), UpAxis::minus_z);
+  for (const char* bad : {"", "+", "W", "+W", "++Y", "Y+", "+YY", " Y"}) {
+    EXPECT_FALSE(parse_up_axis(bad)) << bad;
+  }
+  EXPECT_EQ(format_up_axis("stl"), UpAxis::plus_z);
+  for (const char* format : {"obj", "off", "ply", "gltf", "glb"}) {
+    EXPECT_EQ(format_up_axis(format), UpAxis::plus_y) << format;
+  }
+}
+
+/// Rows and columns of the picture that show something other than the white background.
+std::pair<int, int> object_extent(const Image& image) {
+  int rows = 0, columns = 0;
+  for (int y = 0; y < image.height; ++y) {
+    bool any = false;
+    for (int x = 0; x < image.width; ++x) any = any || image.at(x, y) != Rgb8{255, 255, 255};
+    rows += any;
+  }
+  for (int x = 0; x < image.width; ++x) {
+    bool any = false;
+    for (int y = 0; y < image.height; ++y) any = any || image.at(x, y) != Rgb8{255, 255, 255};
+    columns += any;
+  }
+  return {rows, columns};
+}
+
+TEST(RenderView, APoleStandsOnTheUpAxisItIsGiven) {
+  // A thin box along Y, seen from +X: upright with +Y up, lying down with the old +Z.
+  const Mesh pole = normalize_to_unit_sphere(make_box(0.1, 1.0, 0.1, 1));
+  const EmbreeScene scene(pole);
+  const auto [rows_y, columns_y] =
+      object_extent(render_view(pole, scene, make_viewpoint_camera({3, 0, 0}, 96, 96, 1.0, {0, 1, 0})));
+  const auto [rows_z, columns_z] =
+      object_extent(render_view(pole, scene, make_viewpoint_camera({3, 0, 0}, 96, 96)));
+  EXPECT_GT(rows_y, 4 * columns_y);
+  EXPECT_GT(columns_z, 4 * rows_z);
+}
+
+TEST(SphereMap, TheUpAxisIsAtTheTopOfBothViews) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  for (const Vec3 up : {Vec3{0, 0, 1}, Vec3{0, 1, 0}, Vec3{-1, 0, 0}}) {
+    // Height along the axis, higher is better: red at the top of each disc, blue at the bottom.
+    std::vector<double> height(sphere.size());
+    for (std::size_t v = 0; v < sphere.size(); ++v) height[v] = dot(normalized(sphere.positions[v]), up);
+    const int size = 64;
+    const Image map = render_sphere_map(sphere, height, MeasureSense::higher_is_better, {}, size, up);
+    for (const int half : {0, 1}) {
+      const Rgb8 top = map.at(half * size + size / 2, size / 2 - size / 3);
+      const Rgb8 bottom = map.at(half * size + size / 2, size / 2 + size / 3);
+      EXPECT_GT(top[0], top[2]) << "top of view " << half;
+      EXPECT_GT(bottom[2], bottom[0]) << "bottom of view " << half;
+    }
+  }
 }
 
 TEST(RenderView, ColoursByTriangleAndVertexFields) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
@@ -225,6 +226,150 @@ TEST(Routes, RankingIsRotationInvariantAndExhaustiveAgrees) {
   EXPECT_EQ(body(server.request("GET", "/api/reports/dissimilarity?ids=all"))["models"].size(), 4u);
 }
 
+/// An ASCII STL of the mesh (a format whose convention is +Z up).
+std::string stl_text(const Mesh& mesh) {
+  std::ostringstream out;
+  out << "solid m\n";
+  for (const auto& t : mesh.triangles) {
+    out << "facet normal 0 0 0\nouter loop\n";
+    for (const auto i : t) {
+      const Vec3& p = mesh.vertices[i];
+      out << "vertex " << p.x << ' ' << p.y << ' ' << p.z << '\n';
+    }
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid m\n";
+  return out.str();
+}
+
+TEST(Routes, UpAxisComesFromTheUploadTheServerOrTheFormat) {
+  ServerFixture server;
+  const Mesh torus = make_torus(1.0, 0.35, 16, 8);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(obj_text(torus), "t.obj")))["up"], "+Y");
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(stl_text(torus), "t.stl")))["up"], "+Z");
+  // ?up= wins; an unencoded "+" arrives as a space and still counts.
+  const std::string cylinder = obj_text(make_cylinder(0.5, 2.0, 12));
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(cylinder, "c.obj&up=-X")))["up"], "-X");
+  const std::string box = obj_text(make_box(1.0, 0.5, 0.25, 1));
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(box, "b.obj&up=+Z")))["up"], "+Z");
+  const Response bad = server.request("POST", "/api/models?name=x&up=up", obj_text(make_cube()));
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_NE(body(bad)["error"]["message"].get<std::string>().find("+X, -X, +Y, -Y, +Z or -Z"), std::string::npos);
+  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 4u) << "the bad upload stored nothing";
+
+  // The server's --up-axis is the default for uploads without ?up=.
+  ServiceSettings settings = small_settings();
+  settings.ingest.up_axis = UpAxis::minus_y;
+  ServerFixture other(settings);
+  EXPECT_EQ(body(other.request("GET", "/api/models/" + other.ingest(stl_text(torus), "t.stl")))["up"], "-Y");
+}
+
+TEST(Routes, PatchChangesTheUpAxisAndTheThumbnailButNeverTheDescriptor) {
+  ServerFixture server;
+  const Mesh pole = make_box(0.1, 1.0, 0.1, 1);  // tall along Y
+  const std::string id = server.ingest(obj_text(pole), "pole.obj");
+  const std::string other = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
+  const Response first = server.request("GET", "/api/models/" + id + "/thumbnail.png");
+  const json descriptor = body(server.request("GET", "/api/models/" + id + "/descriptor"));
+  const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=2"));
+  std::string etag;
+  for (const auto& [key, value] : first.headers) {
+    if (key == "ETag") etag = value;
+  }
+  ASSERT_FALSE(etag.empty());
+  EXPECT_EQ(server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}}).status, 304);
+
+  const Response changed = server.request("PATCH", "/api/models/" + id, R"({"up":"+Z"})");
+  ASSERT_EQ(changed.status, 200) << changed.body;
+  EXPECT_EQ(body(changed)["up"], "+Z");
+  EXPECT_EQ(body(changed)["id"], id);
+  ASSERT_TRUE(body(changed)["thumbnail_job"].is_number());
+  server.workers().wait_idle();
+  const json job = body(server.request("GET", "/api/jobs/" + std::to_string(body(changed)["thumbnail_job"].get<long>())));
+  EXPECT_EQ(job["state"], "done") << job.dump();
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["up"], "+Z");
+  // The picture is drawn again (the old ETag no longer matches), the numbers are not.
+  const Response second = server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}});
+  EXPECT_EQ(second.status, 200);
+  EXPECT_NE(second.body, first.body);
+  const Image before = decode_png({reinterpret_cast<const std::uint8_t*>(first.body.data()), first.body.size()});
+  const Image after = decode_png({reinterpret_cast<const std::uint8_t*>(second.body.data()), second.body.size()});
+  EXPECT_EQ(before.width, after.width);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id + "/descriptor")), descriptor);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id + "/similar?k=2")), similar);
+  // The same axis again: nothing to draw.
+  EXPECT_TRUE(body(server.request("PATCH", "/api/models/" + id, R"({"up":"+Z"})"))["thumbnail_job"].is_null());
+  // A new name.
+  const Response renamed = server.request("PATCH", "/api/models/" + id, R"({"name":"a pole"})");
+  EXPECT_EQ(body(renamed)["name"], "a pole");
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["name"], "a pole");
+
+  // Refusals change nothing.
+  for (const char* bad : {"", "[]", "{}", R"({"up":"sideways"})", R"({"up":3})", R"({"colour":"red"})",
+                          R"({"name":""})", R"({"up":"+X","name":""})", "{not json"}) {
+    const Response refused = server.request("PATCH", "/api/models/" + id, bad);
+    EXPECT_EQ(refused.status, 400) << bad;
+    EXPECT_EQ(error_code(refused), "invalid_argument") << bad;
+  }
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["up"], "+Z");
+  EXPECT_EQ(server.request("PATCH", "/api/models/0000000000000000", R"({"up":"+Y"})").status, 404);
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + other))["up"], "+Y");
+}
+
+TEST(Routes, CompareShowsTheMatchTurnedOntoTheQueryWithTheSearchsRotation) {
+  ServerFixture server;
+  const Mesh torus = make_torus(1.0, 0.35, 24, 12);
+  const std::string a = server.ingest(obj_text(torus), "torus");
+  const std::string b = server.ingest(obj_text(rotated_about_z(make_box(1.0, 0.5, 0.25, 2), 0.6)), "box");
+  const json similar = body(server.request("GET", "/api/models/" + a + "/similar?k=2"));
+  ASSERT_EQ(similar.size(), 2u);
+  const json match = similar[1];
+  ASSERT_EQ(match["id"], b);
+  ASSERT_EQ(match["rotation"].size(), 9u);
+  // The rotation is a rotation: R R^T = I.
+  const auto r = match["rotation"].get<std::vector<double>>();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double dot_ij = 0;
+      for (int k = 0; k < 3; ++k) dot_ij += r[3 * i + k] * r[3 * j + k];
+      EXPECT_NEAR(dot_ij, i == j ? 1.0 : 0.0, 1e-9);
+    }
+  }
+  const json query_results = body(server.request("POST", "/api/query?k=2", obj_text(torus)));
+  EXPECT_EQ(query_results[1]["rotation"], match["rotation"]);
+
+  const Response answer = server.request("GET", "/api/models/" + a + "/compare/" + b);
+  ASSERT_EQ(answer.status, 200) << answer.body;
+  const json comparison = body(answer);
+  EXPECT_EQ(comparison["rotation"], match["rotation"]);
+  EXPECT_DOUBLE_EQ(comparison["d"].get<double>(), match["d"].get<double>());
+  EXPECT_DOUBLE_EQ(comparison["d_vmi"].get<double>(), match["d_vmi"].get<double>());
+  EXPECT_EQ(comparison["query"]["name"], "torus");
+  EXPECT_EQ(comparison["match"]["name"], "box");
+  EXPECT_EQ(comparison["viewpoints"].size(), 162u);
+  ASSERT_TRUE(comparison["spheres"].contains("vmi"));
+  ASSERT_TRUE(comparison["spheres"].contains("saliency"));
+  for (const auto& [name, spheres] : comparison["spheres"].items()) {
+    for (const char* key : {"query", "match_aligned", "difference"}) {
+      EXPECT_EQ(spheres[key].size(), 162u) << name << " " << key;
+    }
+    for (std::size_t v = 0; v < 162; ++v) {
+      EXPECT_NEAR(spheres["difference"][v].get<double>(),
+                  spheres["query"][v].get<double>() - spheres["match_aligned"][v].get<double>(), 1e-9);
+    }
+  }
+  // The VMI spheres were registered by this rotation: the difference's norm is D_VMI.
+  double squared = 0;
+  for (const auto& d : comparison["spheres"]["vmi"]["difference"]) squared += d.get<double>() * d.get<double>();
+  EXPECT_NEAR(std::sqrt(squared), comparison["d_vmi"].get<double>(), 1e-4 * comparison["d_vmi"].get<double>());
+  // A model against itself: no turn, no difference.
+  const json self = body(server.request("GET", "/api/models/" + a + "/compare/" + a));
+  EXPECT_EQ(self["d"], 0.0);
+  EXPECT_EQ(self["spheres"]["vmi"]["match_aligned"], self["spheres"]["vmi"]["query"]);
+  EXPECT_EQ(server.request("GET", "/api/models/" + a + "/compare/0000000000000000").status, 404);
+  EXPECT_EQ(server.request("GET", "/api/models/nonsense/compare/" + a).status, 404);
+}
+
 TEST(Routes, ModelsStoredWithoutToursUnstabilityOrPmiStillAnswer) {
   const auto path = (vp::test::temporary_directory("routes") / "older.db").string();
   ServerFixture server(small_settings(), path);
@@ -238,6 +383,7 @@ TEST(Routes, ModelsStoredWithoutToursUnstabilityOrPmiStillAnswer) {
   const json views = body(server.request("GET", "/api/models/" + id + "/views"));
   EXPECT_FALSE(views["views"].empty());
   EXPECT_FALSE(views.contains("tours"));
+  EXPECT_TRUE(views["picture_view"].is_number());
   const json descriptor = body(server.request("GET", "/api/models/" + id + "/descriptor"));
   EXPECT_EQ(descriptor["vmi"].size(), 162u);
   EXPECT_FALSE(descriptor.contains("unstability"));

@@ -81,6 +81,64 @@ TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
   EXPECT_FALSE(store.vertex_values("0123456789abcdef", "ao"));
 }
 
+TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
+  const auto path = (vp::test::temporary_directory("store") / "v2.db").string();
+  {
+    Database db(path);
+    EXPECT_EQ(apply_migrations(db, embedded_migrations().first(2)), 2);
+    db.execute(
+        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
+        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
+        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
+        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    db.execute(
+        "INSERT INTO jobs (model_id, name, content_hash, format_hint, state) "
+        "VALUES ('fedcba9876543210', 'waiting', 'h2', 'stl', 'pending')");
+  }
+  Store store(path);
+  // Thumbnails were drawn with +Z up before the axis existed.
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "+Z");
+  const auto pending = store.find_job(1);
+  ASSERT_TRUE(pending);
+  EXPECT_EQ(pending->kind, "ingest");
+  EXPECT_FALSE(pending->up_axis);  // its format's convention when it runs
+}
+
+TEST(Store, UpAxisIsStoredChangedAndGuardsTheThumbnail) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(10, std::byte{1});
+  const JobRecord job = store.create_job("0123456789abcdef", "cube", "hash", "obj", file, "-X");
+  EXPECT_EQ(store.find_job(job.id)->up_axis, "-X");
+  ModelAnalysis analysis = small_analysis(12);
+  analysis.up_axis = UpAxis::minus_x;
+  store.complete_job(job.id, model_record("0123456789abcdef", "cube", "hash", 10, analysis), file,
+                     analysis);
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "-X");
+  EXPECT_TRUE(store.set_up_axis("0123456789abcdef", "+Y"));
+  EXPECT_FALSE(store.set_up_axis("ffffffffffffffff", "+Y"));
+  EXPECT_THROW(store.set_up_axis("0123456789abcdef", "up"), Error);  // the column's CHECK
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "+Y");
+  EXPECT_TRUE(store.rename_model("0123456789abcdef", "box"));
+  EXPECT_EQ(store.find_model("0123456789abcdef")->name, "box");
+
+  // A thumbnail drawn for an axis the model no longer has is not stored.
+  const std::vector<std::uint8_t> png_x(5, 1), png_y(5, 2);
+  EXPECT_FALSE(store.replace_thumbnail("0123456789abcdef", png_x, "-X"));
+  EXPECT_TRUE(store.replace_thumbnail("0123456789abcdef", png_y, "+Y"));
+  EXPECT_EQ(store.thumbnail("0123456789abcdef")->size(), 5u);
+  EXPECT_EQ((*store.thumbnail("0123456789abcdef"))[0], std::byte{2});
+
+  // One pending thumbnail job per model; ingestion lookups never see it.
+  const ModelRecord model = *store.find_model("0123456789abcdef");
+  const JobRecord first = store.thumbnail_job(model);
+  EXPECT_EQ(first.kind, "thumbnail");
+  EXPECT_EQ(store.thumbnail_job(model).id, first.id);
+  EXPECT_FALSE(store.active_job_for_hash("hash"));
+  EXPECT_EQ(store.last_done_job_for_model("0123456789abcdef")->id, job.id);
+  store.mark_job_running(first.id);
+  EXPECT_NE(store.thumbnail_job(model).id, first.id) << "a running job has read the axis already";
+}
+
 TEST(Transaction, RollsBackUnlessCommitted) {
   Database db(":memory:");
   db.execute("CREATE TABLE t (x INTEGER)");

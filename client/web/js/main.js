@@ -65,7 +65,10 @@ function upload_badge() {
     const all = summarize(upload_queue.items);
     badge.hidden = all.total === 0;
     badge.dataset.active = String(all.active);
-    badge.textContent = all.active ? `Uploads: ${all.active} in progress` : `Uploads: ${all.stored} stored${all.rejected ? `, ${all.rejected} rejected` : ''}`;
+    const done = [`${all.stored} stored`];
+    if (all.duplicate) done.push(`${all.duplicate} already stored`);
+    if (all.rejected) done.push(`${all.rejected} rejected`);
+    badge.textContent = all.active ? `Uploads: ${all.active} in progress` : `Uploads: ${done.join(', ')}`;
   };
   upload_queue.subscribe(draw);
   draw();

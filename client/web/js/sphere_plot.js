@@ -27,8 +27,8 @@ export function sphere_plot(positions, values, { up = '+Z', range, map, label, o
   const projected = project_viewpoints(positions, up);
   const normalized = normalize_values(values, range);
   const spacing = Math.sqrt((4 * Math.PI) / Math.max(1, positions.length));
-  const radius = 0.46 * size;
-  const dot_radius = Math.max(2.2, Math.min(9, 0.33 * spacing * radius));
+  const dot_radius = Math.max(2.2, Math.min(9, 0.33 * spacing * 0.46 * size));
+  const radius = size / 2 - dot_radius - 2;
   const root = svg('svg', { viewBox: `0 0 ${2 * size} ${size + 18}`, width: 2 * size, height: size + 18, class: 'sphere-plot', role: 'img', 'aria-label': label });
   for (const [disc, caption] of [[0, 'front'], [1, 'back']]) {
     const cx = disc * size + size / 2;

@@ -89,7 +89,10 @@ export class Viewer {
       this.request_render();
       if (this.on_camera_change) this.on_camera_change(this);
     });
-    this.controls.addEventListener('start', () => this.stop_animation());
+    this.controls.addEventListener('start', () => {
+      this.stop_animation();
+      this.framed = false;
+    });
 
     this.mesh = null;
     this.sphere_visible = true;
@@ -101,6 +104,7 @@ export class Viewer {
     this.on_viewpoint_click = null;
     this.on_camera_change = null;
     this.animation = null;
+    this.framed = false;
     this.render_pending = false;
     this.setup_picking();
     this.resize_observer = new ResizeObserver(() => this.resize());
@@ -122,6 +126,12 @@ export class Viewer {
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
+    // A framed view stays framed in a wider or narrower viewer.
+    if (this.framed && !this.animation && this.mesh) {
+      const direction = this.camera.position.clone().normalize();
+      this.camera.position.copy(direction.multiplyScalar(this.framing_distance(direction)));
+      this.controls.update();
+    }
     this.render();
   }
 
@@ -352,6 +362,7 @@ export class Viewer {
   /// Looks from the model-frame `position` with the mesh framed to fill the view.
   look_from(position) {
     this.place_camera(this.framed_position(position));
+    this.framed = true;
   }
 
   /// Puts the camera on the ray from the origin through the model-frame `position`, at `scale`
@@ -380,14 +391,17 @@ export class Viewer {
   /// Flies the camera through model-frame positions ([x,y,z] each) along great circles, each stop
   /// framed to fill the view (or at the position itself with framed: false); resolves true when the
   /// flight completes, false when interrupted. `on_step(i)` is called on reaching position i.
-  fly_through(positions, { seconds_per_leg = 1.2, on_step = null, framed = true } = {}) {
-    return this.fly_through_world(positions.map((p) => (framed ? this.framed_position(p) : this.to_world(p))),
+  async fly_through(positions, { seconds_per_leg = 1.2, on_step = null, framed = true } = {}) {
+    const completed = await this.fly_through_world(positions.map((p) => (framed ? this.framed_position(p) : this.to_world(p))),
       { seconds_per_leg, on_step });
+    this.framed = completed && framed;
+    return completed;
   }
 
   /// The same flight through world positions (THREE.Vector3).
   fly_through_world(world_positions, { seconds_per_leg = 1.2, on_step = null } = {}) {
     this.stop_animation();
+    this.framed = false;
     const stops = [this.camera.position.clone(), ...world_positions];
     return new Promise((resolve) => {
       const start = performance.now();

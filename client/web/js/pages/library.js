@@ -73,8 +73,9 @@ function upload_row(item) {
     status.replaceChildren(`Already in the library${item.existing_name ? ` as “${item.existing_name}”` : ''} · `,
       el('a', { href: `#/model/${encodeURIComponent(item.id)}` }, 'Open'));
   } else if (item.state === 'rejected' || item.state === 'interrupted') {
+    const checked_here = String(item.code || '').startsWith('client_');
     status.replaceChildren(`Rejected: ${item.plain || 'the server refused the file.'}`,
-      item.code ? el('span', { class: 'upload-code' }, ` (server code: ${item.code})`) : '');
+      item.code ? el('span', { class: 'upload-code' }, checked_here ? ' (checked before sending)' : ` (server code: ${item.code})`) : '');
   }
   const row = el('li', { class: `upload upload-${item.state}`, dataset: { file: item.name, state: item.state } },
     el('span', { class: 'upload-name', title: item.name }, item.name));

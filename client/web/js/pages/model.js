@@ -70,6 +70,8 @@ export function show_model(id, params = {}) {
   const viewpoint_info = el('p', { class: 'viewpoint-info', id: 'viewpoint-info', 'aria-live': 'polite' });
   const up_select = el('select', { id: 'up-axis', disabled: true, 'aria-describedby': 'up-axis-hint' },
     UP_AXES.map((axis) => el('option', { value: axis }, axis)));
+  const sphere_hint = el('p', { class: 'hint sphere-hint', id: 'sphere-hint', hidden: true },
+    'Each dot is a viewpoint; white rings mark the best views. Click a dot to look from it.');
   const mesh_legend = measure_legend('mesh-legend');
   const sphere_legend = measure_legend('sphere-legend');
   const facts = el('dl', { class: 'facts', id: 'model-facts' });
@@ -82,8 +84,9 @@ export function show_model(id, params = {}) {
         el('div', { class: 'controls', id: 'model-controls' },
           el('label', { for: 'mesh-colouring' }, 'Colour mesh by'), mesh_select, mesh_legend.root,
           el('label', { class: 'inline' }, sphere_toggle, ' Show the viewpoint sphere'),
-          el('label', { for: 'sphere-measure' }, 'Colour sphere by'), sphere_select, sphere_legend.root,
-          el('div', { class: 'button-row' }, el('label', { for: 'viewpoint-id' }, 'Viewpoint'), viewpoint_input, go_button, reset_button, share_button),
+          el('label', { for: 'sphere-measure' }, 'Colour sphere by'), sphere_select, sphere_legend.root, sphere_hint,
+          el('div', { class: 'button-row' }, el('label', { for: 'viewpoint-id' }, 'Viewpoint'), viewpoint_input, go_button),
+          el('div', { class: 'button-row' }, reset_button, share_button),
           el('div', { class: 'button-row', role: 'group', 'aria-label': 'Tours' }, el('span', { class: 'row-label' }, 'Tours'), best_tour_button, guided_button, exploratory_button, stop_button),
           tour_status, viewpoint_info,
           el('div', { class: 'button-row' }, el('label', { for: 'up-axis' }, 'Up axis'), up_select,
@@ -164,6 +167,7 @@ export function show_model(id, params = {}) {
   function show_sphere(visible) {
     viewer.set_sphere_visible(visible);
     sphere_select.disabled = !visible || sphere_select.options.length === 0;
+    sphere_hint.hidden = !visible;
     if (visible) {
       colour_sphere(sphere_select.value);
       // Step back far enough to see the whole sphere of viewpoints around the model.
