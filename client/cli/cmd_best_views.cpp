@@ -18,8 +18,9 @@ namespace vp::cli {
 namespace {
 
 int run(const std::vector<std::string>& raw) {
-  const Arguments args(raw, with_channel_options({"count", "ratio", "neighbours", "sheet", "size", "up-axis"}),
-                       {"json", "saliency", "clusters"});
+  const Arguments args(
+      raw, with_channel_options({"count", "ratio", "neighbours", "sheet", "size", "up-axis"}),
+      {"json", "saliency", "clusters"});
   args.expect_positional(1, 1);
   const Neighbourhood neighbourhood = saliency_neighbourhood(args);
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
@@ -46,8 +47,8 @@ int run(const std::vector<std::string>& raw) {
     const Vec3 up = up_vector(picture_up_axis(args, mesh.loaded.format));
     std::vector<Image> views;
     for (const std::uint32_t id : ids) {
-      const Camera camera = make_viewpoint_camera(analysis.sphere.positions[id], sheet_width,
-                                                  sheet_height, 1.0, up);
+      const Camera camera =
+          make_viewpoint_camera(analysis.sphere.positions[id], sheet_width, sheet_height, 1.0, up);
       views.push_back(render_view(mesh.normalized, scene, camera));
     }
     write_png(contact_sheet(views, 3), *sheet);

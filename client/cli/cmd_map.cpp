@@ -34,9 +34,9 @@ std::vector<std::uint8_t> best_view_thumbnail(const std::filesystem::path& path,
   const auto best = static_cast<std::size_t>(
       std::min_element(descriptor.vmi.begin(), descriptor.vmi.end()) - descriptor.vmi.begin());
   const EmbreeScene scene(mesh.normalized);
-  const Camera camera = make_viewpoint_camera(sphere.positions[best], thumbnail_size,
-                                              thumbnail_size, 1.0,
-                                              up_vector(picture_up_axis(args, mesh.loaded.format)));
+  const Camera camera =
+      make_viewpoint_camera(sphere.positions[best], thumbnail_size, thumbnail_size, 1.0,
+                            up_vector(picture_up_axis(args, mesh.loaded.format)));
   return encode_png(render_view(mesh.normalized, scene, camera));
 }
 

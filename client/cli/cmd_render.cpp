@@ -18,7 +18,8 @@ namespace {
 
 int run(const std::vector<std::string>& raw) {
   const Arguments args(
-      raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours", "up-axis"}), {"json"});
+      raw, with_channel_options({"viewpoint", "out", "color", "size", "neighbours", "up-axis"}),
+      {"json"});
   args.expect_positional(1, 1);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out view.png is required");

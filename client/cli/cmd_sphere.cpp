@@ -50,8 +50,9 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
 }
 
 int run(const std::vector<std::string>& raw) {
-  const Arguments args(raw, with_channel_options({"measure", "out", "size", "count", "neighbours", "up-axis"}),
-                       {"json"});
+  const Arguments args(
+      raw, with_channel_options({"measure", "out", "size", "count", "neighbours", "up-axis"}),
+      {"json"});
   args.expect_positional(1, 1);
   const auto out = args.value("out");
   if (!out) throw UsageError("--out map.png is required");

@@ -51,7 +51,8 @@ inline UpAxis picture_up_axis(const Arguments& args, const std::string& format) 
   const auto text = args.value("up-axis");
   if (!text) return format_up_axis(format);
   const auto axis = parse_up_axis(*text);
-  if (!axis) throw UsageError(std::string("--up-axis must be ") + up_axis_choices + ", got '" + *text + "'");
+  if (!axis)
+    throw UsageError(std::string("--up-axis must be ") + up_axis_choices + ", got '" + *text + "'");
   return *axis;
 }
 

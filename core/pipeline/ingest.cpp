@@ -81,8 +81,7 @@ std::vector<std::uint8_t> render_thumbnail(const Mesh& normalized_mesh,
 }
 
 std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> bytes,
-                                                   std::string_view format,
-                                                   const LoadOptions& load,
+                                                   std::string_view format, const LoadOptions& load,
                                                    std::span<const BestView> views, UpAxis up,
                                                    int size) {
   const LoadedMesh loaded = load_mesh_memory(bytes, format, load);

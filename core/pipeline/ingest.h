@@ -97,8 +97,7 @@ std::vector<std::uint8_t> render_thumbnail(const Mesh& normalized, std::span<con
 /// The thumbnail of a stored mesh file, read and normalized as ingestion does (to draw it again
 /// with another up axis).
 std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> bytes,
-                                                   std::string_view format,
-                                                   const LoadOptions& load,
+                                                   std::string_view format, const LoadOptions& load,
                                                    std::span<const BestView> views, UpAxis up,
                                                    int size);
 

@@ -56,9 +56,12 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     const auto candidate = stored(candidates[i]);
     if (!candidate || candidate->descriptor.viewpoint_count() != viewpoints) return;
     const Dissimilarity dissimilarity = comparer_.compare(query.descriptor, candidate->descriptor);
-    scored[i] = Match{candidates[i],          "",
-                      dissimilarity.d,        dissimilarity.d_vmi,
-                      dissimilarity.d_saliency, dissimilarity.vmi.rotation};
+    scored[i] = Match{candidates[i],
+                      "",
+                      dissimilarity.d,
+                      dissimilarity.d_vmi,
+                      dissimilarity.d_saliency,
+                      dissimilarity.vmi.rotation};
   });
   std::vector<Match> matches;
   for (auto& match : scored) {

@@ -15,9 +15,9 @@ namespace {
 std::vector<std::pair<std::string, std::vector<double>>> named_spheres(
     const Descriptor& descriptor, ScaleNormalization normalization) {
   std::vector<std::pair<std::string, std::vector<double>>> spheres;
-  for (const auto& [name, values] : {std::pair<const char*, const std::vector<float>*>{
-                                         "vmi", &descriptor.vmi},
-                                     {"saliency", &descriptor.saliency}}) {
+  for (const auto& [name, values] :
+       {std::pair<const char*, const std::vector<float>*>{"vmi", &descriptor.vmi},
+        {"saliency", &descriptor.saliency}}) {
     const std::vector<float> scaled = normalized_sphere(*values, normalization);
     spheres.emplace_back(name, std::vector<double>(scaled.begin(), scaled.end()));
   }

@@ -7,13 +7,13 @@
 
 #include "mesh/load_mesh.h"
 #include "mesh/write_mesh.h"
+#include "pipeline/ingest.h"
+#include "render/up_axis.h"
 #include "routes/handlers.h"
 #include "routes/model_json.h"
 #include "routes/multipart.h"
 #include "routes/responses.h"
 #include "sphere/viewpoint_sphere.h"
-#include "pipeline/ingest.h"
-#include "render/up_axis.h"
 #include "store/content_hash.h"
 
 namespace vp::server {
@@ -170,8 +170,7 @@ Response upload_model(const RouteCall& call, Services& services) {
   const UpAxis up = up_parameter != call.target.query.end()
                         ? checked_up_axis(up_parameter->second)
                         : services.settings.ingest.up_axis.value_or(format_up_axis(format));
-  const JobRecord job =
-      services.store.create_job(id, name, hash, format, bytes, up_axis_name(up));
+  const JobRecord job = services.store.create_job(id, name, hash, format, bytes, up_axis_name(up));
   if (!services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
     throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
@@ -197,10 +196,12 @@ Response update_model(const RouteCall& call, Services& services) {
   try {
     body = nlohmann::json::parse(call.request.body);
   } catch (const nlohmann::json::exception&) {
-    throw HttpError(400, "invalid_argument", "the body must be a JSON object such as {\"up\":\"+Y\"}");
+    throw HttpError(400, "invalid_argument",
+                    "the body must be a JSON object such as {\"up\":\"+Y\"}");
   }
   if (!body.is_object() || body.empty()) {
-    throw HttpError(400, "invalid_argument", "the body must be a JSON object with \"up\" or \"name\"");
+    throw HttpError(400, "invalid_argument",
+                    "the body must be a JSON object with \"up\" or \"name\"");
   }
   for (const auto& [key, value] : body.items()) {
     if (key != "up" && key != "name") {

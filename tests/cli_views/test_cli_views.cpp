@@ -205,7 +205,8 @@ void write_ascii_stl(const Mesh& mesh, const std::filesystem::path& path) {
   for (const auto& t : mesh.triangles) {
     out << "facet normal 0 0 0\nouter loop\n";
     for (const auto i : t) {
-      out << "vertex " << mesh.vertices[i].x << ' ' << mesh.vertices[i].y << ' ' << mesh.vertices[i].z << '\n';
+      out << "vertex " << mesh.vertices[i].x << ' ' << mesh.vertices[i].y << ' '
+          << mesh.vertices[i].z << '\n';
     }
     out << "endloop\nendfacet\n";
   }
@@ -223,10 +224,12 @@ TEST(CliPictures, PicturesStandOnTheFormatsUpAxisOrTheOneGiven) {
   // OBJ is +Y up by convention, STL +Z.
   const auto stl = f.dir / "shape.stl";
   write_ascii_stl(f.shape, stl);
-  EXPECT_EQ(json_of(f.with("render") + " --viewpoint 5 --size 64x48 --json --out " + view.string())["up_axis"], "+Y");
-  const std::string y_up = read_file(view);
-  EXPECT_EQ(json_of("render " + stl.string() + f.small + " --viewpoint 5 --size 64x48 --json --out " +
+  EXPECT_EQ(json_of(f.with("render") + " --viewpoint 5 --size 64x48 --json --out " +
                     view.string())["up_axis"],
+            "+Y");
+  const std::string y_up = read_file(view);
+  EXPECT_EQ(json_of("render " + stl.string() + f.small +
+                    " --viewpoint 5 --size 64x48 --json --out " + view.string())["up_axis"],
             "+Z");
   EXPECT_EQ(json_of(f.with("render") + " --viewpoint 5 --size 64x48 --up-axis +Z --json --out " +
                     view.string())["up_axis"],

@@ -111,8 +111,8 @@ TEST(RenderView, APoleStandsOnTheUpAxisItIsGiven) {
   // A thin box along Y, seen from +X: upright with +Y up, lying down with the old +Z.
   const Mesh pole = normalize_to_unit_sphere(make_box(0.1, 1.0, 0.1, 1));
   const EmbreeScene scene(pole);
-  const auto [rows_y, columns_y] =
-      object_extent(render_view(pole, scene, make_viewpoint_camera({3, 0, 0}, 96, 96, 1.0, {0, 1, 0})));
+  const auto [rows_y, columns_y] = object_extent(
+      render_view(pole, scene, make_viewpoint_camera({3, 0, 0}, 96, 96, 1.0, {0, 1, 0})));
   const auto [rows_z, columns_z] =
       object_extent(render_view(pole, scene, make_viewpoint_camera({3, 0, 0}, 96, 96)));
   EXPECT_GT(rows_y, 4 * columns_y);
@@ -124,9 +124,11 @@ TEST(SphereMap, TheUpAxisIsAtTheTopOfBothViews) {
   for (const Vec3 up : {Vec3{0, 0, 1}, Vec3{0, 1, 0}, Vec3{-1, 0, 0}}) {
     // Height along the axis, higher is better: red at the top of each disc, blue at the bottom.
     std::vector<double> height(sphere.size());
-    for (std::size_t v = 0; v < sphere.size(); ++v) height[v] = dot(normalized(sphere.positions[v]), up);
+    for (std::size_t v = 0; v < sphere.size(); ++v)
+      height[v] = dot(normalized(sphere.positions[v]), up);
     const int size = 64;
-    const Image map = render_sphere_map(sphere, height, MeasureSense::higher_is_better, {}, size, up);
+    const Image map =
+        render_sphere_map(sphere, height, MeasureSense::higher_is_better, {}, size, up);
     for (const int half : {0, 1}) {
       const Rgb8 top = map.at(half * size + size / 2, size / 2 - size / 3);
       const Rgb8 bottom = map.at(half * size + size / 2, size / 2 + size / 3);

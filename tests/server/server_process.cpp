@@ -100,6 +100,10 @@ vp::cli::HttpReply ServerProcess::del(const std::string& target, const std::stri
   return exchange(call);
 }
 
+vp::cli::HttpReply ServerProcess::patch(const std::string& target, const std::string& json) const {
+  return exchange(vp::cli::make_call("PATCH", target, json, "application/json"));
+}
+
 vp::cli::HttpReply ServerProcess::exchange(const vp::cli::HttpCall& call) const {
   try {
     return vp::cli::http_request(address(), call);

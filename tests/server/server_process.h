@@ -32,6 +32,7 @@ class ServerProcess {
   vp::cli::HttpReply post(const std::string& target, const std::string& body,
                           const std::string& api_key = "") const;
   vp::cli::HttpReply del(const std::string& target, const std::string& api_key = "") const;
+  vp::cli::HttpReply patch(const std::string& target, const std::string& json) const;
 
  private:
   /// Performs a call; when the server cannot be reached, throws std::runtime_error with the end of

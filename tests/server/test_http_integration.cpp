@@ -70,6 +70,10 @@ TEST(HttpIntegration, UploadQueryDeleteAndRestartKeepsEverything) {
     EXPECT_EQ(parse(server.get("/api/models")).size(), 2u);
     EXPECT_EQ(parse(server.get("/api/models/" + torus_id + "/similar?k=10")), similar_before);
     EXPECT_EQ(server.get("/api/models/" + cube_id + "/thumbnail.png").status, 200);
+    // PATCH crosses the wire like the other methods; the new axis survives the restarts below.
+    const auto patched = server.patch("/api/models/" + torus_id, R"({"up":"-Z"})");
+    EXPECT_EQ(patched.status, 200) << patched.body;
+    EXPECT_EQ(parse(patched)["up"], "-Z");
     EXPECT_EQ(server.del("/api/models/" + cube_id).status, 200);
     EXPECT_EQ(server.get("/api/models/" + cube_id).status, 404);
     EXPECT_EQ(parse(server.get("/api/models/" + torus_id + "/similar?k=10")).size(), 1u);
@@ -77,6 +81,7 @@ TEST(HttpIntegration, UploadQueryDeleteAndRestartKeepsEverything) {
   }
   ServerProcess server(small_server_args(db), log);
   EXPECT_EQ(server.get("/api/models/" + cube_id).status, 404);
+  EXPECT_EQ(parse(server.get("/api/models/" + torus_id))["up"], "-Z");
   EXPECT_EQ(parse(server.get("/healthz"))["index_size"], 1);
 }
 

@@ -245,23 +245,34 @@ std::string stl_text(const Mesh& mesh) {
 TEST(Routes, UpAxisComesFromTheUploadTheServerOrTheFormat) {
   ServerFixture server;
   const Mesh torus = make_torus(1.0, 0.35, 16, 8);
-  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(obj_text(torus), "t.obj")))["up"], "+Y");
-  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(stl_text(torus), "t.stl")))["up"], "+Z");
+  EXPECT_EQ(
+      body(server.request("GET", "/api/models/" + server.ingest(obj_text(torus), "t.obj")))["up"],
+      "+Y");
+  EXPECT_EQ(
+      body(server.request("GET", "/api/models/" + server.ingest(stl_text(torus), "t.stl")))["up"],
+      "+Z");
   // ?up= wins; an unencoded "+" arrives as a space and still counts.
   const std::string cylinder = obj_text(make_cylinder(0.5, 2.0, 12));
-  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(cylinder, "c.obj&up=-X")))["up"], "-X");
+  EXPECT_EQ(
+      body(server.request("GET", "/api/models/" + server.ingest(cylinder, "c.obj&up=-X")))["up"],
+      "-X");
   const std::string box = obj_text(make_box(1.0, 0.5, 0.25, 1));
-  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(box, "b.obj&up=+Z")))["up"], "+Z");
+  EXPECT_EQ(body(server.request("GET", "/api/models/" + server.ingest(box, "b.obj&up=+Z")))["up"],
+            "+Z");
   const Response bad = server.request("POST", "/api/models?name=x&up=up", obj_text(make_cube()));
   EXPECT_EQ(bad.status, 400);
-  EXPECT_NE(body(bad)["error"]["message"].get<std::string>().find("+X, -X, +Y, -Y, +Z or -Z"), std::string::npos);
-  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 4u) << "the bad upload stored nothing";
+  EXPECT_NE(body(bad)["error"]["message"].get<std::string>().find("+X, -X, +Y, -Y, +Z or -Z"),
+            std::string::npos);
+  EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 4u)
+      << "the bad upload stored nothing";
 
   // The server's --up-axis is the default for uploads without ?up=.
   ServiceSettings settings = small_settings();
   settings.ingest.up_axis = UpAxis::minus_y;
   ServerFixture other(settings);
-  EXPECT_EQ(body(other.request("GET", "/api/models/" + other.ingest(stl_text(torus), "t.stl")))["up"], "-Y");
+  EXPECT_EQ(
+      body(other.request("GET", "/api/models/" + other.ingest(stl_text(torus), "t.stl")))["up"],
+      "-Y");
 }
 
 TEST(Routes, PatchChangesTheUpAxisAndTheThumbnailButNeverTheDescriptor) {
@@ -277,7 +288,10 @@ TEST(Routes, PatchChangesTheUpAxisAndTheThumbnailButNeverTheDescriptor) {
     if (key == "ETag") etag = value;
   }
   ASSERT_FALSE(etag.empty());
-  EXPECT_EQ(server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}}).status, 304);
+  EXPECT_EQ(
+      server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}})
+          .status,
+      304);
 
   const Response changed = server.request("PATCH", "/api/models/" + id, R"({"up":"+Z"})");
   ASSERT_EQ(changed.status, 200) << changed.body;
@@ -285,28 +299,34 @@ TEST(Routes, PatchChangesTheUpAxisAndTheThumbnailButNeverTheDescriptor) {
   EXPECT_EQ(body(changed)["id"], id);
   ASSERT_TRUE(body(changed)["thumbnail_job"].is_number());
   server.workers().wait_idle();
-  const json job = body(server.request("GET", "/api/jobs/" + std::to_string(body(changed)["thumbnail_job"].get<long>())));
+  const json job = body(server.request(
+      "GET", "/api/jobs/" + std::to_string(body(changed)["thumbnail_job"].get<long>())));
   EXPECT_EQ(job["state"], "done") << job.dump();
   EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["up"], "+Z");
   // The picture is drawn again (the old ETag no longer matches), the numbers are not.
-  const Response second = server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}});
+  const Response second =
+      server.request("GET", "/api/models/" + id + "/thumbnail.png", "", {{"if-none-match", etag}});
   EXPECT_EQ(second.status, 200);
   EXPECT_NE(second.body, first.body);
-  const Image before = decode_png({reinterpret_cast<const std::uint8_t*>(first.body.data()), first.body.size()});
-  const Image after = decode_png({reinterpret_cast<const std::uint8_t*>(second.body.data()), second.body.size()});
+  const Image before =
+      decode_png({reinterpret_cast<const std::uint8_t*>(first.body.data()), first.body.size()});
+  const Image after =
+      decode_png({reinterpret_cast<const std::uint8_t*>(second.body.data()), second.body.size()});
   EXPECT_EQ(before.width, after.width);
   EXPECT_EQ(body(server.request("GET", "/api/models/" + id + "/descriptor")), descriptor);
   EXPECT_EQ(body(server.request("GET", "/api/models/" + id + "/similar?k=2")), similar);
   // The same axis again: nothing to draw.
-  EXPECT_TRUE(body(server.request("PATCH", "/api/models/" + id, R"({"up":"+Z"})"))["thumbnail_job"].is_null());
+  EXPECT_TRUE(body(server.request("PATCH", "/api/models/" + id, R"({"up":"+Z"})"))["thumbnail_job"]
+                  .is_null());
   // A new name.
   const Response renamed = server.request("PATCH", "/api/models/" + id, R"({"name":"a pole"})");
   EXPECT_EQ(body(renamed)["name"], "a pole");
   EXPECT_EQ(body(server.request("GET", "/api/models/" + id))["name"], "a pole");
 
   // Refusals change nothing.
-  for (const char* bad : {"", "[]", "{}", R"({"up":"sideways"})", R"({"up":3})", R"({"colour":"red"})",
-                          R"({"name":""})", R"({"up":"+X","name":""})", "{not json"}) {
+  for (const char* bad :
+       {"", "[]", "{}", R"({"up":"sideways"})", R"({"up":3})", R"({"colour":"red"})",
+        R"({"name":""})", R"({"up":"+X","name":""})", "{not json"}) {
     const Response refused = server.request("PATCH", "/api/models/" + id, bad);
     EXPECT_EQ(refused.status, 400) << bad;
     EXPECT_EQ(error_code(refused), "invalid_argument") << bad;
@@ -320,7 +340,8 @@ TEST(Routes, CompareShowsTheMatchTurnedOntoTheQueryWithTheSearchsRotation) {
   ServerFixture server;
   const Mesh torus = make_torus(1.0, 0.35, 24, 12);
   const std::string a = server.ingest(obj_text(torus), "torus");
-  const std::string b = server.ingest(obj_text(rotated_about_z(make_box(1.0, 0.5, 0.25, 2), 0.6)), "box");
+  const std::string b =
+      server.ingest(obj_text(rotated_about_z(make_box(1.0, 0.5, 0.25, 2), 0.6)), "box");
   const json similar = body(server.request("GET", "/api/models/" + a + "/similar?k=2"));
   ASSERT_EQ(similar.size(), 2u);
   const json match = similar[1];
@@ -355,13 +376,16 @@ TEST(Routes, CompareShowsTheMatchTurnedOntoTheQueryWithTheSearchsRotation) {
     }
     for (std::size_t v = 0; v < 162; ++v) {
       EXPECT_NEAR(spheres["difference"][v].get<double>(),
-                  spheres["query"][v].get<double>() - spheres["match_aligned"][v].get<double>(), 1e-9);
+                  spheres["query"][v].get<double>() - spheres["match_aligned"][v].get<double>(),
+                  1e-9);
     }
   }
   // The VMI spheres were registered by this rotation: the difference's norm is D_VMI.
   double squared = 0;
-  for (const auto& d : comparison["spheres"]["vmi"]["difference"]) squared += d.get<double>() * d.get<double>();
-  EXPECT_NEAR(std::sqrt(squared), comparison["d_vmi"].get<double>(), 1e-4 * comparison["d_vmi"].get<double>());
+  for (const auto& d : comparison["spheres"]["vmi"]["difference"])
+    squared += d.get<double>() * d.get<double>();
+  EXPECT_NEAR(std::sqrt(squared), comparison["d_vmi"].get<double>(),
+              1e-4 * comparison["d_vmi"].get<double>());
   // A model against itself: no turn, no difference.
   const json self = body(server.request("GET", "/api/models/" + a + "/compare/" + a));
   EXPECT_EQ(self["d"], 0.0);

@@ -23,7 +23,8 @@ TEST(AlignedSphere, IdentityKeepsTheValues) {
   std::vector<double> values(sphere.size());
   for (std::size_t v = 0; v < values.size(); ++v) values[v] = field(sphere.positions[v]);
   for (const Interpolation interpolation : {Interpolation::nearest, Interpolation::barycentric}) {
-    const std::vector<double> aligned = aligned_sphere(interpolator, values, Matrix3{}, interpolation);
+    const std::vector<double> aligned =
+        aligned_sphere(interpolator, values, Matrix3{}, interpolation);
     for (std::size_t v = 0; v < values.size(); ++v) EXPECT_NEAR(aligned[v], values[v], 1e-6);
   }
 }
@@ -59,7 +60,8 @@ TEST(AlignedSphere, TheDifferenceNormIsTheRegisteredDistanceAtThatRotation) {
   std::vector<float> fixed(sphere.size()), floating(sphere.size());
   for (std::size_t v = 0; v < sphere.size(); ++v) {
     fixed[v] = static_cast<float>(field(sphere.positions[v]));
-    floating[v] = static_cast<float>(field(Vec3{sphere.positions[v].z, sphere.positions[v].x, sphere.positions[v].y}));
+    floating[v] = static_cast<float>(
+        field(Vec3{sphere.positions[v].z, sphere.positions[v].x, sphere.positions[v].y}));
   }
   for (const Interpolation interpolation : {Interpolation::nearest, Interpolation::barycentric}) {
     RegistrationSettings settings;
@@ -68,7 +70,8 @@ TEST(AlignedSphere, TheDifferenceNormIsTheRegisteredDistanceAtThatRotation) {
     const std::vector<double> fixed_values(fixed.begin(), fixed.end());
     const std::vector<double> floating_values(floating.begin(), floating.end());
     const auto difference = sphere_difference(
-        fixed_values, aligned_sphere(plan->interpolator(), floating_values, rotation, interpolation));
+        fixed_values,
+        aligned_sphere(plan->interpolator(), floating_values, rotation, interpolation));
     double squared = 0;
     for (const double d : difference) squared += d * d;
     EXPECT_NEAR(squared, plan->squared_distance(rotation, fixed, floating), 1e-4 * (1 + squared));
