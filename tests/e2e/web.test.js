@@ -497,7 +497,7 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     const difference = comparison.spheres.vmi.difference;
     const size = Math.sqrt(difference.reduce((s, v) => s + v * v, 0));
     assert.ok(Math.abs(size - comparison.d_vmi) <= 1e-4 * comparison.d_vmi, `‖difference‖ ${size} = D_VMI ${comparison.d_vmi}`);
-    assert.match(await page.locator('#compare-differences').innerText(), /is the D_VMI of the registration/);
+    assert.match(await page.locator("#difference-size").innerText(), /is the D_VMI of the registration/);
     // A click on a sphere dot looks from that viewpoint in both viewers.
     await page.click('#sphere-plots [data-panel="difference"] .sphere-dot[data-viewpoint="7"]', { force: true });
     assert.equal(await page.locator('#viewer-query').getAttribute('data-viewpoint'), '7');

@@ -371,6 +371,14 @@ export class Viewer {
     this.place_camera(this.to_world(position).multiplyScalar(scale));
   }
 
+  /// Stops a flight where it is and frames the mesh from that direction.
+  settle() {
+    this.stop_animation();
+    const direction = this.camera.position.clone().normalize();
+    this.place_camera(direction.multiplyScalar(this.framing_distance(direction)));
+    this.framed = true;
+  }
+
   /// Copies another viewer's camera (two viewers side by side turn together).
   copy_camera(other) {
     this.camera.position.copy(other.camera.position);

@@ -59,11 +59,15 @@ export function show_compare(query_id, match_id) {
   let query = null;
   let match = null;
 
+  let current = null;
   const look_from = (index) => {
-    const position = comparison.viewpoints[index];
-    query_viewer.look_from(position);
+    // One camera for both, far enough that each mesh fits its viewer.
+    const direction = query_viewer.to_world(comparison.viewpoints[index]).normalize();
+    const distance = Math.max(query_viewer.framing_distance(direction), match_viewer.framing_distance(direction));
+    query_viewer.place_camera(direction.multiplyScalar(distance));
     match_viewer.copy_camera(query_viewer);
     query_box.dataset.viewpoint = String(index);
+    current = index;
     describe(index);
   };
   const describe = (index) => {
@@ -106,14 +110,23 @@ export function show_compare(query_id, match_id) {
           sense: 'white: the same · red: the query’s is higher · blue: the match’s is higher' }));
     const total = norm(s.difference);
     const reported = comparison[distance_key(name)];
+    const symbol = MEASURES[distance_key(name)] ? MEASURES[distance_key(name)].symbol : distance_key(name);
+    // The distance is this difference's size when the sphere was registered by the rotation shown.
+    let relation = '';
+    if (Number.isFinite(reported) && Math.abs(total - reported) <= 1e-3 * Math.max(reported, 1e-9)) {
+      relation = `, is the ${symbol} of the registration (${format_number(reported, 4)})`;
+    } else if (Number.isFinite(reported)) {
+      relation = `; the ${symbol} of the registration, ${format_number(reported, 4)}, was found with this sphere turned ` +
+        'its own way, which fits it better than the rotation shown here';
+    }
     differences.replaceChildren(
       el('h2', {}, 'Where they differ most'),
-      el('p', {}, `The size of the difference, ‖query − turned match‖ = ${format_number(total, 4)}`,
-        Number.isFinite(reported) ? `, is the ${MEASURES[distance_key(name)] ? MEASURES[distance_key(name)].symbol : name} of the registration (${format_number(reported, 4)})` : '',
-        '. Click a viewpoint to look from it.'),
+      el('p', { id: 'difference-size' }, `The size of the difference, ‖query − turned match‖ = ${format_number(total, 4)}${relation}. ` +
+        'Click a viewpoint to look from it.'),
       el('ol', { class: 'difference-list' }, largest_differences(s.difference).map(({ index, difference }) => el('li', {},
         el('button', { type: 'button', class: 'button-small', dataset: { viewpoint: index }, onclick: () => look_from(index) },
           `Viewpoint ${index}`), ` difference ${format_number(difference, 3)}`))));
+    if (current !== null) describe(current);
   }
 
   (async () => {

@@ -238,7 +238,7 @@ export function show_model(id, params = {}) {
   best_tour_button.addEventListener('click', () => play_tour('best'));
   guided_button.addEventListener('click', () => play_tour('guided'));
   exploratory_button.addEventListener('click', () => play_tour('exploratory'));
-  stop_button.addEventListener('click', () => viewer.stop_animation());
+  stop_button.addEventListener('click', () => viewer.settle());
   up_select.addEventListener('change', () => change_up_axis(up_select.value));
   reset_button.addEventListener('click', () => {
     const start = viewpoints.find((v) => v.id === opening);
