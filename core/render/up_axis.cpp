@@ -1,63 +1,51 @@
 #include "render/up_axis.h"
 
+#include <array>
 #include <cctype>
 
 namespace vp {
+namespace {
+
+struct AxisEntry {
+  UpAxis axis;
+  const char* name;
+  Vec3 vector;
+};
+
+// In the enum's order.
+constexpr std::array<AxisEntry, 6> kAxes{{{UpAxis::plus_x, "+X", {1, 0, 0}},
+                                          {UpAxis::minus_x, "-X", {-1, 0, 0}},
+                                          {UpAxis::plus_y, "+Y", {0, 1, 0}},
+                                          {UpAxis::minus_y, "-Y", {0, -1, 0}},
+                                          {UpAxis::plus_z, "+Z", {0, 0, 1}},
+                                          {UpAxis::minus_z, "-Z", {0, 0, -1}}}};
+
+const AxisEntry& entry(UpAxis axis) {
+  return kAxes[static_cast<std::size_t>(axis)];
+}
+
+}  // namespace
 
 std::optional<UpAxis> parse_up_axis(std::string_view text) {
   if (text.empty() || text.size() > 2) return std::nullopt;
-  bool negative = false;
+  char sign = '+';
   if (text.size() == 2) {
-    if (text[0] != '+' && text[0] != '-') return std::nullopt;
-    negative = text[0] == '-';
+    sign = text[0];
     text.remove_prefix(1);
   }
-  switch (std::toupper(static_cast<unsigned char>(text[0]))) {
-    case 'X':
-      return negative ? UpAxis::minus_x : UpAxis::plus_x;
-    case 'Y':
-      return negative ? UpAxis::minus_y : UpAxis::plus_y;
-    case 'Z':
-      return negative ? UpAxis::minus_z : UpAxis::plus_z;
-    default:
-      return std::nullopt;
+  const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  for (const AxisEntry& candidate : kAxes) {
+    if (candidate.name[0] == sign && candidate.name[1] == letter) return candidate.axis;
   }
+  return std::nullopt;
 }
 
 std::string up_axis_name(UpAxis axis) {
-  switch (axis) {
-    case UpAxis::plus_x:
-      return "+X";
-    case UpAxis::minus_x:
-      return "-X";
-    case UpAxis::plus_y:
-      return "+Y";
-    case UpAxis::minus_y:
-      return "-Y";
-    case UpAxis::plus_z:
-      return "+Z";
-    case UpAxis::minus_z:
-      return "-Z";
-  }
-  return "+Z";
+  return entry(axis).name;
 }
 
 Vec3 up_vector(UpAxis axis) {
-  switch (axis) {
-    case UpAxis::plus_x:
-      return {1, 0, 0};
-    case UpAxis::minus_x:
-      return {-1, 0, 0};
-    case UpAxis::plus_y:
-      return {0, 1, 0};
-    case UpAxis::minus_y:
-      return {0, -1, 0};
-    case UpAxis::plus_z:
-      return {0, 0, 1};
-    case UpAxis::minus_z:
-      return {0, 0, -1};
-  }
-  return {0, 0, 1};
+  return entry(axis).vector;
 }
 
 UpAxis format_up_axis(std::string_view format) {

@@ -2,55 +2,50 @@
 // properties of them (a chair stands upright when its legs are at the bottom of the picture).
 'use strict';
 
+/// The pixels of a canvas drawn into a `width` × `height` 2D canvas: {width, height, data} (RGBA).
+async function canvas_pixels(page, selector, width = null, height = null) {
+  return page.evaluate(([sel, w, h]) => {
+    const canvas = document.querySelector(sel);
+    const copy = document.createElement('canvas');
+    copy.width = w || canvas.width;
+    copy.height = h || canvas.height;
+    const context = copy.getContext('2d');
+    context.drawImage(canvas, 0, 0, copy.width, copy.height);
+    return { width: copy.width, height: copy.height, data: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
+  }, [selector, width, height]);
+}
+
+/// Whether pixel i (of RGBA data) differs from the background (the first pixel) by more than `by`.
+const unlike_background = (data, i, by) =>
+  Math.abs(data[i] - data[0]) + Math.abs(data[i + 1] - data[1]) + Math.abs(data[i + 2] - data[2]) > by;
+
 /// Fraction of a viewer canvas's pixels that differ from its background, distinct (quantized)
 /// colours, the share of saturated pixels and the mean brightness of the covered ones.
 async function canvas_statistics(page, selector = '#viewer canvas') {
-  return page.evaluate((sel) => {
-    const canvas = document.querySelector(sel);
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const context = copy.getContext('2d');
-    context.drawImage(canvas, 0, 0);
-    const { data } = context.getImageData(0, 0, copy.width, copy.height);
-    const background = [data[0], data[1], data[2]];
-    let differing = 0;
-    const colours = new Set();
-    let saturated = 0;
-    let brightness = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
-      if (Math.abs(r - background[0]) + Math.abs(g - background[1]) + Math.abs(b - background[2]) > 24) {
-        differing += 1;
-        brightness += (r + g + b) / 3;
-        colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
-        if (Math.max(r, g, b) - Math.min(r, g, b) > 25) saturated += 1;
-      }
-    }
-    const pixels = data.length / 4;
-    const covered_pixels = Math.max(differing, 1);
-    return { covered: differing / pixels, colours: colours.size, saturated: saturated / covered_pixels,
-      brightness: brightness / covered_pixels, background };
-  }, selector);
+  const { data } = await canvas_pixels(page, selector);
+  let differing = 0;
+  const colours = new Set();
+  let saturated = 0;
+  let brightness = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (!unlike_background(data, i, 24)) continue;
+    const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+    differing += 1;
+    brightness += (r + g + b) / 3;
+    colours.add(`${r >> 4},${g >> 4},${b >> 4}`);
+    if (Math.max(r, g, b) - Math.min(r, g, b) > 25) saturated += 1;
+  }
+  const covered_pixels = Math.max(differing, 1);
+  return { covered: differing / (data.length / 4), colours: colours.size, saturated: saturated / covered_pixels,
+    brightness: brightness / covered_pixels };
 }
 
 /// A coarse mask (cells × cells) of where a viewer canvas shows something other than its background.
 async function canvas_mask(page, selector, cells = 48) {
-  return page.evaluate(([sel, n]) => {
-    const canvas = document.querySelector(sel);
-    const copy = document.createElement('canvas');
-    copy.width = n;
-    copy.height = n;
-    const context = copy.getContext('2d');
-    context.drawImage(canvas, 0, 0, n, n);
-    const { data } = context.getImageData(0, 0, n, n);
-    const background = [data[0], data[1], data[2]];
-    const mask = [];
-    for (let i = 0; i < data.length; i += 4) {
-      mask.push(Math.abs(data[i] - background[0]) + Math.abs(data[i + 1] - background[1]) + Math.abs(data[i + 2] - background[2]) > 30 ? 1 : 0);
-    }
-    return mask;
-  }, [selector, cells]);
+  const { data } = await canvas_pixels(page, selector, cells, cells);
+  const mask = [];
+  for (let i = 0; i < data.length; i += 4) mask.push(unlike_background(data, i, 30) ? 1 : 0);
+  return mask;
 }
 
 /// Intersection over union of two masks.

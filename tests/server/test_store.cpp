@@ -57,16 +57,21 @@ TEST(Migrations, AFailingMigrationLeavesNoTrace) {
   EXPECT_THROW(db.prepare("SELECT * FROM b"), Error);  // rolled back with its migration
 }
 
+/// A model row as the first schema has it, id 0123456789abcdef.
+void insert_old_model(Database& db) {
+  db.execute(
+      "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
+      "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
+      "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
+      "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+}
+
 TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
   const auto path = (vp::test::temporary_directory("store") / "v1.db").string();
   {
     Database db(path);
     EXPECT_EQ(apply_migrations(db, embedded_migrations().first(1)), 1);
-    db.execute(
-        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
-        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
-        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
-        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    insert_old_model(db);
     db.prepare("INSERT INTO vertex_values (model_id, kind, vals) VALUES (?, 'ao', ?)")
         .bind(1, std::string_view("0123456789abcdef"))
         .bind_blob(2, doubles_to_blob(std::vector<double>(8, 0.25)))
@@ -86,11 +91,7 @@ TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
   {
     Database db(path);
     EXPECT_EQ(apply_migrations(db, embedded_migrations().first(2)), 2);
-    db.execute(
-        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
-        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
-        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
-        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    insert_old_model(db);
     db.execute(
         "INSERT INTO jobs (model_id, name, content_hash, format_hint, state) "
         "VALUES ('fedcba9876543210', 'waiting', 'h2', 'stl', 'pending')");
