@@ -24,6 +24,8 @@ test('server refusals read in plain words and keep the server’s code and messa
   assert.match(plain_reason({ status: 413, code: 'too_large', message: '6000000 triangles over the limit' }).plain, /more triangles/);
   assert.match(plain_reason({ status: 503, code: 'unavailable', message: 'queue full' }).plain, /busy/);
   assert.match(plain_reason({ status: 0, code: 'network', message: 'x' }).plain, /could not be reached/);
+  assert.match(plain_reason({ status: 404, code: 'not_found', message: 'no job 12' }).plain, /no longer has this upload/);
+  assert.match(plain_reason({ status: 400, code: 'bad_input', message: 'cannot read gltf mesh: GLTF: No scene' }).plain, /no triangles/);
   for (const err of [{}, { code: 'bad_input', message: 'something new' }]) assert.ok(plain_reason(err).plain.length > 10);
 });
 

@@ -32,7 +32,8 @@ export function plain_reason(err) {
   const status = err && err.status;
   const said = (pattern) => pattern.test(message);
   let plain;
-  if (code === 'network') plain = 'The server could not be reached; check that it is running and try again.';
+  if (code === 'not_found' || status === 404) plain = 'The server no longer has this upload (its job or model is gone).';
+  else if (code === 'network') plain = 'The server could not be reached; check that it is running and try again.';
   else if (code === 'unauthorized' || status === 401) plain = 'The server needs an API key for uploads.';
   else if (code === 'unavailable' || status === 503) plain = 'The server is busy analysing other files; try again in a minute.';
   else if (code === 'too_large' || status === 413) {

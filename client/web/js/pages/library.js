@@ -79,10 +79,12 @@ function upload_row(item) {
   }
   const row = el('li', { class: `upload upload-${item.state}`, dataset: { file: item.name, state: item.state } },
     el('span', { class: 'upload-name', title: item.name }, item.name));
-  if (active) {
+  if (item.state === 'uploading' || item.state === 'analysing') {
     const bar = el('progress', { max: '1', value: String(item.progress || 0), 'aria-label': `${STATE_WORDS[item.state]} ${item.name}` });
-    if (item.state === 'queued' || item.state === 'waiting') bar.removeAttribute('value');
     row.append(el('div', { class: 'progress' }, bar), status);
+  } else if (active) {
+    // Waiting: no bar that would look like progress.
+    row.append(el('span', { class: 'progress-waiting' }), status);
   } else {
     row.append(status);
   }
@@ -108,7 +110,11 @@ function queue_panel() {
     summary.textContent = last && last.total !== all.total ? `Last batch, ${last.text}. All uploads, ${all.text}.` : `${all.text}.`;
     summary.dataset.active = String(all.active);
     clear.hidden = all.active === all.total;
-    list.replaceChildren(...items.map(upload_row));
+    // Many stored files fold into a line of chips after the rows that still need a look.
+    const compact = all.stored > 4;
+    list.classList.toggle('compact', compact);
+    const shown = compact ? [...items.filter((i) => i.state !== 'stored'), ...items.filter((i) => i.state === 'stored')] : items;
+    list.replaceChildren(...shown.map(upload_row));
   };
   draw();
   return { root, draw };

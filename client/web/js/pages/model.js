@@ -175,6 +175,8 @@ export function show_model(id, params = {}) {
       viewer.fly_through_world([out], { seconds_per_leg: 0.6 });
     } else {
       sphere_legend.hide();
+      // Back to the model, framed from where the camera looks now.
+      viewer.settle();
     }
   }
 

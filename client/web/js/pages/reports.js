@@ -6,6 +6,7 @@ import { get_json } from '../api.js';
 import { el, set_page, show_error, show_message } from '../ui.js';
 import { heat_map, svg_blob, png_blob, html_blob, save_blob } from '../heatmap.js';
 import { fetch_models } from './library.js';
+import { upload_queue } from '../upload_queue.js';
 import { MEASURES, report_url, report_matrices } from '../report_data.js';
 import { clustered_order, reorder } from '../clustering.js';
 import { info_button } from '../popover.js';
@@ -113,16 +114,20 @@ export function show_reports() {
     downloads, output);
 
   let disposed = false;
-  (async () => {
-    try {
-      const models = await fetch_models();
-      if (disposed) return;
-      if (models.length === 0) list.append(el('p', { class: 'empty' }, 'No models stored yet.'));
-      list.append(...models.map((m) => el('label', { class: 'inline' },
-        el('input', { type: 'checkbox', value: m.id, checked: true }), ` ${m.name}`)));
-    } catch (err) {
-      show_error(err, 'Cannot list the models');
-    }
-  })();
-  return () => { disposed = true; };
+  /// The choice of models; new ones (stored while the page is open) join it ticked.
+  const fill_models = async () => {
+    const models = await fetch_models();
+    if (disposed) return;
+    const known = new Map([...list.querySelectorAll('input[type=checkbox]')].map((box) => [box.value, box.checked]));
+    list.replaceChildren(el('legend', {}, 'Models'),
+      models.length === 0 ? el('p', { class: 'empty' }, 'No models stored yet.') : '',
+      ...models.map((m) => el('label', { class: 'inline' },
+        el('input', { type: 'checkbox', value: m.id, checked: known.has(m.id) ? known.get(m.id) : true }), ` ${m.name}`)));
+  };
+  fill_models().catch((err) => show_error(err, 'Cannot list the models'));
+  const unsubscribe = upload_queue.on_stored(() => { fill_models().catch(() => {}); });
+  return () => {
+    disposed = true;
+    unsubscribe();
+  };
 }
