@@ -131,8 +131,11 @@ Response upload_model(const RouteCall& call, Services& services) {
     name = it->second;
   }
   name = checked_name(name);
-  if (const auto up = call.target.query.find("up"); up != call.target.query.end()) {
-    (void)checked_up_axis(up->second);  // a bad axis is refused before any work
+  // The up axis of its pictures: ?up= (a bad one is refused before any work), else the server's
+  // --up-axis, else the format's convention (known below).
+  std::optional<UpAxis> up = services.settings.ingest.up_axis;
+  if (const auto it = call.target.query.find("up"); it != call.target.query.end()) {
+    up = checked_up_axis(it->second);
   }
   if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
   const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
@@ -165,12 +168,8 @@ Response upload_model(const RouteCall& call, Services& services) {
   if (services.workers->queued() >= services.workers->capacity()) {
     throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
   }
-  // The up axis of its pictures: ?up=, else the server's --up-axis, else the format's convention.
-  const auto up_parameter = call.target.query.find("up");
-  const UpAxis up = up_parameter != call.target.query.end()
-                        ? checked_up_axis(up_parameter->second)
-                        : services.settings.ingest.up_axis.value_or(format_up_axis(format));
-  const JobRecord job = services.store.create_job(id, name, hash, format, bytes, up_axis_name(up));
+  const JobRecord job = services.store.create_job(
+      id, name, hash, format, bytes, up_axis_name(up.value_or(format_up_axis(format))));
   if (!services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
     throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
@@ -290,10 +289,9 @@ Response get_thumbnail(const RouteCall& call, Services& services) {
   if (!png) throw HttpError(404, "not_found", "no thumbnail for " + model.id);
   // Revalidated on every use: a change of up axis draws it again under the same URL.
   const std::string etag = "\"" + content_hash(*png).substr(0, 16) + "\"";
-  Response response = call.request.header("if-none-match") == etag
-                          ? binary_response("image/png", "")
-                          : binary_response("image/png", as_string(*png));
-  if (call.request.header("if-none-match") == etag) response.status = 304;
+  const bool unchanged = call.request.header("if-none-match") == etag;
+  Response response = binary_response("image/png", unchanged ? "" : as_string(*png));
+  if (unchanged) response.status = 304;
   response.headers.emplace_back("Cache-Control", "no-cache");
   response.headers.emplace_back("ETag", etag);
   return response;
