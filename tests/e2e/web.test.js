@@ -122,6 +122,19 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     assert.match(await page.locator('#upload-summary').innerText(), /Last batch, 1 file: 0 stored, 1 already in the library/);
     assert.equal(await page.locator('#library-grid li').count(), 5, 'a duplicate adds no model');
 
+    // A file still waiting its turn can be taken out of the queue; Clear finished empties it.
+    await page.route('**/api/models?*', async (route) => {
+      if (route.request().method() === 'POST') await new Promise((resolve) => setTimeout(resolve, 600));
+      await route.continue();
+    });
+    await page.setInputFiles('#upload-input', ['teapot.obj', 'cube.off', 'chair.obj', 'chair_z.stl'].map(file));
+    await page.click('#uploads li[data-file="chair_z.stl"][data-state="queued"] .upload-cancel');
+    await page.waitForFunction(() => document.querySelector('#upload-summary').dataset.active === '0', null, { timeout: INGEST_TIMEOUT_MS });
+    await page.unroute('**/api/models?*');
+    assert.match(await page.locator('#upload-summary').innerText(), /Last batch, 3 files: 0 stored, 3 already in the library/);
+    await page.click('#uploads-clear');
+    assert.equal(await page.locator('#uploads li').count(), 0);
+
     const triangles = await page.locator('#library-grid li[data-name="bunny"] .triangles').innerText();
     assert.equal(triangles.replace(/,/g, ''), '3674');
     await page.fill('#library-filter', 'bun');
@@ -197,6 +210,11 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     await page.goto(`${base}/#/library`);
     await page.locator(`#library-grid li[data-model-id="${accepted.id}"] img.thumbnail`).waitFor();
     await shoot(page, '02-library-upright', true);
+    await page.setViewportSize(NARROW);
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth), 0);
+    await shoot(page, '02-library-800px');
+    await page.setViewportSize(WIDE);
   });
 
   const bunny = await model_named('bunny');
@@ -559,6 +577,12 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     await page.keyboard.press('ArrowRight');
     assert.equal(await page.evaluate(() => document.activeElement.dataset.row + document.activeElement.dataset.col), '11');
     await shoot(page, '11-report', true);
+    await page.setViewportSize(NARROW);
+    await page.waitForTimeout(300);
+    assert.equal(await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth), 0,
+      'a wide map scrolls in its own box at 800 px');
+    await shoot(page, '11-report-800px');
+    await page.setViewportSize(WIDE);
 
     // Downloads: the map with its title and scale (SVG, PNG), the values (CSV, HTML), the server's report.
     const downloaded = {};

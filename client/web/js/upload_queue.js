@@ -170,6 +170,16 @@ class UploadQueue {
     return this.items.length ? this.items[this.items.length - 1].batch : null;
   }
 
+  /// Takes a file that is still waiting to be sent out of the queue; false when it is on its way.
+  cancel(key) {
+    const item = this.items.find((i) => i.key === key);
+    if (!item || item.state !== 'queued') return false;
+    this.files.delete(key);
+    this.items = this.items.filter((i) => i !== item);
+    this.changed();
+    return true;
+  }
+
   /// Forgets the finished items.
   clear_finished() {
     this.items = this.items.filter((item) => ACTIVE_STATES.includes(item.state));

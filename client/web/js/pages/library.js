@@ -83,8 +83,12 @@ function upload_row(item) {
     const bar = el('progress', { max: '1', value: String(item.progress || 0), 'aria-label': `${STATE_WORDS[item.state]} ${item.name}` });
     row.append(el('div', { class: 'progress' }, bar), status);
   } else if (active) {
-    // Waiting: no bar that would look like progress.
+    // Waiting: no bar that would look like progress; a file not sent yet can still be taken back.
     row.append(el('span', { class: 'progress-waiting' }), status);
+    if (item.state === 'queued') {
+      status.append(' · ', el('button', { type: 'button', class: 'button-small upload-cancel', 'aria-label': `Do not upload ${item.name}`,
+        onclick: () => upload_queue.cancel(item.key) }, 'Cancel'));
+    }
   } else {
     row.append(status);
   }
