@@ -436,6 +436,12 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     await page.press('#search-k', 'Enter');
     await page.locator('#search-results[data-k="4"]').waitFor();
     await shoot(page, '08-search-stored');
+    // Choosing another model searches by it at once, with the same k.
+    await page.selectOption('#search-stored', chair.id);
+    await page.waitForFunction((id) => location.hash === `#/search/${id}?k=4`, chair.id);
+    await page.locator(`#search-results tbody tr[data-model-id="${chair.id}"]`).first().waitFor({ timeout: 60000 });
+    assert.match(await page.locator('#search-results caption').innerText(), /most similar to chair,/);
+    assert.equal(await page.locator('#search-results tbody tr').count(), 4);
     const results = await (await api(`/api/models/${bunny.id}/similar?k=4`)).json();
     for (const r of results) {
       assert.equal(r.rotation.length, 9);

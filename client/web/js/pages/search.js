@@ -124,6 +124,8 @@ export function show_search(stored_id, params = {}) {
     else location.hash = target;
   };
   stored_button.addEventListener('click', go_stored);
+  // The choice and the results never disagree: choosing a model searches by it.
+  stored_select.addEventListener('change', go_stored);
   k_input.addEventListener('change', () => {
     k_input.value = String(k());
     // The shown results follow the number asked for.
