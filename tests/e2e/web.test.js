@@ -184,16 +184,15 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
       const posture = chair_posture(await row_widths(page, `/api/models/${model.id}/thumbnail.png`));
       assert.ok(posture.upright, `${name} stands upright in its thumbnail (${JSON.stringify(posture)})`);
     }
-    // Uploaded with the wrong axis, the chair lies on its back; the model page sets it right.
-    const accepted = await (await api('/api/models?name=chair_wrong_up&format=obj&up=%2BZ', {
-      method: 'POST', body: fs.readFileSync(file('chair_wrong_up.obj')) })).json();
-    for (;;) {
-      const job = await (await api(`/api/jobs/${accepted.job}`)).json();
-      if (job.state === 'done') break;
-      assert.notEqual(job.state, 'failed');
-      await new Promise((resolve) => setTimeout(resolve, 200));
-    }
-    const wrong = await (await api(`/api/models/${accepted.id}`)).json();
+    // Uploaded with the wrong axis chosen on the library page, the chair lies on its back; the
+    // model page sets it right.
+    await page.goto(`${base}/#/library`);
+    await page.selectOption('#upload-up', '+Z');
+    await page.setInputFiles('#upload-input', [file('chair_wrong_up.obj')]);
+    await row('chair_wrong_up.obj').and(page.locator('[data-state="stored"]')).waitFor({ timeout: INGEST_TIMEOUT_MS });
+    await page.selectOption('#upload-up', '');
+    const wrong = await model_named('chair_wrong_up');
+    const accepted = { id: wrong.id };
     assert.equal(wrong.up, '+Z');
     const before = await (await api(`/api/models/${accepted.id}/descriptor`)).json();
     assert.ok(!chair_posture(await row_widths(page, `/api/models/${accepted.id}/thumbnail.png`)).upright, 'with +Z up the chair lies down');

@@ -98,7 +98,7 @@ function drop_anywhere() {
     const files = event.dataTransfer ? [...event.dataTransfer.files] : [];
     if (files.length === 0) return;
     event.preventDefault();
-    upload_queue.add(files, document.body.dataset.uploadUp || null);
+    upload_queue.add(files);
     if (!location.hash.startsWith('#/library')) upload_badge_flash();
   });
 }

@@ -103,6 +103,8 @@ class UploadQueue {
     this.polling = false;
     this.next_key = 1;
     this.next_batch = 1;
+    this.default_up = null; // the up axis chosen for uploads on the library page
+
     const saved = storage() && storage().getItem(STORAGE_KEY);
     if (saved) {
       try {
@@ -145,8 +147,9 @@ class UploadQueue {
     this.changed();
   }
 
-  /// Adds files as one batch; returns the batch number. `up` ("+Y" ...) or null for the server's default.
-  add(files, up = null) {
+  /// Adds files as one batch; returns the batch number. `up` ("+Y" ...), else the queue's
+  /// default_up, else null: the server's default.
+  add(files, up = this.default_up) {
     const batch = this.next_batch++;
     for (const file of files) {
       const key = `u${this.next_key++}`;

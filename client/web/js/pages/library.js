@@ -168,7 +168,7 @@ export function show_library() {
   picker.addEventListener('change', () => {
     const files = [...picker.files];
     picker.value = '';
-    upload_queue.add(files, up_select.value || null);
+    upload_queue.add(files);
   });
   // Drops anywhere are taken by main.js; the zone only shows that it is a target.
   drop.addEventListener('dragover', () => drop.classList.add('drop-active'));
@@ -182,13 +182,12 @@ export function show_library() {
       empty, grid));
   const unsubscribe = upload_queue.subscribe(queue.draw);
   const unsubscribe_stored = upload_queue.on_stored(() => refresh());
-  document.body.dataset.uploadUp = '';
-  up_select.addEventListener('change', () => { document.body.dataset.uploadUp = up_select.value; });
+  up_select.value = upload_queue.default_up || '';
+  up_select.addEventListener('change', () => { upload_queue.default_up = up_select.value || null; });
   refresh();
   return () => {
     disposed = true;
     unsubscribe();
     unsubscribe_stored();
-    delete document.body.dataset.uploadUp;
   };
 }
