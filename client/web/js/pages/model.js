@@ -7,7 +7,7 @@ import { value_range, quantile_range, viridis, grey, reversed } from '../colorma
 import {
   fetch_model_page_data, vertex_value_source, enclosing_sphere, channel_totals, viewpoint_measures, best_views_and_tours,
 } from '../model_data.js';
-import { patch_json, get_json, model_url } from '../api.js';
+import { patch_json, wait_for_job, model_url } from '../api.js';
 import { el, set_page, show_error, show_message, format_number, format_count, format_date } from '../ui.js';
 import { ratio_chart } from '../charts.js';
 import { measure_legend } from '../legend.js';
@@ -224,13 +224,13 @@ export function show_model(id, params = {}) {
   }
 
   async function follow_thumbnail_job(job) {
-    for (let i = 0; i < 200 && !disposed; ++i) {
-      const state = await get_json(`/api/jobs/${job}`).then((j) => j.state, () => 'failed');
-      if (state === 'done' || state === 'failed') {
-        viewer_box.dataset.thumbnail = state;
-        return;
-      }
-      await new Promise((resolve) => setTimeout(resolve, 400));
+    viewer_box.dataset.thumbnail = 'drawing';
+    try {
+      await wait_for_job(job, () => {});
+      viewer_box.dataset.thumbnail = 'done';
+    } catch (err) {
+      viewer_box.dataset.thumbnail = 'failed';
+      if (!disposed) show_error(err, 'The thumbnail could not be drawn again');
     }
   }
 
