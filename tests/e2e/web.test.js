@@ -517,10 +517,14 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     for (const panel of ['query', 'match', 'difference']) {
       assert.equal(await page.locator(`#sphere-plots [data-panel="${panel}"] .sphere-dot`).count(), comparison.viewpoints.length);
     }
+    // The page gives the difference's size and the registration's D_VMI (the same number when
+    // the registration compares these samples by this rotation, as the thesis grid does).
     const difference = comparison.spheres.vmi.difference;
     const size = Math.sqrt(difference.reduce((s, v) => s + v * v, 0));
-    assert.ok(Math.abs(size - comparison.d_vmi) <= 1e-4 * comparison.d_vmi, `‖difference‖ ${size} = D_VMI ${comparison.d_vmi}`);
-    assert.match(await page.locator("#difference-size").innerText(), /is the D_VMI of the registration/);
+    const sentence = await page.locator('#difference-size').innerText();
+    assert.ok(sentence.includes(`‖query − turned match‖ = ${size.toFixed(4)}`), sentence);
+    assert.ok(sentence.includes(comparison.d_vmi.toFixed(4)), sentence);
+    if (Math.abs(size - comparison.d_vmi) <= 1e-4 * comparison.d_vmi) assert.match(sentence, /is the D_VMI of the registration/);
     // A click on a sphere dot looks from that viewpoint in both viewers.
     await page.click('#sphere-plots [data-panel="difference"] .sphere-dot[data-viewpoint="7"]', { force: true });
     assert.equal(await page.locator('#viewer-query').getAttribute('data-viewpoint'), '7');

@@ -103,6 +103,14 @@ TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
   ASSERT_TRUE(pending);
   EXPECT_EQ(pending->kind, "ingest");
   EXPECT_FALSE(pending->up_axis);  // its format's convention when it runs
+  EXPECT_EQ(pending->state, JobState::pending);
+  EXPECT_EQ(store.requeue_unfinished_jobs(), std::vector<std::int64_t>{1});
+  // The rebuilt table keeps counting ids after the old ones, and its CHECKs hold.
+  const std::vector<std::byte> file(4, std::byte{1});
+  EXPECT_GT(store.create_job("1111111111111111", "n", "h3", "obj", file, "+Y").id, 1);
+  EXPECT_THROW(store.create_job("2222222222222222", "n", "h4", "obj", file, "sideways"), Error);
+  EXPECT_TRUE(store.active_job_for_hash("h2"));
+  EXPECT_EQ(store.model_count(), 1u);
 }
 
 TEST(Store, UpAxisIsStoredChangedAndGuardsTheThumbnail) {

@@ -116,8 +116,8 @@ export function show_compare(query_id, match_id) {
     if (Number.isFinite(reported) && Math.abs(total - reported) <= 1e-3 * Math.max(reported, 1e-9)) {
       relation = `, is the ${symbol} of the registration (${format_number(reported, 4)})`;
     } else if (Number.isFinite(reported)) {
-      relation = `; the ${symbol} of the registration, ${format_number(reported, 4)}, was found with this sphere turned ` +
-        'its own way, which fits it better than the rotation shown here';
+      relation = `; the registration measures ${symbol} its own way (this sphere turned on its own, or on the ` +
+        `spheres’ smooth expansion rather than these samples): ${format_number(reported, 4)}`;
     }
     differences.replaceChildren(
       el('h2', {}, 'Where they differ most'),
