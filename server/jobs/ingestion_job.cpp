@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "common/error.h"
+#include "jobs/thumbnail_job.h"
 #include "pipeline/ingest.h"
 
 namespace vp::server {
@@ -52,12 +53,13 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
     services.store.mark_job_done(job.id);
     return;
   }
-  const ModelAnalysis analysis =
-      ingest_mesh(*upload, job.format_hint, services.settings.ingest, services.search.comparer(),
-                  [&](double fraction) {
-                    if (stopping()) throw Abandoned{};
-                    services.store.set_job_progress(job.id, 0.95 * fraction);
-                  });
+  IngestSettings settings = services.settings.ingest;
+  if (job.up_axis) settings.up_axis = parse_up_axis(*job.up_axis);
+  const ModelAnalysis analysis = ingest_mesh(
+      *upload, job.format_hint, settings, services.search.comparer(), [&](double fraction) {
+        if (stopping()) throw Abandoned{};
+        services.store.set_job_progress(job.id, 0.95 * fraction);
+      });
   if (stopping()) throw Abandoned{};
   const ModelRecord record = model_record(job.model_id, job.name, job.content_hash,
                                           static_cast<std::int64_t>(upload->size()), analysis);
@@ -84,6 +86,7 @@ void run_ingestion_job(std::int64_t job_id, Services& services,
                        const std::function<bool()>& stopping) {
   const auto job = services.store.find_job(job_id);
   if (!job || job->state == JobState::done || job->state == JobState::failed) return;
+  if (job->kind == JobKind::thumbnail) return run_thumbnail_job(*job, services);
   const auto started = std::chrono::steady_clock::now();
   services.store.mark_job_running(job_id);
   try {

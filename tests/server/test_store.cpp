@@ -67,16 +67,21 @@ TEST(Migrations, AFailingMigrationLeavesNoTrace) {
   EXPECT_THROW(db.prepare("SELECT * FROM b"), Error);  // rolled back with its migration
 }
 
+/// A model row as the first schema has it, id 0123456789abcdef.
+void insert_old_model(Database& db) {
+  db.execute(
+      "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
+      "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
+      "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
+      "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+}
+
 TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
   const auto path = (vp::test::temporary_directory("store") / "v1.db").string();
   {
     Database db(path);
     EXPECT_EQ(apply_migrations(db, embedded_migrations().first(1)), 1);
-    db.execute(
-        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
-        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
-        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
-        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    insert_old_model(db);
     db.prepare("INSERT INTO vertex_values (model_id, kind, vals) VALUES (?, 'ao', ?)")
         .bind(1, std::string_view("0123456789abcdef"))
         .bind_blob(2, doubles_to_blob(std::vector<double>(8, 0.25)))
@@ -94,15 +99,11 @@ TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
 // A database of version 2 upgrades to the descriptor record losing nothing: the old spheres stay
 // (legacy_descriptors) until a reanalysis job writes the record, which then replaces them.
 TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
-  const auto path = (vp::test::temporary_directory("store") / "v2.db").string();
+  const auto path = (vp::test::temporary_directory("store") / "v2-descriptors.db").string();
   {
     Database db(path);
     EXPECT_EQ(apply_migrations(db, embedded_migrations().first(2)), 2);
-    db.execute(
-        "INSERT INTO models (id, name, content_hash, format, file_size, triangles, vertices, area, "
-        "input_triangles, degenerate_dropped, center_x, center_y, center_z, radius, viewpoints, "
-        "width, height, h_o, h_o_given_v, i_vo) VALUES ('0123456789abcdef', 'old', 'h', 'obj', 1, "
-        "12, 8, 1, 12, 0, 0, 0, 0, 1, 12, 16, 16, 1, 0.5, 0.5)");
+    insert_old_model(db);
     db.prepare(
           "INSERT INTO descriptors (model_id, vmi_sphere, saliency_sphere, features) "
           "VALUES ('0123456789abcdef', ?, ?, ?)")
@@ -111,7 +112,7 @@ TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
         .bind_blob(3, doubles_to_blob(std::vector<double>(4, 1.0)))
         .run();
   }
-  Store store(path);  // applies 003
+  Store store(path);  // applies 003 and on
   EXPECT_TRUE(store.find_model("0123456789abcdef"));
   EXPECT_FALSE(store.descriptor("0123456789abcdef"));
   EXPECT_TRUE(store.all_signatures().empty());
@@ -145,6 +146,68 @@ TEST(Store, SignaturesAreReplacedInPlace) {
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].signature_key, "new key");
   EXPECT_EQ(rows[0].signature.coefficients, changed.coefficients);
+}
+
+TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
+  const auto path = (vp::test::temporary_directory("store") / "v2.db").string();
+  {
+    Database db(path);
+    EXPECT_EQ(apply_migrations(db, embedded_migrations().first(2)), 2);
+    insert_old_model(db);
+    db.execute(
+        "INSERT INTO jobs (model_id, name, content_hash, format_hint, state) "
+        "VALUES ('fedcba9876543210', 'waiting', 'h2', 'stl', 'pending')");
+  }
+  Store store(path);
+  // Thumbnails were drawn with +Z up before the axis existed.
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "+Z");
+  const auto pending = store.find_job(1);
+  ASSERT_TRUE(pending);
+  EXPECT_EQ(pending->kind, JobKind::ingest);
+  EXPECT_FALSE(pending->up_axis);  // its format's convention when it runs
+  EXPECT_EQ(pending->state, JobState::pending);
+  EXPECT_EQ(store.requeue_unfinished_jobs(), std::vector<std::int64_t>{1});
+  // The rebuilt table keeps counting ids after the old ones, and its CHECKs hold.
+  const std::vector<std::byte> file(4, std::byte{1});
+  EXPECT_GT(store.create_job("1111111111111111", "n", "h3", "obj", file, "+Y").id, 1);
+  EXPECT_THROW(store.create_job("2222222222222222", "n", "h4", "obj", file, "sideways"), Error);
+  EXPECT_TRUE(store.active_job_for_hash("h2"));
+  EXPECT_EQ(store.model_count(), 1u);
+}
+
+TEST(Store, UpAxisIsStoredChangedAndGuardsTheThumbnail) {
+  Store store(":memory:");
+  const std::vector<std::byte> file(10, std::byte{1});
+  const JobRecord job = store.create_job("0123456789abcdef", "cube", "hash", "obj", file, "-X");
+  EXPECT_EQ(store.find_job(job.id)->up_axis, "-X");
+  ModelAnalysis analysis = small_analysis(12);
+  analysis.up_axis = UpAxis::minus_x;
+  store.complete_job(job.id, model_record("0123456789abcdef", "cube", "hash", 10, analysis), file,
+                     analysis, "key");
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "-X");
+  EXPECT_TRUE(store.set_up_axis("0123456789abcdef", "+Y"));
+  EXPECT_FALSE(store.set_up_axis("ffffffffffffffff", "+Y"));
+  EXPECT_THROW(store.set_up_axis("0123456789abcdef", "up"), Error);  // the column's CHECK
+  EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "+Y");
+  EXPECT_TRUE(store.rename_model("0123456789abcdef", "box"));
+  EXPECT_EQ(store.find_model("0123456789abcdef")->name, "box");
+
+  // A thumbnail drawn for an axis the model no longer has is not stored.
+  const std::vector<std::uint8_t> png_x(5, 1), png_y(5, 2);
+  EXPECT_FALSE(store.replace_thumbnail("0123456789abcdef", png_x, "-X"));
+  EXPECT_TRUE(store.replace_thumbnail("0123456789abcdef", png_y, "+Y"));
+  EXPECT_EQ(store.thumbnail("0123456789abcdef")->size(), 5u);
+  EXPECT_EQ((*store.thumbnail("0123456789abcdef"))[0], std::byte{2});
+
+  // One pending thumbnail job per model; ingestion lookups never see it.
+  const ModelRecord model = *store.find_model("0123456789abcdef");
+  const JobRecord first = store.thumbnail_job(model);
+  EXPECT_EQ(first.kind, JobKind::thumbnail);
+  EXPECT_EQ(store.thumbnail_job(model).id, first.id);
+  EXPECT_FALSE(store.active_job_for_hash("hash"));
+  EXPECT_EQ(store.last_done_job_for_model("0123456789abcdef")->id, job.id);
+  store.mark_job_running(first.id);
+  EXPECT_NE(store.thumbnail_job(model).id, first.id) << "a running job has read the axis already";
 }
 
 TEST(Transaction, RollsBackUnlessCommitted) {
