@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "similarity/correlation_grid_kernels.h"
 #include "similarity/spherical_harmonic_fit.h"
 
 namespace vp {
@@ -16,12 +17,7 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double pi = std::numbers::pi;
 
-// C and its derivatives in (alpha, beta, gamma) at one point.
-struct Local {
-  double value = 0;
-  std::array<double, 3> gradient{};  // d/dalpha, d/dbeta, d/dgamma
-  std::array<double, 6> hessian{};   // aa, ab, ag, bb, bg, gg
-};
+using Local = CorrelationDerivatives;
 
 // C = Re sum_{m >= 0} w_m sum_n T_mn exp(-i (m alpha + n gamma)), w_0 = 1, w_m = 2, with
 // T_mn = sum_l K^l_mn d^l_mn(beta) (and T', T'' from d', d''). Real arithmetic throughout (the
@@ -179,58 +175,74 @@ CrossPower CrossPower::mirrored() const {
   return out;
 }
 
-struct So3Correlation::Grid {
-  int angle_steps = 0;
-  std::vector<double> betas;
-  EulerZyz angles(std::size_t j, std::size_t a, std::size_t c) const {
-    const double step = 2 * pi / angle_steps;
-    return {static_cast<double>(a) * step, betas[j], static_cast<double>(c) * step};
+So3Correlation::Grid::Grid(int grid_band, int steps, int beta_steps)
+    : band(grid_band), angle_steps(steps), betas(uniform_betas(beta_steps)) {
+  const std::size_t m_count = static_cast<std::size_t>(band) + 1;
+  const std::size_t n_count = static_cast<std::size_t>(2 * band + 1);
+  const std::size_t count = static_cast<std::size_t>(steps);
+  cos_m.resize(m_count * count), sin_m.resize(m_count * count);
+  cos_n.resize(n_count * count), sin_n.resize(n_count * count);
+  for (std::size_t a = 0; a < count; ++a) {
+    const double angle = 2 * pi * static_cast<double>(a) / steps;
+    for (std::size_t m = 0; m < m_count; ++m) {
+      cos_m[m * count + a] = static_cast<float>(std::cos(static_cast<double>(m) * angle));
+      sin_m[m * count + a] = static_cast<float>(std::sin(static_cast<double>(m) * angle));
+    }
+    for (std::size_t n = 0; n < n_count; ++n) {
+      const double f = static_cast<double>(n) - band;
+      cos_n[n * count + a] = static_cast<float>(std::cos(f * angle));
+      sin_n[n * count + a] = static_cast<float>(std::sin(f * angle));
+    }
   }
-};
+}
+
+EulerZyz So3Correlation::Grid::angles(std::size_t j, std::size_t a, std::size_t c) const {
+  const double step = 2 * pi / angle_steps;
+  return {static_cast<double>(a) * step, betas[j], static_cast<double>(c) * step};
+}
 
 So3Correlation::So3Correlation(int max_band, const So3SearchSettings& settings)
     : max_band_(max_band),
       settings_(settings),
       tables_(max_band),
-      coarse_tables_(std::min(settings.coarse_band, max_band)) {
+      coarse_tables_(std::min(settings.coarse_band, max_band)),
+      coarse_grid_(std::min(settings.coarse_band, max_band), settings.coarse_angle_steps,
+                   settings.coarse_beta_steps) {
   settings_.coarse_band = std::min(settings_.coarse_band, max_band);
   if (settings_.coarse_band < 1 || settings_.coarse_angle_steps < 2 * settings_.coarse_band + 1 ||
       settings_.coarse_beta_steps < 2 || settings_.peaks < 1) {
     throw Error(ErrorCode::invalid_argument, "SO(3) search: coarse grid too small for its bands");
   }
-  for (double beta : uniform_betas(settings_.coarse_beta_steps)) {
+  for (double beta : coarse_grid_.betas) {
     coarse_d_.emplace_back();
     coarse_tables_.evaluate(beta, coarse_d_.back(), false);
   }
 }
 
-std::vector<double> So3Correlation::grid_values(const CrossPower& k, const WignerDTables& tables,
-                                                const Grid& grid,
-                                                const std::vector<WignerD>* precomputed) const {
+std::vector<float> So3Correlation::grid_values(const CrossPower& k, const WignerDTables& tables,
+                                               const Grid& grid,
+                                               const std::vector<WignerD>* precomputed) const {
   const int band = tables.max_band();
+  VP_CHECK(grid.band == band);
   const WignerLayout& kl = k.layout();
   const WignerLayout& dl = tables.layout();
   const std::size_t steps = static_cast<std::size_t>(grid.angle_steps);
   const std::size_t rows = static_cast<std::size_t>(band) + 1;
   const std::size_t width = static_cast<std::size_t>(2 * band + 1);
-  // cos and sin of m alpha_a (m = 0..band) and of n gamma_c (n = -band..band), by angle last.
-  std::vector<double> cos_m(rows * steps), sin_m(rows * steps);
-  std::vector<double> cos_n(width * steps), sin_n(width * steps);
-  for (std::size_t a = 0; a < steps; ++a) {
-    const double angle = 2 * pi * static_cast<double>(a) / grid.angle_steps;
-    for (std::size_t m = 0; m < rows; ++m) {
-      cos_m[m * steps + a] = std::cos(static_cast<double>(m) * angle);
-      sin_m[m * steps + a] = std::sin(static_cast<double>(m) * angle);
-    }
-    for (std::size_t n = 0; n < width; ++n) {
-      const double f = static_cast<double>(n) - band;
-      cos_n[n * steps + a] = std::cos(f * angle);
-      sin_n[n * steps + a] = std::sin(f * angle);
-    }
-  }
-  std::vector<double> values(grid.betas.size() * steps * steps);
-  std::vector<double> tr(rows * width), ti(rows * width);
-  std::vector<double> ur(rows * steps), ui(rows * steps);
+  std::vector<float> values(grid.betas.size() * steps * steps);
+  std::vector<float> tr(rows * width), ti(rows * width), ur(rows * steps), ui(rows * steps);
+  kernels::CorrelationSlice slice{rows,
+                                  width,
+                                  steps,
+                                  tr.data(),
+                                  ti.data(),
+                                  grid.cos_n.data(),
+                                  grid.sin_n.data(),
+                                  grid.cos_m.data(),
+                                  grid.sin_m.data(),
+                                  ur.data(),
+                                  ui.data(),
+                                  nullptr};
   WignerD d_here;
   const double* kr = k.real().data();
   const double* ki = k.imaginary().data();
@@ -241,7 +253,7 @@ std::vector<double> So3Correlation::grid_values(const CrossPower& k, const Wigne
     } else {
       tables.evaluate(grid.betas[j], d_here, false);
     }
-    for (int m = 0; m <= band; ++m) {  // T_mn(beta_j)
+    for (int m = 0; m <= band; ++m) {  // T_mn(beta_j) = sum_l K^l_mn d^l_mn(beta_j)
       for (int n = -band; n <= band; ++n) {
         const std::size_t count =
             static_cast<std::size_t>(band - WignerLayout::first_band(m, n) + 1);
@@ -252,117 +264,166 @@ std::vector<double> So3Correlation::grid_values(const CrossPower& k, const Wigne
         for (std::size_t q = 0; q < count; ++q) sr += krc[q] * dc[q], si += kic[q] * dc[q];
         const std::size_t at =
             static_cast<std::size_t>(m) * width + static_cast<std::size_t>(n + band);
-        tr[at] = sr;
-        ti[at] = si;
+        tr[at] = static_cast<float>(sr);
+        ti[at] = static_cast<float>(si);
       }
     }
-    // U_m(gamma_c) = sum_n T_mn exp(-i n gamma_c), vectorized over c.
-    std::fill(ur.begin(), ur.end(), 0.0);
-    std::fill(ui.begin(), ui.end(), 0.0);
-    for (std::size_t m = 0; m < rows; ++m) {
-      double* urm = ur.data() + m * steps;
-      double* uim = ui.data() + m * steps;
-      for (std::size_t n = 0; n < width; ++n) {
-        const double a = tr[m * width + n], b = ti[m * width + n];
-        const double* cn = cos_n.data() + n * steps;
-        const double* sn = sin_n.data() + n * steps;
-        for (std::size_t c = 0; c < steps; ++c) {
-          urm[c] += a * cn[c] + b * sn[c];
-          uim[c] += b * cn[c] - a * sn[c];
-        }
-      }
-    }
-    // C(alpha_a, gamma_c) = U_0 + 2 Re sum_{m>0} exp(-i m alpha_a) U_m.
-    for (std::size_t a = 0; a < steps; ++a) {
-      double* row = values.data() + (j * steps + a) * steps;
-      for (std::size_t c = 0; c < steps; ++c) row[c] = ur[c];
-      for (std::size_t m = 1; m < rows; ++m) {
-        const double cm = 2 * cos_m[m * steps + a], sm = 2 * sin_m[m * steps + a];
-        const double* urm = ur.data() + m * steps;
-        const double* uim = ui.data() + m * steps;
-        for (std::size_t c = 0; c < steps; ++c) row[c] += cm * urm[c] + sm * uim[c];
-      }
-    }
+    slice.out = values.data() + j * steps * steps;
+    kernels::correlation_slice(slice);
   }
   return values;
 }
 
-std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<double>& values,
+std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>& values,
                                                         const Grid& grid, std::size_t count) const {
   const std::size_t steps = static_cast<std::size_t>(grid.angle_steps);
   const std::size_t betas = grid.betas.size();
-  auto is_maximum = [&](std::size_t index) {
-    const std::size_t j = index / (steps * steps), a = index / steps % steps, c = index % steps;
-    const double v = values[index];
+  // The neighbours of an angle index on the periodic alpha and gamma axes.
+  std::vector<std::size_t> next(steps), previous(steps);
+  for (std::size_t a = 0; a < steps; ++a) {
+    next[a] = a + 1 == steps ? 0 : a + 1;
+    previous[a] = a == 0 ? steps - 1 : a - 1;
+  }
+  auto is_maximum = [&](std::size_t j, std::size_t a, std::size_t c) {
+    const float v = values[(j * steps + a) * steps + c];
+    // Most points fail against a neighbour along gamma or alpha: those four first.
+    const float* row = values.data() + (j * steps + a) * steps;
+    if (row[next[c]] > v || row[previous[c]] > v || values[(j * steps + next[a]) * steps + c] > v ||
+        values[(j * steps + previous[a]) * steps + c] > v) {
+      return false;
+    }
     for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(betas - 1, j + 1); ++jj) {
-      for (std::size_t da = 0; da < 3; ++da) {
-        for (std::size_t dc = 0; dc < 3; ++dc) {
-          const std::size_t aa = (a + steps + da - 1) % steps;
-          const std::size_t cc = (c + steps + dc - 1) % steps;
-          if (values[(jj * steps + aa) * steps + cc] > v) return false;
-        }
+      for (const std::size_t aa : {previous[a], a, next[a]}) {
+        const float* r = values.data() + (jj * steps + aa) * steps;
+        if (r[previous[c]] > v || r[c] > v || r[next[c]] > v) return false;
       }
     }
     return true;
   };
-  std::vector<std::pair<double, std::uint32_t>> maxima;
-  for (std::uint32_t index = 0; index < values.size(); ++index) {
-    if (is_maximum(index)) maxima.emplace_back(values[index], index);
+  // Each local maximum's peak estimated by a parabola through it and its two neighbours along each
+  // axis: the grid value alone ranks a peak that falls between grid points too low.
+  struct Peak {
+    double height;
+    EulerZyz angles;
+  };
+  const double step = 2 * pi / grid.angle_steps;
+  const double beta_step = betas > 1 ? grid.betas[1] - grid.betas[0] : 0;
+  auto parabola = [](double below, double at, double above, double& shift) {
+    const double curvature = below - 2 * at + above;
+    if (!(curvature < 0)) return shift = 0, 0.0;
+    shift = std::clamp(0.5 * (below - above) / curvature, -0.5, 0.5);
+    return -0.125 * (above - below) * (above - below) / curvature;
+  };
+  std::vector<Peak> maxima;
+  auto at = [&](std::size_t jj, std::size_t aa, std::size_t cc) {
+    return static_cast<double>(values[(jj * steps + aa) * steps + cc]);
+  };
+  for (std::size_t j = 0; j < betas; ++j) {
+    for (std::size_t a = 0; a < steps; ++a) {
+      for (std::size_t c = 0; c < steps; ++c) {
+        if (!is_maximum(j, a, c)) continue;
+        const double v = at(j, a, c);
+        double da = 0, dc = 0, dj = 0;
+        double height = v + parabola(at(j, previous[a], c), v, at(j, next[a], c), da) +
+                        parabola(at(j, a, previous[c]), v, at(j, a, next[c]), dc);
+        if (j > 0 && j + 1 < betas) height += parabola(at(j - 1, a, c), v, at(j + 1, a, c), dj);
+        EulerZyz angles = grid.angles(j, a, c);
+        angles.alpha += da * step;
+        angles.gamma += dc * step;
+        angles.beta += dj * beta_step;
+        maxima.push_back({height, angles});
+      }
+    }
   }
   std::sort(maxima.begin(), maxima.end(),
-            [](const auto& x, const auto& y) { return x.first > y.first; });
+            [](const Peak& x, const Peak& y) { return x.height > y.height; });
   // Plateaus and the poles (beta near 0 or pi, where only alpha + gamma matters) can give one
   // rotation twice: keep maxima at least half a grid step apart.
   const double apart_degrees = 0.5 * 360.0 / grid.angle_steps;
   std::vector<EulerZyz> chosen;
   std::vector<Matrix3> chosen_rotations;
-  for (const auto& [value, index] : maxima) {
+  for (const Peak& peak : maxima) {
     if (chosen.size() == count) break;
-    const EulerZyz angles =
-        grid.angles(index / (steps * steps), index / steps % steps, index % steps);
-    const Matrix3 rotation = rotation_from_euler(angles);
+    const Matrix3 rotation = rotation_from_euler(peak.angles);
     bool distinct = true;
     for (const Matrix3& r : chosen_rotations) {
       if (rotation_angle_between(r, rotation) < apart_degrees) distinct = false;
     }
     if (!distinct) continue;
-    chosen.push_back(angles);
+    chosen.push_back(peak.angles);
     chosen_rotations.push_back(rotation);
   }
   return chosen;
 }
 
-CorrelationMaximum So3Correlation::newton(const CrossPower& k, const EulerZyz& start) const {
-  WignerD d, d_next;
-  EulerZyz x = start;
-  tables_.evaluate(x.beta, d, true);
-  Local here = evaluate(k, tables_, d, x, true);
+namespace {
+
+// The damped Newton step at a point (mu grows until the model is concave: a maximum) and the
+// increase of C the quadratic model predicts for it, g.step - step.(-H).step / 2.
+struct NewtonStep {
+  std::array<double, 3> step{};
+  double damping = 0;
+  double predicted_increase = 0;
+};
+
+NewtonStep newton_step(const Local& here, double mu) {
+  NewtonStep out;
+  const double scale = std::max(
+      {std::abs(here.hessian[0]), std::abs(here.hessian[3]), std::abs(here.hessian[5]), 1e-12});
+  out.damping = mu;
+  while (!damped_newton_step(here.hessian, here.gradient, out.damping, out.step)) {
+    out.damping = out.damping == 0 ? 1e-6 * scale : out.damping * 4;
+  }
+  constexpr double max_step = 0.35;  // radians
+  const auto& x = out.step;
+  const double length = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  if (length > max_step) {
+    for (auto& v : out.step) v *= max_step / length;
+  }
+  const auto& h = here.hessian;
+  const double hx0 = h[0] * x[0] + h[1] * x[1] + h[2] * x[2];
+  const double hx1 = h[1] * x[0] + h[3] * x[1] + h[4] * x[2];
+  const double hx2 = h[2] * x[0] + h[4] * x[1] + h[5] * x[2];
+  out.predicted_increase = here.gradient[0] * x[0] + here.gradient[1] * x[1] +
+                           here.gradient[2] * x[2] + 0.5 * (x[0] * hx0 + x[1] * hx1 + x[2] * hx2);
+  return out;
+}
+
+}  // namespace
+
+So3Correlation::Start So3Correlation::start_at(const CrossPower& k, const EulerZyz& at) const {
+  Start start;
+  start.angles = at;
+  WignerD d;
+  tables_.evaluate(at.beta, d, true);
+  start.local = evaluate(k, tables_, d, at, true);
+  start.predicted = start.local.value + newton_step(start.local, 0).predicted_increase;
+  return start;
+}
+
+CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& start) const {
+  WignerD d_next;
+  EulerZyz x = start.angles;
+  Local here = start.local;
   double mu = 0;
   constexpr int max_iterations = 30;
-  constexpr double max_step = 0.35;  // radians
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
-    std::array<double, 3> step{};
-    // The damping grows until the model is concave (a maximum), then shrinks after each success.
-    const double scale = std::max(
-        {std::abs(here.hessian[0]), std::abs(here.hessian[3]), std::abs(here.hessian[5]), 1e-12});
-    double damping = mu;
-    while (!damped_newton_step(here.hessian, here.gradient, damping, step)) {
-      damping = damping == 0 ? 1e-6 * scale : damping * 4;
-    }
+    const NewtonStep s = newton_step(here, mu);
+    const auto& step = s.step;
     const double length = std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]);
-    if (length > max_step) {
-      for (auto& s : step) s *= max_step / length;
-    }
-    if (length < 1e-7) break;
+    // Converged: a step under 1e-6 rad (0.00006 degrees) or a predicted gain at rounding level.
+    if (length < 1e-6 || s.predicted_increase <= 1e-13 * std::abs(here.value)) break;
     const EulerZyz next{x.alpha + step[0], x.beta + step[1], x.gamma + step[2]};
     tables_.evaluate(next.beta, d_next, true);  // reused buffers: no allocation per step
     const Local there = evaluate(k, tables_, d_next, next, true);
+    const double scale = std::max(
+        {std::abs(here.hessian[0]), std::abs(here.hessian[3]), std::abs(here.hessian[5]), 1e-12});
     if (there.value > here.value) {
       x = next;
       here = there;
-      mu = damping / 4;
+      mu = s.damping / 4;
     } else {
-      mu = std::max(damping * 4, 1e-6 * scale);
+      mu = std::max(s.damping * 4, 1e-6 * scale);
       if (mu > 1e6 * scale) break;
     }
   }
@@ -371,13 +432,19 @@ CorrelationMaximum So3Correlation::newton(const CrossPower& k, const EulerZyz& s
 
 CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
   VP_CHECK(k.max_band() == max_band_);
-  Grid grid;
-  grid.angle_steps = settings_.coarse_angle_steps;
-  grid.betas = uniform_betas(settings_.coarse_beta_steps);
-  const std::vector<double> values = grid_values(k, coarse_tables_, grid, &coarse_d_);
+  const std::vector<float> values = grid_values(k, coarse_tables_, coarse_grid_, &coarse_d_);
+  // Every start screened by one evaluation (the quadratic model's maximum there); Newton finishes
+  // the most promising few.
+  std::vector<Start> starts;
+  for (const EulerZyz& at : best_local_maxima(values, coarse_grid_, settings_.peaks)) {
+    starts.push_back(start_at(k, at));
+  }
+  std::sort(starts.begin(), starts.end(),
+            [](const Start& a, const Start& b) { return a.predicted > b.predicted; });
+  if (starts.size() > settings_.finished) starts.resize(settings_.finished);
   CorrelationMaximum best;
   best.value = -std::numeric_limits<double>::infinity();
-  for (const EulerZyz& start : best_local_maxima(values, grid, settings_.peaks)) {
+  for (const Start& start : starts) {
     const CorrelationMaximum refined = newton(k, start);
     if (refined.value > best.value) best = refined;
   }
@@ -387,14 +454,12 @@ CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
 CorrelationMaximum So3Correlation::maximize_exhaustively(const CrossPower& k, int angle_steps,
                                                          int beta_steps, std::size_t starts) const {
   VP_CHECK(k.max_band() == max_band_ && angle_steps > 2 * max_band_ && beta_steps > 1);
-  Grid grid;
-  grid.angle_steps = angle_steps;
-  grid.betas = uniform_betas(beta_steps);
-  const std::vector<double> values = grid_values(k, tables_, grid, nullptr);
+  const Grid grid(max_band_, angle_steps, beta_steps);
+  const std::vector<float> values = grid_values(k, tables_, grid, nullptr);
   CorrelationMaximum best;
   best.value = -std::numeric_limits<double>::infinity();
-  for (const EulerZyz& start : best_local_maxima(values, grid, starts)) {
-    const CorrelationMaximum refined = newton(k, start);
+  for (const EulerZyz& at : best_local_maxima(values, grid, starts)) {
+    const CorrelationMaximum refined = newton(k, start_at(k, at));
     if (refined.value > best.value) best = refined;
   }
   return best;

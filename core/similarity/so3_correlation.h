@@ -10,6 +10,7 @@
 // angles by Fourier sums in alpha and gamma): a coarse grid of the low bands locates the basins,
 // then Newton's method on the exact band-limited C (analytic gradient and Hessian in the Euler
 // angles) finishes each.
+#include <array>
 #include <complex>
 #include <span>
 #include <vector>
@@ -54,7 +55,15 @@ struct So3SearchSettings {
   int coarse_band = 8;          ///< bands of the coarse grid
   int coarse_angle_steps = 24;  ///< alpha and gamma steps of the coarse grid over [0, 2 pi)
   int coarse_beta_steps = 12;   ///< beta steps over (0, pi)
-  std::size_t peaks = 4;        ///< local maxima of the coarse grid refined
+  std::size_t peaks = 8;        ///< local maxima of the coarse grid screened (one evaluation each)
+  std::size_t finished = 3;     ///< of those, the most promising refined by Newton's method
+};
+
+/// C and its derivatives in (alpha, beta, gamma) at one point.
+struct CorrelationDerivatives {
+  double value = 0;
+  std::array<double, 3> gradient{};  ///< d/dalpha, d/dbeta, d/dgamma
+  std::array<double, 6> hessian{};   ///< aa, ab, ag, bb, bg, gg
 };
 
 struct CorrelationMaximum {
@@ -83,19 +92,35 @@ class So3Correlation {
                                    const EulerZyz& angles) const;
 
  private:
-  struct Grid;
+  // A grid of Euler angles with the phase tables of its bands: cos and sin of m alpha_a
+  // (m = 0..band) and of n gamma_c (n = -band..band), angle index last.
+  struct Grid {
+    Grid(int band, int angle_steps, int beta_steps);
+    EulerZyz angles(std::size_t j, std::size_t a, std::size_t c) const;
+    int band = 0, angle_steps = 0;
+    std::vector<double> betas;
+    std::vector<float> cos_m, sin_m, cos_n, sin_n;
+  };
   // Values of C on a grid of (beta, alpha, gamma) for the bands of `tables`, beta-major; the
   // d-matrices at the grid's betas from `precomputed` when given.
-  std::vector<double> grid_values(const CrossPower& k, const WignerDTables& tables,
-                                  const Grid& grid, const std::vector<WignerD>* precomputed) const;
-  std::vector<EulerZyz> best_local_maxima(const std::vector<double>& values, const Grid& grid,
+  std::vector<float> grid_values(const CrossPower& k, const WignerDTables& tables, const Grid& grid,
+                                 const std::vector<WignerD>* precomputed) const;
+  std::vector<EulerZyz> best_local_maxima(const std::vector<float>& values, const Grid& grid,
                                           std::size_t count) const;
-  CorrelationMaximum newton(const CrossPower& k, const EulerZyz& start) const;
+  // A starting point with C and its derivatives there, and the quadratic model's maximum.
+  struct Start {
+    EulerZyz angles;
+    CorrelationDerivatives local;
+    double predicted = 0;
+  };
+  Start start_at(const CrossPower& k, const EulerZyz& at) const;
+  CorrelationMaximum newton(const CrossPower& k, const Start& start) const;
 
   int max_band_ = 0;
   So3SearchSettings settings_;
   WignerDTables tables_;
   WignerDTables coarse_tables_;
+  Grid coarse_grid_;
   std::vector<WignerD> coarse_d_;  // at each coarse beta, bands 0..coarse_band
 };
 
