@@ -17,14 +17,15 @@ vp_embed_migrations(${PROJECT_SOURCE_DIR}/schema/sql ${vp_migrations_cpp})
 
 add_library(vp_server STATIC
   settings.cpp
-  http/http_server.cpp
+  http/http_server.cpp http/request_framing.cpp
   routes/router.cpp routes/responses.cpp routes/target.cpp routes/multipart.cpp
   routes/model_json.cpp routes/model_routes.cpp routes/query_routes.cpp routes/report_routes.cpp
   routes/ops_routes.cpp routes/static_routes.cpp
-  store/database.cpp store/migrations.cpp store/store.cpp store/content_hash.cpp
+  store/database.cpp store/database_identity.cpp store/migrations.cpp store/store.cpp
+  store/disk_reserve.cpp store/content_hash.cpp
   ${vp_migrations_cpp}
   index/feature_index.cpp
-  jobs/worker_pool.cpp jobs/ingestion_job.cpp
+  jobs/worker_pool.cpp jobs/ingestion_job.cpp jobs/geometry_ply.cpp
   query/similarity_search.cpp
   ops/metrics.cpp ops/access_log.cpp)
 target_include_directories(vp_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -37,6 +38,7 @@ target_link_libraries(vp_server
   PRIVATE vp_warnings ${VP_LZ4_LIBRARY})
 
 add_executable(viewpoint-server main.cpp)
+target_compile_definitions(viewpoint-server PRIVATE VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(viewpoint-server PRIVATE vp_server vp_warnings)
 
 add_executable(viewpoint-samples tools/write_samples.cpp)

@@ -1,7 +1,7 @@
-// viewpoint-server: the retrieval server. Opens the store (applying migrations), rebuilds the
-// index, resumes unfinished jobs, serves HTTP until SIGINT/SIGTERM, then stops cleanly: no new
-// requests, running handlers finish, workers finish or abandon their job (it resumes at the next
-// start).
+// viewpoint-server: the retrieval server. Opens the store (refusing a database another server
+// owns, a foreign file or a damaged one; then applying migrations), rebuilds the index, resumes
+// unfinished jobs, serves HTTP until SIGINT/SIGTERM, then stops cleanly: no new requests, running
+// handlers finish, workers finish or abandon their job (it resumes at the next start).
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
@@ -13,6 +13,7 @@
 #include "http/http_server.h"
 #include "jobs/ingestion_job.h"
 #include "ops/access_log.h"
+#include "routes/responses.h"
 #include "routes/router.h"
 #include "services.h"
 #include "settings.h"
@@ -30,21 +31,28 @@ int serve(const ServerSettings& settings) {
                           settings.service.ingest.similarity, settings.service.prefilter_candidates,
                           store, index);
   Services services{settings.service, store, index, search, metrics, nullptr};
-  WorkerPool workers(
-      settings.service.workers, settings.service.queue_capacity, [&services](std::int64_t job) {
-        run_ingestion_job(job, services, [&services] { return services.workers->stopping(); });
-      });
+  WorkerPool workers(settings.service.workers, settings.service.queue_capacity,
+                     [&services](std::int64_t job, std::chrono::duration<double> waited) {
+                       run_ingestion_job(job, waited, services,
+                                         [&services] { return services.workers->stopping(); });
+                     });
   services.workers = &workers;
   const std::size_t resumed = resume_unfinished_jobs(services);
 
-  HttpServer http(
-      settings.http,
-      [&services](const Request& request) { return handle_request(request, services); },
-      [&metrics](const Request& request, const Response& response,
-                 std::chrono::duration<double> elapsed) {
-        metrics.observe_request(response.route, response.status, elapsed.count());
-        log_access(request, response, elapsed);
-      });
+  HttpCallbacks callbacks;
+  callbacks.handle = [&services](const Request& request) {
+    return handle_request(request, services);
+  };
+  callbacks.admit = [&settings](const Request& request) {
+    return admit_request(request, settings.service);
+  };
+  callbacks.error_response = [](const vp::Error& error) { return error_response(error); };
+  callbacks.observe = [&metrics](const Request& request, const Response& response,
+                                 std::chrono::duration<double> elapsed) {
+    metrics.observe_request(response.route, response.status, elapsed.count());
+    log_access(request, response, elapsed);
+  };
+  HttpServer http(settings.http, std::move(callbacks));
   http.start();
   spdlog::info(
       "viewpoint-server listening on http://{}:{} (database {}, {} models, {} jobs resumed)",
@@ -66,6 +74,10 @@ int main(int argc, char** argv) {
   for (const auto& arg : args) {
     if (arg == "--help" || arg == "-h") {
       std::cout << settings_usage();
+      return 0;
+    }
+    if (arg == "--version") {
+      std::cout << "viewpoint-server " << VP_VERSION << "\n";
       return 0;
     }
   }

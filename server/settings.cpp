@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <functional>
 #include <sstream>
+#include <string_view>
 
 #include "common/error.h"
 #include "sphere/viewpoint_sphere.h"
@@ -66,8 +67,15 @@ std::vector<Option> options() {
       {"--web-root", "VIEWPOINT_WEB_ROOT", true, "folder of the web client",
        [](S& s, V v) { s.service.web_root = v; }},
       {"--api-key", "VIEWPOINT_API_KEY", true,
-       "key that writes need as 'Authorization: Bearer KEY'",
-       [](S& s, V v) { s.service.api_key = v; }},
+       "key that writes need as 'Authorization: Bearer KEY' (visible ASCII, no spaces)",
+       [](S& s, V v) {
+         // An empty key would silently leave every route open.
+         if (v.empty()) bad("--api-key", v, "empty (leave the option out to run without a key)");
+         for (const char c : v) {
+           if (c <= ' ' || c > '~') bad("--api-key", "...", "only visible ASCII, no spaces");
+         }
+         s.service.api_key = v;
+       }},
       {"--protect-reads", nullptr, false, "with an API key, reads need it too",
        [](S& s, V) { s.service.protect_reads = true; }},
       {"--io-threads", "VIEWPOINT_IO_THREADS", true, "I/O threads (default 2)",
@@ -77,6 +85,17 @@ std::vector<Option> options() {
       {"--handler-threads", nullptr, true, "request handler threads (default 4)",
        [](S& s, V v) {
          s.http.handler_threads = static_cast<std::size_t>(integer("--handler-threads", v, 1, 256));
+       }},
+      {"--heavy-threads", nullptr, true,
+       "threads for expensive requests: uploads, queries, reports, geometry (default 2)",
+       [](S& s, V v) {
+         s.http.heavy_threads = static_cast<std::size_t>(integer("--heavy-threads", v, 1, 256));
+       }},
+      {"--max-heavy-requests", nullptr, true,
+       "expensive requests admitted at once, running or waiting; more: 503 (default 16)",
+       [](S& s, V v) {
+         s.http.max_heavy_requests =
+             static_cast<std::size_t>(integer("--max-heavy-requests", v, 1, 100000));
        }},
       {"--workers", "VIEWPOINT_WORKERS", true, "ingestion workers (default 1)",
        [](S& s, V v) {
@@ -172,7 +191,11 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
   const auto table = options();
   for (const Option& option : table) {
     if (!option.env) continue;
-    if (const char* value = std::getenv(option.env); value && *value) option.apply(settings, value);
+    const char* value = std::getenv(option.env);
+    // Unset or empty means "not given", except for the key: VIEWPOINT_API_KEY='' is refused.
+    if (value && (*value || std::string_view(option.env) == "VIEWPOINT_API_KEY")) {
+      option.apply(settings, value);
+    }
   }
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string flag = args[i];
@@ -202,7 +225,8 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
 
 std::string settings_usage() {
   std::ostringstream out;
-  out << "usage: viewpoint-server [options]\n\noptions (environment variable in brackets):\n";
+  out << "usage: viewpoint-server [options]\n\noptions (environment variable in brackets):\n"
+      << "  --help\n      this text\n  --version\n      the server's version\n";
   for (const Option& option : options()) {
     out << "  " << option.flag << (option.takes_value ? " VALUE" : "");
     if (option.env) out << " [" << option.env << "]";

@@ -4,6 +4,7 @@ target_include_directories(vp_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_cli_support PUBLIC vp_channel nlohmann_json::nlohmann_json PRIVATE vp_warnings)
 
 add_executable(viewpoint main.cpp commands.cpp ${vp_cli_commands})
+target_compile_definitions(viewpoint PRIVATE VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(viewpoint PRIVATE vp_cli_support vp_warnings)
 # Every core stage the subcommands use.
 foreach(stage selection saliency occlusion render similarity report pipeline)

@@ -1,5 +1,6 @@
 // `viewpoint`: the offline command line. Exit 0 on success, 2 on bad usage, 1 on bad input, with a
-// one-line reason on stderr.
+// one-line reason on stderr. `viewpoint --help`, `viewpoint COMMAND --help` (usage on stdout) and
+// `--version` exit 0.
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -17,20 +18,49 @@ void print_help(std::ostream& out) {
   for (const auto& c : vp::cli::all_commands()) out << "  viewpoint " << c.usage << "\n";
   out << "\ncommands:\n";
   for (const auto& c : vp::cli::all_commands()) out << "  " << c.name << ": " << c.summary << "\n";
+  out << "\nviewpoint COMMAND --help prints a command's usage; viewpoint --version the version.\n";
+}
+
+void print_command_help(const vp::cli::Command& command) {
+  std::cout << "usage: viewpoint " << command.usage << "\n\n"
+            << command.summary << "\n\nExit status: 0 success, 2 bad usage, 1 bad input.\n";
+}
+
+void print_version() {
+  std::cout << "viewpoint " << VP_VERSION << "\n";
+}
+
+bool is_help(const std::string& arg) {
+  return arg == "--help" || arg == "-h";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   vp::serialize_tbb_under_thread_sanitizer();
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+  if (argc < 2 || is_help(argv[1])) {
     print_help(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
+  }
+  if (std::strcmp(argv[1], "--version") == 0) {
+    print_version();
+    return 0;
   }
   const std::string name = argv[1];
   for (const auto& command : vp::cli::all_commands()) {
     if (name != command.name) continue;
     const std::vector<std::string> args(argv + 2, argv + argc);
+    // Asking for help or the version wins over anything else on the line.
+    for (const std::string& arg : args) {
+      if (is_help(arg)) {
+        print_command_help(command);
+        return 0;
+      }
+      if (arg == "--version") {
+        print_version();
+        return 0;
+      }
+    }
     try {
       return command.run(args);
     } catch (const vp::cli::UsageError& e) {

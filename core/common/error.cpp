@@ -20,6 +20,14 @@ const char* to_string(ErrorCode code) noexcept {
       return "unavailable";
     case ErrorCode::internal:
       return "internal";
+    case ErrorCode::bad_request:
+      return "bad_request";
+    case ErrorCode::unauthorized:
+      return "unauthorized";
+    case ErrorCode::method_not_allowed:
+      return "method_not_allowed";
+    case ErrorCode::headers_too_large:
+      return "headers_too_large";
   }
   return "internal";
 }

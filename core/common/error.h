@@ -16,6 +16,10 @@ enum class ErrorCode {
   conflict,            ///< (HTTP 409)
   unavailable,         ///< temporarily unable, e.g. a queue is full (HTTP 503)
   internal,            ///< a bug: an invariant did not hold (HTTP 500)
+  bad_request,         ///< a malformed request: HTTP framing, target, headers (HTTP 400)
+  unauthorized,        ///< a missing or wrong credential (HTTP 401)
+  method_not_allowed,  ///< the path exists, not with this method (HTTP 405)
+  headers_too_large,   ///< request header fields over the limit (HTTP 431)
 };
 
 const char* to_string(ErrorCode code) noexcept;

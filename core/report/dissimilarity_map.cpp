@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 #include "common/error.h"
 #include "render/bitmap_font.h"
@@ -45,9 +46,14 @@ std::string number(double v) {
   return buffer;
 }
 
+/// A text cell of a CSV file. One that a spreadsheet would read as a formula (starting with = + -
+/// @, tab or carriage return: OWASP's CSV injection rule) is prefixed with a single quote and
+/// quoted, so a model named "=HYPERLINK(...)" stays text.
 std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
+  const bool formula =
+      !text.empty() && std::string_view("=+-@\t\r").find(text[0]) != std::string_view::npos;
+  if (!formula && text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = formula ? "\"'" : "\"";
   for (char c : text) {
     if (c == '"') quoted += '"';
     quoted += c;

@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "common/error.h"
+#include "http/request_framing.h"
 
 namespace vp::server {
 namespace {
@@ -29,49 +29,51 @@ namespace http = beast::http;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
+/// Beyond the header limit, room for one read while body bytes pass through the buffer. A header,
+/// one chunk-size line with its extensions, or the trailer section must fit in the buffer whole;
+/// body bytes are moved out as they arrive.
+constexpr std::size_t kBufferSlack = 64 << 10;
+
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
-std::string json_error(const char* code, const std::string& message) {
-  // Messages here are our own constants: nothing to escape.
-  return std::string("{\"error\":{\"code\":\"") + code + "\",\"message\":\"" + message + "\"}}";
-}
-
-Response error_response(int status, const char* code, const std::string& message) {
-  Response response;
-  response.status = status;
-  response.body = json_error(code, message);
-  response.route = "http";
-  return response;
-}
-
 struct Shared {
   HttpSettings settings;
-  Handler handler;
-  RequestObserver observer;
+  HttpCallbacks callbacks;
   asio::thread_pool& handler_pool;
+  asio::thread_pool& heavy_pool;
   std::atomic<std::size_t>& connections;
+  std::atomic<std::size_t>& heavy_in_flight;
   std::atomic<std::uint64_t>& next_request_id;
+
+  Response error(ErrorCode code, const std::string& message) const {
+    Response response = callbacks.error_response(Error(code, message));
+    response.route = "http";
+    return response;
+  }
 };
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
   Session(tcp::socket&& socket, Shared& shared, bool over_capacity)
-      : stream_(std::move(socket)), shared_(shared), over_capacity_(over_capacity) {
+      : stream_(std::move(socket)),
+        buffer_(shared.settings.max_header_bytes + kBufferSlack),
+        shared_(shared),
+        over_capacity_(over_capacity) {
     ++shared_.connections;
   }
-  ~Session() { --shared_.connections; }
+  ~Session() {
+    release_heavy_slot();
+    --shared_.connections;
+  }
 
   void start() {
     asio::dispatch(stream_.get_executor(), [self = shared_from_this()] {
       if (self->over_capacity_) {
-        Response response = error_response(503, "unavailable", "too many connections");
-        response.headers.emplace_back("Retry-After", "1");
-        self->keep_alive_ = false;
-        self->write(Request{}, std::move(response), Clock::now());
+        self->refuse(self->shared_.error(ErrorCode::unavailable, "too many connections"));
         return;
       }
       self->read_header();
@@ -83,40 +85,102 @@ class Session : public std::enable_shared_from_this<Session> {
     parser_.emplace();
     parser_->header_limit(shared_.settings.max_header_bytes);
     parser_->body_limit(shared_.settings.max_body_bytes);
+    extension_bytes_ = 0;
+    extensions_too_long_ = false;
+    parser_->on_chunk_header(count_extensions_);
+    request_ = Request{};
+    header_scanned_ = 0;
     stream_.expires_after(shared_.settings.idle_timeout);
-    http::async_read_header(
-        stream_, buffer_, *parser_,
-        [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_header(ec); });
+    find_header_end();
   }
 
-  void on_header(beast::error_code ec) {
-    started_ = Clock::now();
-    if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
-        ec == asio::error::operation_aborted || ec == asio::error::connection_reset) {
-      return close();
+  /// Reads until the buffer holds a whole header block, so that its raw lines can be checked
+  /// (obs-fold and repeated fields cannot be seen after Beast has parsed them).
+  void find_header_end() {
+    auto data = buffer_.data();
+    std::string_view text(static_cast<const char*>(data.data()), data.size());
+    // Empty lines before the request line are allowed (RFC 9112 2.2): drop them.
+    const std::size_t blank = std::min(text.find_first_not_of("\r\n"), text.size());
+    if (blank > 0) {
+      buffer_.consume(blank);
+      header_scanned_ = 0;
+      return find_header_end();
     }
-    if (ec) return reject(ec);
+    const std::size_t from = header_scanned_ > 3 ? header_scanned_ - 3 : 0;
+    const auto crlf = text.find("\n\r\n", from);
+    const auto lf = text.find("\n\n", from);
+    if (crlf != std::string_view::npos || lf != std::string_view::npos) {
+      const std::size_t length = crlf < lf ? crlf + 3 : lf + 2;
+      return on_header_block(text.substr(0, length));
+    }
+    header_scanned_ = text.size();
+    if (text.size() > shared_.settings.max_header_bytes) {
+      return refuse(shared_.error(ErrorCode::headers_too_large, "request headers too large"));
+    }
+    const std::size_t room = std::min<std::size_t>(buffer_.max_size() - buffer_.size(), 16384);
+    stream_.async_read_some(
+        buffer_.prepare(room), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+          if (ec) return self->close();  // closed, reset, timed out: nothing to answer
+          self->buffer_.commit(n);
+          self->find_header_end();
+        });
+  }
+
+  void on_header_block(std::string_view block) {
+    started_ = Clock::now();
+    request_.request_id = std::to_string(++shared_.next_request_id);
+    if (const auto problem = framing_problem(block)) {
+      return refuse(shared_.error(ErrorCode::bad_request, *problem));
+    }
+    beast::error_code ec;
+    const std::size_t used = parser_->put(asio::buffer(block.data(), block.size()), ec);
+    if (ec == http::error::header_limit) {
+      return refuse(shared_.error(ErrorCode::headers_too_large, "request headers too large"));
+    }
+    if (ec || !parser_->is_header_done()) {
+      return refuse(shared_.error(ErrorCode::bad_request, "malformed HTTP request"));
+    }
+    buffer_.consume(used);
+    on_header();
+  }
+
+  void on_header() {
     const auto& header = parser_->get();
     request_.method = std::string(header.method_string());
     request_.target = std::string(header.target());
-    request_.headers.clear();
+    header_field_bytes_ = 0;
     for (const auto& field : header) {
       request_.headers[lowercase(std::string(field.name_string()))] = std::string(field.value());
+      header_field_bytes_ += field.name_string().size() + field.value().size();
     }
-    request_.request_id = std::to_string(++shared_.next_request_id);
     // Refuse an announced oversized body before reading a byte of it.
     const auto length = parser_->content_length();
     if (length && *length > shared_.settings.max_body_bytes) {
-      keep_alive_ = false;
-      return write(
-          request_,
-          error_response(413, "too_large",
-                         "body of " + std::to_string(*length) + " bytes exceeds the limit of " +
-                             std::to_string(shared_.settings.max_body_bytes)),
-          started_);
+      return refuse(
+          shared_.error(ErrorCode::too_large, "body of " + std::to_string(*length) +
+                                                  " bytes exceeds the limit of " +
+                                                  std::to_string(shared_.settings.max_body_bytes)));
+    }
+    Admission admission;
+    try {
+      admission = shared_.callbacks.admit(request_);
+    } catch (const Error& e) {
+      return refuse(shared_.callbacks.error_response(e));
+    }
+    if (admission.refusal) return refuse(std::move(*admission.refusal));
+    heavy_ = admission.heavy;
+    if (heavy_) {
+      if (shared_.heavy_in_flight.fetch_add(1) >= shared_.settings.max_heavy_requests) {
+        --shared_.heavy_in_flight;
+        return refuse(shared_.error(ErrorCode::unavailable,
+                                    "too many expensive requests at once (" +
+                                        std::to_string(shared_.settings.max_heavy_requests) +
+                                        "); retry later"));
+      }
+      holding_heavy_slot_ = true;
     }
     stream_.expires_after(shared_.settings.request_timeout);
-    if (beast::iequals(header[http::field::expect], "100-continue")) {
+    if (header.version() == 11 && beast::iequals(header[http::field::expect], "100-continue")) {
       auto interim =
           std::make_shared<http::response<http::empty_body>>(http::status::continue_, 11);
       http::async_write(
@@ -141,35 +205,66 @@ class Session : public std::enable_shared_from_this<Session> {
         ec == http::error::end_of_stream || ec == asio::error::connection_reset) {
       return close();
     }
-    if (ec) return reject(ec);
+    if (ec) return reject_body(ec);
     auto message = parser_->release();
+    if (trailer_bytes(message) > shared_.settings.max_header_bytes) {
+      return refuse(shared_.error(ErrorCode::too_large, "trailer fields exceed the header limit"));
+    }
     request_.body = std::move(message.body());
     keep_alive_ = message.keep_alive();
-    // Handlers may be slow (registration, database): run them off the I/O threads.
-    asio::post(shared_.handler_pool, [self = shared_from_this()] {
+    // Handlers may be slow (registration, database): run them off the I/O threads, expensive ones
+    // on their own pool so that they never hold up the cheap ones.
+    asio::post(heavy_ ? shared_.heavy_pool : shared_.handler_pool, [self = shared_from_this()] {
       Response response;
       try {
-        response = self->shared_.handler(self->request_);
+        response = self->shared_.callbacks.handle(self->request_);
+      } catch (const Error& e) {
+        response = self->shared_.callbacks.error_response(e);
       } catch (...) {
-        response = error_response(500, "internal", "internal error");
+        response = self->shared_.error(ErrorCode::internal, "internal error");
       }
       asio::post(self->stream_.get_executor(), [self, response = std::move(response)]() mutable {
+        self->release_heavy_slot();
         self->write(self->request_, std::move(response), self->started_);
       });
     });
   }
 
-  void reject(beast::error_code ec) {
-    keep_alive_ = false;
+  /// Bytes of the fields that arrived after the body (chunked trailers): what the message holds
+  /// beyond the header that was read first.
+  std::size_t trailer_bytes(const http::request<http::string_body>& message) const {
+    std::size_t all = 0;
+    for (const auto& field : message) all += field.name_string().size() + field.value().size();
+    return all > header_field_bytes_ ? all - header_field_bytes_ : 0;
+  }
+
+  void reject_body(beast::error_code ec) {
     if (ec == http::error::body_limit) {
-      return write(request_, error_response(413, "too_large", "body exceeds the size limit"),
-                   started_);
+      return refuse(shared_.error(ErrorCode::too_large, "body exceeds the size limit"));
     }
-    if (ec == http::error::header_limit) {
-      return write(request_, error_response(431, "too_large", "request headers too large"),
-                   started_);
+    if (extensions_too_long_) {
+      return refuse(
+          shared_.error(ErrorCode::too_large, "chunk extensions exceed the header limit"));
     }
-    write(request_, error_response(400, "bad_request", "malformed HTTP request"), started_);
+    if (ec == http::error::buffer_overflow) {
+      // A chunk-size line or a trailer section that does not fit the bounded buffer.
+      return refuse(shared_.error(ErrorCode::too_large,
+                                  "chunk extension or trailer section exceeds the header limit"));
+    }
+    refuse(shared_.error(ErrorCode::bad_request, "malformed HTTP request body"));
+  }
+
+  /// Answers and closes: whatever of the request is still unread is drained, never parsed.
+  void refuse(Response response) {
+    release_heavy_slot();
+    keep_alive_ = false;
+    write(request_, std::move(response), started_);
+  }
+
+  void release_heavy_slot() {
+    if (!holding_heavy_slot_) return;
+    holding_heavy_slot_ = false;
+    --shared_.heavy_in_flight;
   }
 
   void write(const Request& request, Response response, Clock::time_point started) {
@@ -186,8 +281,8 @@ class Session : public std::enable_shared_from_this<Session> {
     if (head) message->body().clear();
     message->keep_alive(keep_alive_);
     response.body.clear();
-    if (shared_.observer) {
-      shared_.observer(request, response, Clock::now() - started);
+    if (shared_.callbacks.observe) {
+      shared_.callbacks.observe(request, response, Clock::now() - started);
     }
     stream_.expires_after(shared_.settings.request_timeout);
     if (head) {
@@ -236,13 +331,28 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   beast::tcp_stream stream_;
-  beast::flat_buffer buffer_;
+  beast::flat_buffer buffer_;  ///< bounded: max_header_bytes + kBufferSlack
   std::optional<http::request_parser<http::string_body>> parser_;
   Shared& shared_;
   Request request_;
   Clock::time_point started_ = Clock::now();
   bool keep_alive_ = true;
   bool over_capacity_;
+  bool heavy_ = false;
+  bool holding_heavy_slot_ = false;
+  std::size_t header_scanned_ = 0;      ///< bytes of the buffer already searched for the header end
+  std::size_t header_field_bytes_ = 0;  ///< names and values of the header's fields
+  std::uint64_t extension_bytes_ = 0;
+  bool extensions_too_long_ = false;
+  /// Sums every chunk's extensions: together they may not exceed the header limit.
+  std::function<void(std::uint64_t, beast::string_view, beast::error_code&)> count_extensions_ =
+      [this](std::uint64_t, beast::string_view extensions, beast::error_code& ec) {
+        extension_bytes_ += extensions.size();
+        if (extension_bytes_ > shared_.settings.max_header_bytes) {
+          extensions_too_long_ = true;
+          ec = http::error::bad_chunk_extension;
+        }
+      };
   std::shared_ptr<std::array<char, 16384>> drain_buffer_;
   std::size_t drained_ = 0;
 };
@@ -254,8 +364,10 @@ struct HttpServer::Impl {
   // sessions reference.
   HttpSettings settings;
   std::atomic<std::size_t> connections{0};
+  std::atomic<std::size_t> heavy_in_flight{0};
   std::atomic<std::uint64_t> next_request_id{0};
   asio::thread_pool handler_pool;
+  asio::thread_pool heavy_pool;
   Shared shared;
   asio::io_context io;
   tcp::acceptor acceptor{io};
@@ -265,11 +377,12 @@ struct HttpServer::Impl {
   bool stopped = false;
   bool started = false;
 
-  Impl(HttpSettings s, Handler handler, RequestObserver observer)
+  Impl(HttpSettings s, HttpCallbacks callbacks)
       : settings(std::move(s)),
         handler_pool(std::max<std::size_t>(1, settings.handler_threads)),
-        shared{settings,     std::move(handler), std::move(observer),
-               handler_pool, connections,        next_request_id} {}
+        heavy_pool(std::max<std::size_t>(1, settings.heavy_threads)),
+        shared{settings,    std::move(callbacks), handler_pool,   heavy_pool,
+               connections, heavy_in_flight,      next_request_id} {}
 
   void accept() {
     acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
@@ -283,8 +396,8 @@ struct HttpServer::Impl {
   }
 };
 
-HttpServer::HttpServer(HttpSettings settings, Handler handler, RequestObserver observer)
-    : impl_(std::make_unique<Impl>(std::move(settings), std::move(handler), std::move(observer))) {}
+HttpServer::HttpServer(HttpSettings settings, HttpCallbacks callbacks)
+    : impl_(std::make_unique<Impl>(std::move(settings), std::move(callbacks))) {}
 
 HttpServer::~HttpServer() {
   stop();
@@ -346,6 +459,7 @@ void HttpServer::stop() {
   });
   // Handlers in flight finish (their writes to the store commit or roll back) before the I/O stops.
   s.handler_pool.join();
+  s.heavy_pool.join();
   s.io.stop();
   for (auto& thread : s.threads) {
     if (thread.joinable()) thread.join();

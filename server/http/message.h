@@ -31,4 +31,10 @@ struct Response {
   std::string route = "unmatched";                           ///< route pattern, for metrics
 };
 
+/// What the routes decide from a request's headers alone, before a byte of its body is read.
+struct Admission {
+  std::optional<Response> refusal;  ///< answered at once (e.g. 401); the body is never read
+  bool heavy = false;               ///< expensive: runs on the bounded pool of heavy requests
+};
+
 }  // namespace vp::server

@@ -3,6 +3,7 @@
 // its rows and mark the job done in one transaction, then add it to the index. Failures are
 // recorded in the job row; a job abandoned at shutdown stays running and is resumed at the next
 // start.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 
@@ -10,8 +11,9 @@
 
 namespace vp::server {
 
-void run_ingestion_job(std::int64_t job_id, Services& services,
-                       const std::function<bool()>& stopping);
+/// `waited`: the job's time in the queue (a stage of /metrics).
+void run_ingestion_job(std::int64_t job_id, std::chrono::duration<double> waited,
+                       Services& services, const std::function<bool()>& stopping);
 
 /// Re-queues the jobs a previous run left pending or running; returns how many.
 std::size_t resume_unfinished_jobs(Services& services);

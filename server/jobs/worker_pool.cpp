@@ -1,5 +1,7 @@
 #include "jobs/worker_pool.h"
 
+#include <tuple>
+
 namespace vp::server {
 
 WorkerPool::WorkerPool(std::size_t workers, std::size_t capacity, Work work)
@@ -17,7 +19,7 @@ bool WorkerPool::submit(std::int64_t job_id) {
   {
     std::lock_guard lock(mutex_);
     if (stopping_ || queue_.size() >= capacity_) return false;
-    queue_.push_back(job_id);
+    queue_.emplace_back(job_id, std::chrono::steady_clock::now());
   }
   wake_.notify_one();
   return true;
@@ -26,7 +28,7 @@ bool WorkerPool::submit(std::int64_t job_id) {
 void WorkerPool::submit_unbounded(std::int64_t job_id) {
   {
     std::lock_guard lock(mutex_);
-    queue_.push_back(job_id);
+    queue_.emplace_back(job_id, std::chrono::steady_clock::now());
   }
   wake_.notify_one();
 }
@@ -56,17 +58,18 @@ void WorkerPool::wait_idle() {
 void WorkerPool::run() {
   for (;;) {
     std::int64_t job_id = 0;
+    std::chrono::steady_clock::time_point queued_at;
     {
       std::unique_lock lock(mutex_);
       wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
       if (stopping_) return;
-      job_id = queue_.front();
+      std::tie(job_id, queued_at) = queue_.front();
       queue_.pop_front();
       ++active_;
     }
     // The work function reports its own failures (into the job row); nothing may escape a thread.
     try {
-      work_(job_id);
+      work_(job_id, std::chrono::steady_clock::now() - queued_at);
     } catch (...) {
     }
     {

@@ -3,6 +3,7 @@
 // threads). Stopping lets each worker finish or abandon its current job (the work function watches
 // `stopping()`); queued ids stay pending in the store and run again after a restart.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -15,7 +16,8 @@ namespace vp::server {
 
 class WorkerPool {
  public:
-  using Work = std::function<void(std::int64_t job_id)>;
+  /// `waited`: how long the job sat in the queue.
+  using Work = std::function<void(std::int64_t job_id, std::chrono::duration<double> waited)>;
 
   /// `capacity`: most ids waiting (not counting the ones being worked on).
   WorkerPool(std::size_t workers, std::size_t capacity, Work work);
@@ -44,7 +46,7 @@ class WorkerPool {
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable idle_;
-  std::deque<std::int64_t> queue_;
+  std::deque<std::pair<std::int64_t, std::chrono::steady_clock::time_point>> queue_;
   std::atomic<bool> stopping_{false};
   std::atomic<std::size_t> active_{0};
   std::vector<std::thread> threads_;

@@ -5,19 +5,11 @@
 namespace vp::server {
 namespace {
 
-void add(auto& histogram, double seconds) {
-  for (std::size_t i = 0; i < Metrics::kBuckets.size(); ++i) {
-    if (seconds <= Metrics::kBuckets[i]) ++histogram.buckets[i];
-  }
-  ++histogram.count;
-  histogram.sum += seconds;
-}
-
 void write_histogram(std::ostringstream& out, const std::string& name, const std::string& labels,
-                     const auto& histogram) {
+                     const Metrics::Histogram& histogram) {
   const std::string separator = labels.empty() ? "" : ",";
-  for (std::size_t i = 0; i < Metrics::kBuckets.size(); ++i) {
-    out << name << "_bucket{" << labels << separator << "le=\"" << Metrics::kBuckets[i] << "\"} "
+  for (std::size_t i = 0; i < histogram.bounds.size(); ++i) {
+    out << name << "_bucket{" << labels << separator << "le=\"" << histogram.bounds[i] << "\"} "
         << histogram.buckets[i] << "\n";
   }
   out << name << "_bucket{" << labels << separator << "le=\"+Inf\"} " << histogram.count << "\n";
@@ -28,16 +20,29 @@ void write_histogram(std::ostringstream& out, const std::string& name, const std
 
 }  // namespace
 
+void Metrics::Histogram::add(double seconds) {
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    if (seconds <= bounds[i]) ++buckets[i];
+  }
+  ++count;
+  sum += seconds;
+}
+
 void Metrics::observe_request(const std::string& route, int status, double seconds) {
   std::lock_guard lock(mutex_);
   ++requests_[{route, status}];
-  add(latency_[route], seconds);
+  latency_.try_emplace(route).first->second.add(seconds);
 }
 
 void Metrics::count_ingestion(bool succeeded, double seconds) {
   std::lock_guard lock(mutex_);
   ++(succeeded ? ingested_ : ingestion_failed_);
-  if (succeeded) add(ingestion_seconds_, seconds);
+  if (succeeded) ingestion_seconds_.add(seconds);
+}
+
+void Metrics::observe_ingestion_stage(const std::string& stage, double seconds) {
+  std::lock_guard lock(mutex_);
+  stage_seconds_.try_emplace(stage, kIngestionBuckets).first->second.add(seconds);
 }
 
 std::string Metrics::render(const Gauges& gauges) const {
@@ -66,6 +71,26 @@ std::string Metrics::render(const Gauges& gauges) const {
   out << "# HELP viewpoint_ingestion_duration_seconds Analysis and storage time of one model.\n"
       << "# TYPE viewpoint_ingestion_duration_seconds histogram\n";
   write_histogram(out, "viewpoint_ingestion_duration_seconds", "", ingestion_seconds_);
+  out << "# HELP viewpoint_ingestion_stage_duration_seconds Time of one ingestion stage: queue "
+         "(waiting for a worker), analysis (the pipeline), store (writing the model).\n"
+      << "# TYPE viewpoint_ingestion_stage_duration_seconds histogram\n";
+  for (const char* stage : {"queue", "analysis", "store"}) {
+    const auto it = stage_seconds_.find(stage);
+    write_histogram(out, "viewpoint_ingestion_stage_duration_seconds",
+                    std::string("stage=\"") + stage + "\"",
+                    it == stage_seconds_.end() ? Histogram(kIngestionBuckets) : it->second);
+  }
+  const StoreErrorCounts& errors = gauges.store_errors;
+  out << "# HELP viewpoint_store_errors_total SQLite failures since start, by kind.\n"
+      << "# TYPE viewpoint_store_errors_total counter\n";
+  const std::pair<const char*, std::uint64_t> kinds[] = {{"corrupt", errors.corrupt},
+                                                         {"io", errors.io},
+                                                         {"full", errors.full},
+                                                         {"busy", errors.busy},
+                                                         {"other", errors.other}};
+  for (const auto& [kind, count] : kinds) {
+    out << "viewpoint_store_errors_total{kind=\"" << kind << "\"} " << count << "\n";
+  }
   out << "# HELP viewpoint_models Stored models.\n# TYPE viewpoint_models gauge\n"
       << "viewpoint_models " << gauges.models << "\n"
       << "# HELP viewpoint_index_size Models in the prefilter index.\n"

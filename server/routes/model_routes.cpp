@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <sstream>
 
+#include "jobs/geometry_ply.h"
 #include "mesh/load_mesh.h"
-#include "mesh/write_mesh.h"
 #include "routes/handlers.h"
 #include "routes/model_json.h"
 #include "routes/multipart.h"
@@ -60,10 +59,10 @@ bool is_clean_text(const std::string& text) {
 
 std::string checked_name(const std::string& name) {
   if (name.size() > kMaxNameBytes) {
-    throw HttpError(400, "invalid_argument", "name longer than 200 bytes");
+    throw Error(ErrorCode::invalid_argument, "name longer than 200 bytes");
   }
   if (!is_clean_text(name)) {
-    throw HttpError(400, "invalid_argument", "name must be UTF-8 text without control characters");
+    throw Error(ErrorCode::invalid_argument, "name must be UTF-8 text without control characters");
   }
   return name;
 }
@@ -71,14 +70,14 @@ std::string checked_name(const std::string& name) {
 /// The model id of a path parameter; anything that cannot be an id is simply not found.
 std::string model_id(const RouteCall& call) {
   const std::string& id = call.parameters.at(0);
-  if (!is_model_id(id)) throw HttpError(404, "not_found", "no model " + id);
+  if (!is_model_id(id)) throw Error(ErrorCode::not_found, "no model " + id);
   return id;
 }
 
 ModelRecord existing_model(const RouteCall& call, Services& services) {
   const std::string id = model_id(call);
   auto model = services.store.find_model(id);
-  if (!model) throw HttpError(404, "not_found", "no model " + id);
+  if (!model) throw Error(ErrorCode::not_found, "no model " + id);
   return *model;
 }
 
@@ -89,7 +88,7 @@ std::string as_string(const std::vector<std::byte>& bytes) {
 Response vertex_values_response(const RouteCall& call, Services& services, const char* kind) {
   const ModelRecord model = existing_model(call, services);
   const auto values = services.store.vertex_values(model.id, kind);
-  if (!values) throw HttpError(404, "not_found", std::string("no ") + kind + " for " + model.id);
+  if (!values) throw Error(ErrorCode::not_found, std::string("no ") + kind + " for " + model.id);
   nlohmann::json answer = {
       {"id", model.id}, {"kind", kind}, {"vertices", values->size()}, {"values", *values}};
   // The AO answer also carries PMI I(o,V) at the vertices, when the model was stored with it.
@@ -118,19 +117,20 @@ Response upload_model(const RouteCall& call, Services& services) {
     name = it->second;
   }
   name = checked_name(name);
-  if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
+  if (body.empty()) throw Error(ErrorCode::bad_input, "empty mesh file");
   const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
   std::string format = lowercase(call.target.query.count("format") ? call.target.query.at("format")
                                                                    : format_from_name(name));
   if (format.empty()) format = sniff_mesh_format(bytes);
   if (format.empty() || format_from_name("x." + format).empty()) {
-    throw HttpError(415, "unsupported_format",
-                    "not a mesh format we read (obj, off, ply, stl, gltf, glb)");
+    throw Error(ErrorCode::unsupported_format,
+                "not a mesh format we read (obj, off, ply, stl, gltf, glb)");
   }
   // Hostile or broken files are refused now, with the loader's reason (400/413/415), rather than
   // accepted and failed later in a job; nothing is stored for them. The loader throws vp::Error,
-  // which the router maps to the status.
-  (void)load_mesh_memory(bytes, format, services.settings.ingest.load);
+  // which the router maps to the status. (Uploads run on the heavy pool: this parse never delays
+  // /healthz or cheap reads.)
+  const LoadedMesh loaded = load_mesh_memory(bytes, format, services.settings.ingest.load);
   const std::string hash = content_hash(bytes);
   const std::string id = model_id_for_hash(hash);
   if (name.empty()) name = "model-" + id;
@@ -145,14 +145,16 @@ Response upload_model(const RouteCall& call, Services& services) {
   if (const auto job = services.store.active_job_for_hash(hash)) {
     return json_response(202, {{"id", id}, {"job", job->id}, {"existing", true}});
   }
-  if (!services.workers) throw HttpError(503, "unavailable", "ingestion is not running");
+  if (!services.workers) throw Error(ErrorCode::unavailable, "ingestion is not running");
   if (services.workers->queued() >= services.workers->capacity()) {
-    throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
+    throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }
-  const JobRecord job = services.store.create_job(id, name, hash, format, bytes);
+  // The geometry the viewer will ask for, from this parse: stored with the model at ingestion.
+  const JobRecord job =
+      services.store.create_job(id, name, hash, format, bytes, geometry_ply(loaded.mesh));
   if (!services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
-    throw HttpError(503, "unavailable", "ingestion queue is full; retry later");
+    throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }
   Response response = json_response(202, {{"id", id}, {"job", job.id}});
   response.headers.emplace_back("Location", "/api/jobs/" + std::to_string(job.id));
@@ -171,7 +173,7 @@ Response get_model(const RouteCall& call, Services& services) {
 
 Response delete_model(const RouteCall& call, Services& services) {
   const std::string id = model_id(call);
-  if (!services.store.delete_model(id)) throw HttpError(404, "not_found", "no model " + id);
+  if (!services.store.delete_model(id)) throw Error(ErrorCode::not_found, "no model " + id);
   services.index.remove(id);
   return json_response(200, {{"id", id}, {"deleted", true}});
 }
@@ -179,7 +181,7 @@ Response delete_model(const RouteCall& call, Services& services) {
 Response get_descriptor(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   const auto descriptor = services.store.descriptor(model.id);
-  if (!descriptor) throw HttpError(404, "not_found", "no descriptor for " + model.id);
+  if (!descriptor) throw Error(ErrorCode::not_found, "no descriptor for " + model.id);
   const ViewpointSphere sphere =
       make_viewpoint_sphere(level_for_viewpoint_count(descriptor->vmi_sphere.size()));
   nlohmann::json positions = nlohmann::json::array();
@@ -217,7 +219,7 @@ Response get_views(const RouteCall& call, Services& services) {
 Response get_thumbnail(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   const auto png = services.store.thumbnail(model.id);
-  if (!png) throw HttpError(404, "not_found", "no thumbnail for " + model.id);
+  if (!png) throw Error(ErrorCode::not_found, "no thumbnail for " + model.id);
   Response response = binary_response("image/png", as_string(*png));
   response.headers.emplace_back("Cache-Control", "max-age=86400");
   return response;
@@ -234,7 +236,7 @@ Response get_ao(const RouteCall& call, Services& services) {
 Response get_mesh(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
   const auto file = services.store.original_file(model.id);
-  if (!file) throw HttpError(404, "not_found", "no file for " + model.id);
+  if (!file) throw Error(ErrorCode::not_found, "no file for " + model.id);
   static const std::pair<const char*, const char*> types[] = {{"obj", "model/obj"},
                                                               {"stl", "model/stl"},
                                                               {"gltf", "model/gltf+json"},
@@ -253,14 +255,13 @@ Response get_mesh(const RouteCall& call, Services& services) {
 
 Response get_geometry(const RouteCall& call, Services& services) {
   const ModelRecord model = existing_model(call, services);
-  const auto file = services.store.original_file(model.id);
-  if (!file) throw HttpError(404, "not_found", "no file for " + model.id);
-  // Read again by the loader that ingestion used: the same vertices (welded, in its order) and
-  // triangles (degenerate ones dropped), so per-vertex values line up with no guessing.
-  const LoadedMesh loaded = load_mesh_memory(*file, model.format, services.settings.ingest.load);
-  std::ostringstream ply;
-  write_ply(loaded.mesh, ply);
-  Response response = binary_response("application/octet-stream", std::move(ply).str());
+  const auto ply = services.store.geometry(model.id, [&] {
+    const auto file = services.store.original_file(model.id);
+    if (!file) throw Error(ErrorCode::not_found, "no file for " + model.id);
+    return geometry_ply_of_file(*file, model.format, services.settings.ingest.load);
+  });
+  if (!ply) throw Error(ErrorCode::not_found, "no model " + model.id);
+  Response response = binary_response("application/octet-stream", as_string(*ply));
   response.headers.emplace_back("Cache-Control", "max-age=86400");
   return response;
 }
@@ -270,10 +271,10 @@ Response get_job(const RouteCall& call, Services& services) {
   std::int64_t id = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
   if (ec != std::errc() || end != text.data() + text.size() || id <= 0) {
-    throw HttpError(404, "not_found", "no job " + text);
+    throw Error(ErrorCode::not_found, "no job " + text);
   }
   const auto job = services.store.find_job(id);
-  if (!job) throw HttpError(404, "not_found", "no job " + text);
+  if (!job) throw Error(ErrorCode::not_found, "no job " + text);
   return json_response(200, job_json(*job));
 }
 

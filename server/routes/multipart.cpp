@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "routes/responses.h"
+#include "common/error.h"
 
 namespace vp::server {
 namespace {
@@ -39,7 +39,7 @@ std::optional<std::string> parameter(std::string_view header, std::string_view n
 }
 
 [[noreturn]] void malformed(const std::string& why) {
-  throw HttpError(400, "bad_input", "malformed multipart body: " + why);
+  throw Error(ErrorCode::bad_input, "malformed multipart body: " + why);
 }
 
 }  // namespace
@@ -48,7 +48,7 @@ std::optional<std::string> multipart_boundary(std::string_view content_type) {
   if (!lowercase(content_type).starts_with("multipart/form-data")) return std::nullopt;
   auto boundary = parameter(content_type, "boundary");
   if (!boundary || boundary->empty() || boundary->size() > 70) {
-    throw HttpError(400, "bad_input", "multipart/form-data without a valid boundary");
+    throw Error(ErrorCode::bad_input, "multipart/form-data without a valid boundary");
   }
   return boundary;
 }
@@ -91,7 +91,7 @@ UploadedFile extract_multipart_file(std::string_view body, const std::string& bo
     at = next + 2;
   }
   if (named_file) return *named_file;
-  throw HttpError(400, "bad_input", "multipart body has no file part");
+  throw Error(ErrorCode::bad_input, "multipart body has no file part");
 }
 
 }  // namespace vp::server

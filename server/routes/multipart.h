@@ -15,7 +15,8 @@ struct UploadedFile {
 /// The boundary parameter of a multipart/form-data Content-Type, or nullopt if it is not one.
 std::optional<std::string> multipart_boundary(std::string_view content_type);
 
-/// Extracts the file part; throws HttpError(400) when the body is not well-formed or has no file.
+/// Extracts the file part; throws vp::Error(bad_input) when the body is not well-formed or has no
+/// file.
 UploadedFile extract_multipart_file(std::string_view body, const std::string& boundary);
 
 }  // namespace vp::server

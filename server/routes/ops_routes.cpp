@@ -1,16 +1,20 @@
-// Operations: liveness and Prometheus metrics.
+// Operations: liveness (honest about the store) and Prometheus metrics.
 #include "routes/handlers.h"
 #include "routes/responses.h"
 
 namespace vp::server {
 
 Response health(const RouteCall&, Services& services) {
-  // Touching the store proves the database answers, not only the process.
-  const std::size_t models = services.store.model_count();
+  // The probe proves the database answers, on its own connection so a long write does not hold it
+  // up; a store that met a corrupt page or an I/O error answers 503 with the reason.
+  const std::size_t models = services.store.check_health();
+  const StoreErrorCounts errors = services.store.error_counts();
   return json_response(200, {{"status", "ok"},
                              {"models", models},
                              {"index_size", services.index.size()},
-                             {"queue", services.workers ? services.workers->queued() : 0}});
+                             {"queue", services.workers ? services.workers->queued() : 0},
+                             {"store_errors", errors.corrupt + errors.io + errors.full +
+                                                  errors.busy + errors.other}});
 }
 
 Response metrics(const RouteCall&, Services& services) {
@@ -19,6 +23,7 @@ Response metrics(const RouteCall&, Services& services) {
   gauges.models = static_cast<std::int64_t>(services.store.model_count());
   gauges.index_size = static_cast<std::int64_t>(services.index.size());
   gauges.queue_depth = services.workers ? static_cast<std::int64_t>(services.workers->queued()) : 0;
+  gauges.store_errors = services.store.error_counts();
   return binary_response("text/plain; version=0.0.4; charset=utf-8",
                          services.metrics.render(gauges));
 }

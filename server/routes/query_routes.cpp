@@ -32,7 +32,7 @@ Response similar_models(const RouteCall& call, Services& services) {
   // A missing model is a 404 whatever the parameters say.
   const std::string& id = call.parameters.at(0);
   const auto query = is_model_id(id) ? services.search.stored(id) : std::nullopt;
-  if (!query) throw HttpError(404, "not_found", "no model " + id);
+  if (!query) throw Error(ErrorCode::not_found, "no model " + id);
   const std::size_t k = result_count(call, services);
   const bool exhaustive = query_flag(call.target, "exhaustive", false);
   return json_response(200, matches_json(services.search.search(*query, k, exhaustive)));
@@ -53,7 +53,7 @@ Response query_by_mesh(const RouteCall& call, Services& services) {
   if (const auto it = call.target.query.find("format"); it != call.target.query.end()) {
     hint = it->second;
   }
-  if (body.empty()) throw HttpError(400, "bad_input", "empty mesh file");
+  if (body.empty()) throw Error(ErrorCode::bad_input, "empty mesh file");
   IngestSettings settings = services.settings.ingest;
   settings.descriptors_only = true;
   const ModelAnalysis analysis =

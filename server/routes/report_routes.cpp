@@ -1,6 +1,7 @@
 // Dissimilarity reports over stored models: every pair registered once (thesis 7.3), as JSON, or
 // rendered by core/report as CSV, an SVG or PNG dissimilarity map, or a self-contained HTML report.
 #include <algorithm>
+#include <unordered_set>
 
 #include "render/png.h"
 #include "report/dissimilarity_map.h"
@@ -12,15 +13,17 @@
 namespace vp::server {
 namespace {
 
+/// The ids of a comma-separated list, in order, each once (a repeat would only repeat a row and a
+/// column); linear in the length of the list.
 std::vector<std::string> split_ids(const std::string& text) {
   std::vector<std::string> ids;
+  std::unordered_set<std::string> seen;
   std::size_t begin = 0;
   while (begin <= text.size()) {
     const auto comma = text.find(',', begin);
     const auto end = comma == std::string::npos ? text.size() : comma;
-    const std::string id = text.substr(begin, end - begin);
-    // A repeated id would only repeat a row and a column.
-    if (!id.empty() && std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+    std::string id = text.substr(begin, end - begin);
+    if (!id.empty() && seen.insert(id).second) ids.push_back(std::move(id));
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
@@ -41,12 +44,12 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
       call.target.query.count("format") ? call.target.query.at("format") : "json";
   static const char* formats[] = {"json", "csv", "svg", "png", "html"};
   if (std::find(std::begin(formats), std::end(formats), format) == std::end(formats)) {
-    throw HttpError(400, "invalid_argument", "format must be json, csv, svg, png or html");
+    throw Error(ErrorCode::invalid_argument, "format must be json, csv, svg, png or html");
   }
-  if (ids.size() < 2) throw HttpError(400, "invalid_argument", "a report needs at least two ids");
+  if (ids.size() < 2) throw Error(ErrorCode::invalid_argument, "a report needs at least two ids");
   if (ids.size() > services.settings.max_report_models) {
-    throw HttpError(
-        400, "invalid_argument",
+    throw Error(
+        ErrorCode::invalid_argument,
         "at most " + std::to_string(services.settings.max_report_models) + " models per report");
   }
   std::vector<std::string> names;
@@ -54,10 +57,10 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   for (const std::string& id : ids) {
     const auto model = is_model_id(id) ? services.store.find_model(id) : std::nullopt;
     const auto descriptor = model ? services.search.stored(id) : std::nullopt;
-    if (!descriptor) throw HttpError(404, "not_found", "no model " + id);
+    if (!descriptor) throw Error(ErrorCode::not_found, "no model " + id);
     if (!descriptors.empty() &&
         descriptor->descriptor.viewpoint_count() != descriptors.front().viewpoint_count()) {
-      throw HttpError(409, "conflict", "models analyzed with different viewpoint counts");
+      throw Error(ErrorCode::conflict, "models analyzed with different viewpoint counts");
     }
     names.push_back(model->name);
     descriptors.push_back(descriptor->descriptor);

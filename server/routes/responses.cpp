@@ -10,24 +10,26 @@ Response json_response(int status, const nlohmann::json& body) {
   return response;
 }
 
-Response error_response(int status, const std::string& code, const std::string& message) {
-  return json_response(status, {{"error", {{"code", code}, {"message", message}}}});
-}
-
 int http_status(ErrorCode code) {
   switch (code) {
     case ErrorCode::invalid_argument:
-      return 400;
     case ErrorCode::bad_input:
+    case ErrorCode::bad_request:
       return 400;
-    case ErrorCode::unsupported_format:
-      return 415;
-    case ErrorCode::too_large:
-      return 413;
+    case ErrorCode::unauthorized:
+      return 401;
     case ErrorCode::not_found:
       return 404;
+    case ErrorCode::method_not_allowed:
+      return 405;
     case ErrorCode::conflict:
       return 409;
+    case ErrorCode::too_large:
+      return 413;
+    case ErrorCode::unsupported_format:
+      return 415;
+    case ErrorCode::headers_too_large:
+      return 431;
     case ErrorCode::unavailable:
       return 503;
     case ErrorCode::internal:
@@ -38,9 +40,14 @@ int http_status(ErrorCode code) {
 
 Response error_response(const Error& error) {
   const int status = http_status(error.code());
-  // Internal errors keep their details in the log, not in the answer.
   const std::string message = status == 500 ? "internal error" : error.what();
-  return error_response(status, to_string(error.code()), message);
+  Response response =
+      json_response(status, {{"error", {{"code", to_string(error.code())}, {"message", message}}}});
+  if (error.code() == ErrorCode::unavailable) response.headers.emplace_back("Retry-After", "5");
+  if (error.code() == ErrorCode::unauthorized) {
+    response.headers.emplace_back("WWW-Authenticate", "Bearer");
+  }
+  return response;
 }
 
 Response binary_response(std::string content_type, std::string body) {

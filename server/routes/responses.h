@@ -1,5 +1,5 @@
 #pragma once
-// Building responses: JSON bodies, the one error shape {"error":{"code","message"}}, and the
+// Building responses: JSON bodies, the one error shape {"error":{"code","message"}}, and the one
 // mapping from vp::ErrorCode to HTTP status. JSON appears only in the routes layer.
 #include <nlohmann/json.hpp>
 #include <string>
@@ -9,23 +9,13 @@
 
 namespace vp::server {
 
-/// A handler's way to stop with an HTTP error; the router turns it into the JSON error response.
-class HttpError : public std::runtime_error {
- public:
-  HttpError(int status, std::string code, const std::string& message)
-      : std::runtime_error(message), status_(status), code_(std::move(code)) {}
-  int status() const { return status_; }
-  const std::string& code() const { return code_; }
-
- private:
-  int status_;
-  std::string code_;
-};
-
 Response json_response(int status, const nlohmann::json& body);
-Response error_response(int status, const std::string& code, const std::string& message);
-/// 400 bad_input, 415 unsupported_format, 413 too_large, 404, 409, 503 unavailable, 500 internal.
+/// 400 invalid_argument, bad_input, bad_request; 401 unauthorized; 404 not_found; 405
+/// method_not_allowed; 409 conflict; 413 too_large; 415 unsupported_format; 431
+/// headers_too_large; 503 unavailable; 500 internal.
 int http_status(ErrorCode code);
+/// The JSON error answer of `error` with its status: 503 carries Retry-After, 401
+/// WWW-Authenticate; an internal error keeps its details for the log, not for the client.
 Response error_response(const Error& error);
 Response binary_response(std::string content_type, std::string body);
 

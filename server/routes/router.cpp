@@ -9,23 +9,23 @@ namespace vp::server {
 namespace {
 
 constexpr Route kRoutes[] = {
-    {"GET", "/healthz", Access::open, health},
-    {"GET", "/metrics", Access::open, metrics},
-    {"POST", "/api/models", Access::write, upload_model},
-    {"GET", "/api/models", Access::read, list_models},
-    {"GET", "/api/models/{id}", Access::read, get_model},
-    {"DELETE", "/api/models/{id}", Access::write, delete_model},
-    {"GET", "/api/models/{id}/descriptor", Access::read, get_descriptor},
-    {"GET", "/api/models/{id}/views", Access::read, get_views},
-    {"GET", "/api/models/{id}/thumbnail.png", Access::read, get_thumbnail},
-    {"GET", "/api/models/{id}/saliency", Access::read, get_saliency},
-    {"GET", "/api/models/{id}/ao", Access::read, get_ao},
-    {"GET", "/api/models/{id}/mesh", Access::read, get_mesh},
-    {"GET", "/api/models/{id}/geometry", Access::read, get_geometry},
-    {"GET", "/api/models/{id}/similar", Access::read, similar_models},
-    {"GET", "/api/jobs/{id}", Access::read, get_job},
-    {"POST", "/api/query", Access::read, query_by_mesh},
-    {"GET", "/api/reports/dissimilarity", Access::read, dissimilarity_report},
+    {"GET", "/healthz", Access::open, Cost::cheap, health},
+    {"GET", "/metrics", Access::open, Cost::cheap, metrics},
+    {"POST", "/api/models", Access::write, Cost::heavy, upload_model},
+    {"GET", "/api/models", Access::read, Cost::cheap, list_models},
+    {"GET", "/api/models/{id}", Access::read, Cost::cheap, get_model},
+    {"DELETE", "/api/models/{id}", Access::write, Cost::cheap, delete_model},
+    {"GET", "/api/models/{id}/descriptor", Access::read, Cost::cheap, get_descriptor},
+    {"GET", "/api/models/{id}/views", Access::read, Cost::cheap, get_views},
+    {"GET", "/api/models/{id}/thumbnail.png", Access::read, Cost::cheap, get_thumbnail},
+    {"GET", "/api/models/{id}/saliency", Access::read, Cost::cheap, get_saliency},
+    {"GET", "/api/models/{id}/ao", Access::read, Cost::cheap, get_ao},
+    {"GET", "/api/models/{id}/mesh", Access::read, Cost::cheap, get_mesh},
+    {"GET", "/api/models/{id}/geometry", Access::read, Cost::heavy, get_geometry},
+    {"GET", "/api/models/{id}/similar", Access::read, Cost::heavy_if_exhaustive, similar_models},
+    {"GET", "/api/jobs/{id}", Access::read, Cost::cheap, get_job},
+    {"POST", "/api/query", Access::read, Cost::heavy, query_by_mesh},
+    {"GET", "/api/reports/dissimilarity", Access::read, Cost::heavy, dissimilarity_report},
 };
 
 std::vector<std::string> pattern_segments(const char* pattern) {
@@ -48,6 +48,19 @@ std::optional<std::vector<std::string>> match(const Route& route,
   return parameters;
 }
 
+bool method_matches(const Request& request, const Route& route) {
+  return request.method == route.method ||
+         (request.method == "HEAD" && std::string(route.method) == "GET");
+}
+
+/// The route serving this method and path, if any.
+const Route* find_route(const Request& request, const Target& target) {
+  for (const Route& route : kRoutes) {
+    if (method_matches(request, route) && match(route, target.segments)) return &route;
+  }
+  return nullptr;
+}
+
 /// Compares in time that depends only on the lengths, so the key cannot be guessed byte by byte.
 bool constant_time_equal(const std::string& a, const std::string& b) {
   unsigned char difference = a.size() == b.size() ? 0 : 1;
@@ -57,36 +70,53 @@ bool constant_time_equal(const std::string& a, const std::string& b) {
   return difference == 0;
 }
 
+/// The credentials of "Authorization: Bearer TOKEN"; the scheme is case-insensitive (RFC 7235
+/// 2.1) and may be followed by several spaces.
+std::optional<std::string> bearer_token(const std::string& header) {
+  const auto space = header.find(' ');
+  if (space != 6) return std::nullopt;
+  std::string scheme = header.substr(0, space);
+  for (char& c : scheme) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (scheme != "bearer") return std::nullopt;
+  const auto token = header.find_first_not_of(' ', space);
+  if (token == std::string::npos) return std::nullopt;
+  return header.substr(token);
+}
+
 bool authorized(const Request& request, const ServiceSettings& settings, Access access) {
   if (settings.api_key.empty() || access == Access::open) return true;
   if (access == Access::read && !settings.protect_reads) return true;
   const auto header = request.header("authorization");
-  const std::string prefix = "Bearer ";
-  if (!header || !header->starts_with(prefix)) return false;
-  return constant_time_equal(header->substr(prefix.size()), settings.api_key);
+  const auto token = header ? bearer_token(*header) : std::nullopt;
+  return token && constant_time_equal(*token, settings.api_key);
 }
+
+/// ?exhaustive=true; a malformed value is left for the handler to refuse (after its 404 check).
+bool exhaustive_asked(const Target& target) {
+  try {
+    return query_flag(target, "exhaustive", false);
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+const Error kUnauthorized(ErrorCode::unauthorized, "missing or wrong API key");
 
 /// Runs `answer`, turning every exception into its JSON error response.
 template <typename Answer>
 Response guarded(const Request& request, Answer&& answer) {
   try {
     return answer();
-  } catch (const HttpError& e) {
-    Response response = error_response(e.status(), e.code(), e.what());
-    if (e.status() == 503 || e.status() == 429) response.headers.emplace_back("Retry-After", "5");
-    return response;
   } catch (const Error& e) {
     if (e.code() == ErrorCode::internal) {
       spdlog::error("request {} {} {}: {}", request.request_id, request.method, request.target,
                     e.what());
     }
-    Response response = error_response(e);
-    if (e.code() == ErrorCode::unavailable) response.headers.emplace_back("Retry-After", "5");
-    return response;
+    return error_response(e);
   } catch (const std::exception& e) {
     spdlog::error("request {} {} {}: {}", request.request_id, request.method, request.target,
                   e.what());
-    return error_response(500, "internal", "internal error");
+    return error_response(Error(ErrorCode::internal, e.what()));
   }
 }
 
@@ -99,26 +129,20 @@ Response dispatch(const Request& request, Services& services) {
     auto parameters = match(route, target.segments);
     if (!parameters) continue;
     path_known = true;
-    const bool head_of_get = request.method == "HEAD" && std::string(route.method) == "GET";
-    if (request.method != route.method && !head_of_get) {
+    if (!method_matches(request, route)) {
       allowed += allowed.empty() ? route.method : std::string(", ") + route.method;
       continue;
     }
-    Response response;
-    if (!authorized(request, services.settings, route.access)) {
-      response = error_response(401, "unauthorized", "missing or wrong API key");
-      response.headers.emplace_back("WWW-Authenticate", "Bearer");
-    } else {
-      response = guarded(request, [&] {
-        return route.handler(RouteCall{request, target, std::move(*parameters)}, services);
-      });
-    }
+    Response response = guarded(request, [&] {
+      if (!authorized(request, services.settings, route.access)) throw kUnauthorized;
+      return route.handler(RouteCall{request, target, std::move(*parameters)}, services);
+    });
     response.route = route.pattern;
     return response;
   }
   if (path_known) {
-    Response response = error_response(405, "method_not_allowed",
-                                       request.method + " is not allowed here (" + allowed + ")");
+    Response response = error_response(Error(
+        ErrorCode::method_not_allowed, request.method + " is not allowed here (" + allowed + ")"));
     response.headers.emplace_back("Allow", allowed);
     return response;
   }
@@ -129,13 +153,32 @@ Response dispatch(const Request& request, Services& services) {
     response.route = "static";
     return response;
   }
-  return error_response(404, "not_found", "no route for " + request.method + " " + target.path);
+  throw Error(ErrorCode::not_found, "no route for " + request.method + " " + target.path);
 }
 
 }  // namespace
 
 std::span<const Route> api_routes() {
   return kRoutes;
+}
+
+Admission admit_request(const Request& request, const ServiceSettings& settings) {
+  Admission admission;
+  try {
+    const Target target = parse_target(request.target);
+    const Route* route = find_route(request, target);
+    if (!route) return admission;  // 404, 405 or the web client: answered after the body
+    if (!authorized(request, settings, route->access)) {
+      admission.refusal = error_response(kUnauthorized);
+      admission.refusal->route = route->pattern;
+      return admission;
+    }
+    admission.heavy = route->cost == Cost::heavy ||
+                      (route->cost == Cost::heavy_if_exhaustive && exhaustive_asked(target));
+  } catch (const Error& e) {
+    admission.refusal = error_response(e);  // a malformed target
+  }
+  return admission;
 }
 
 Response handle_request(const Request& request, Services& services) {

@@ -1,6 +1,7 @@
 #pragma once
-// The router: every route of the API as a (method, pattern, handler) row, matched against the
-// decoded path; authorization, error mapping and the static web client around the handlers.
+// The router: every route of the API as a (method, pattern, access, cost, handler) row, matched
+// against the decoded path; authorization, error mapping and the static web client around the
+// handlers.
 #include <span>
 #include <string>
 #include <vector>
@@ -22,15 +23,25 @@ using RouteHandler = Response (*)(const RouteCall&, Services&);
 
 enum class Access { open, read, write };
 
+/// Where a route runs: cheap routes on the handler threads that also answer /healthz; heavy ones
+/// (parsing a mesh, analysing a query mesh, registering many pairs) on the bounded heavy pool.
+enum class Cost { cheap, heavy, heavy_if_exhaustive };
+
 struct Route {
   const char* method;
   const char* pattern;  ///< e.g. "/api/models/{id}/similar"
   Access access;
+  Cost cost;
   RouteHandler handler;
 };
 
 /// Every API route (the static web client is served for any other GET outside /api).
 std::span<const Route> api_routes();
+
+/// Decides on the headers alone, before the body is read: a refusal (401 when the route needs the
+/// key and the request does not carry it, 400 for a malformed target) and whether the request is
+/// heavy. Never blocks: no store, no index.
+Admission admit_request(const Request& request, const ServiceSettings& settings);
 
 /// Answers one request: never throws, every failure becomes a JSON error.
 Response handle_request(const Request& request, Services& services);

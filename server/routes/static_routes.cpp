@@ -47,7 +47,7 @@ bool is_under(const fs::path& path, const fs::path& root) {
 }
 
 Response not_found() {
-  return error_response(404, "not_found", "no such file");
+  return error_response(Error(ErrorCode::not_found, "no such file"));
 }
 
 }  // namespace

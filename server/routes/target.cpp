@@ -2,7 +2,7 @@
 
 #include <charconv>
 
-#include "routes/responses.h"
+#include "common/error.h"
 
 namespace vp::server {
 namespace {
@@ -16,7 +16,7 @@ int hex_value(char c) {
 
 std::string decode_or_throw(const std::string& text, bool plus_is_space) {
   auto decoded = percent_decode(text, plus_is_space);
-  if (!decoded) throw HttpError(400, "bad_request", "bad percent-encoding in the request target");
+  if (!decoded) throw Error(ErrorCode::bad_request, "bad percent-encoding in the request target");
   return *decoded;
 }
 
@@ -48,7 +48,7 @@ std::optional<std::string> percent_decode(const std::string& text, bool plus_is_
 }
 
 Target parse_target(const std::string& raw) {
-  if (raw.empty() || raw[0] != '/') throw HttpError(400, "bad_request", "target must start with /");
+  if (raw.empty() || raw[0] != '/') throw Error(ErrorCode::bad_request, "target must start with /");
   Target target;
   const auto question = raw.find('?');
   target.path = raw.substr(0, question);
@@ -94,8 +94,8 @@ long query_integer(const Target& target, const std::string& name, long fallback,
   const std::string& text = it->second;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
-    throw HttpError(
-        400, "invalid_argument",
+    throw Error(
+        ErrorCode::invalid_argument,
         name + " must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
   return value;
@@ -106,7 +106,7 @@ bool query_flag(const Target& target, const std::string& name, bool fallback) {
   if (it == target.query.end()) return fallback;
   if (it->second == "true" || it->second == "1" || it->second.empty()) return true;
   if (it->second == "false" || it->second == "0") return false;
-  throw HttpError(400, "invalid_argument", name + " must be true or false");
+  throw Error(ErrorCode::invalid_argument, name + " must be true or false");
 }
 
 }  // namespace vp::server

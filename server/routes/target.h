@@ -15,13 +15,14 @@ struct Target {
   bool has_empty_segment = false;            ///< "//" or a trailing "/" somewhere past the root
 };
 
-/// Throws HttpError(400) on a malformed target.
+/// Throws vp::Error(bad_request) on a malformed target.
 Target parse_target(const std::string& target);
 
 /// Decodes %XX (and '+' as space when `plus_is_space`); nullopt on a bad escape or a NUL byte.
 std::optional<std::string> percent_decode(const std::string& text, bool plus_is_space);
 
-/// Integer query parameter in [min, max], `fallback` when absent; HttpError(400) otherwise.
+/// Integer query parameter in [min, max], `fallback` when absent; vp::Error(invalid_argument)
+/// otherwise.
 long query_integer(const Target& target, const std::string& name, long fallback, long min,
                    long max);
 /// Boolean query parameter ("true"/"false"/"1"/"0"), `fallback` when absent.

@@ -1,16 +1,21 @@
 #pragma once
 // RAII over SQLite: a connection, prepared statements and a transaction that rolls back unless
-// committed. Every failure throws vp::Error; destructors never throw.
+// committed. Every failure throws vp::Error and is counted by kind (corrupt, I/O, full, busy), so
+// /healthz and /metrics can tell the truth about the store; destructors never throw.
 #include <sqlite3.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "common/error.h"
+#include "store/store_errors.h"
 
 namespace vp::server {
 
@@ -18,12 +23,21 @@ class Statement;
 
 class Database {
  public:
-  /// Opens (creating) the file, or ":memory:". Turns on WAL (files only), foreign keys and a busy
-  /// timeout so concurrent connections wait instead of failing.
+  /// Opens (creating) the file, or ":memory:", with foreign keys and a busy timeout so concurrent
+  /// connections wait instead of failing. Nothing is written to the file until asked: see
+  /// use_write_ahead_log.
   explicit Database(const std::string& path);
   ~Database();
   Database(const Database&) = delete;
   Database& operator=(const Database&) = delete;
+
+  /// WAL (readers never wait for the writer) with synchronous=NORMAL; the WAL is truncated back to
+  /// a few MiB whenever SQLite restarts it. Files only.
+  void use_write_ahead_log();
+  /// Checkpoints the whole WAL into the database and truncates it to zero bytes, so that a big
+  /// transaction does not leave the WAL at its size. False when readers kept it from finishing or
+  /// there is no WAL.
+  bool checkpoint_and_truncate();
 
   /// Runs one or more statements without results (migrations, pragmas).
   void execute(const std::string& sql);
@@ -31,15 +45,28 @@ class Database {
   std::int64_t last_insert_rowid() const;
   int changes() const;
   sqlite3* handle() const { return db_; }
+  const std::string& path() const { return path_; }
+  /// The failures counted on this connection so far.
+  StoreErrorCounts error_counts() const;
+
+  /// Throws the vp::Error of the connection's last failure (after counting it): full disk and
+  /// locks are unavailable (503), constraints conflict (409), anything else internal (500).
+  [[noreturn]] void fail(const std::string& what);
 
  private:
+  /// Counts the connection's last failure and returns its vp::Error.
+  Error failure(const std::string& what);
+
   sqlite3* db_ = nullptr;
+  std::string path_;
+  mutable std::mutex errors_mutex_;
+  StoreErrorCounts errors_;
 };
 
 /// One prepared statement. Bind parameters are 1-based; columns 0-based.
 class Statement {
  public:
-  Statement(sqlite3* db, std::string_view sql);
+  Statement(Database& db, std::string_view sql);
   ~Statement();
   Statement(Statement&& other) noexcept;
   Statement(const Statement&) = delete;
@@ -65,7 +92,7 @@ class Statement {
   bool column_is_null(int column) const;
 
  private:
-  sqlite3* db_ = nullptr;
+  Database* db_ = nullptr;
   sqlite3_stmt* statement_ = nullptr;
 };
 

@@ -77,8 +77,50 @@ const char* to_string(JobState state) {
   return "failed";
 }
 
-Store::Store(const std::string& path) : db_(path) {
-  apply_migrations(db_);
+Store::Store(const std::string& path) : owner_(path), db_(path), reserve_(path) {
+  // Read-only checks first: a foreign or damaged file is refused exactly as it was found.
+  try {
+    require_viewpoint_database(db_);
+  } catch (const Error&) {
+    owner_.remove_created_lock_file();
+    throw;
+  }
+  require_intact_database(db_);
+  db_.use_write_ahead_log();
+  db_.checkpoint_and_truncate();  // a WAL a previous run left behind
+  apply_migrations(db_);          // 004 records the application_id
+  reserve_.restore();
+  if (path != ":memory:") probe_ = std::make_unique<Database>(path);
+}
+
+void Store::after_write(std::size_t bytes) {
+  // Without this the WAL keeps the size of the largest transaction (hundreds of MiB after a
+  // big upload) until the process ends. A reader still holding the WAL lets the next one finish.
+  if (bytes >= kLargeWrite) db_.checkpoint_and_truncate();
+}
+
+std::size_t Store::check_health() {
+  const StoreErrorCounts errors = error_counts();
+  if (errors.corrupt > 0 || errors.io > 0) {
+    throw Error(ErrorCode::unavailable,
+                "store failing since " + std::to_string(errors.corrupt + errors.io) +
+                    " error(s) (corrupt " + std::to_string(errors.corrupt) + ", I/O " +
+                    std::to_string(errors.io) + "), the last: " + errors.last_damage);
+  }
+  try {
+    std::unique_lock lock = probe_ ? std::unique_lock(probe_mutex_) : std::unique_lock(mutex_);
+    auto s = (probe_ ? *probe_ : db_).prepare("SELECT count(*) FROM models");
+    s.step();
+    return static_cast<std::size_t>(s.column_int(0));
+  } catch (const Error& e) {
+    throw Error(ErrorCode::unavailable, std::string("store failing: ") + e.what());
+  }
+}
+
+StoreErrorCounts Store::error_counts() const {
+  StoreErrorCounts counts = db_.error_counts();
+  if (probe_) counts += probe_->error_counts();
+  return counts;
 }
 
 std::optional<ModelRecord> Store::find_model(const std::string& id) {
@@ -107,11 +149,26 @@ std::size_t Store::model_count() {
 
 bool Store::delete_model(const std::string& id) {
   std::lock_guard lock(mutex_);
-  Transaction transaction(db_);
-  auto s = db_.prepare("DELETE FROM models WHERE id = ?");
-  s.bind(1, id).run();
-  const bool deleted = db_.changes() > 0;
-  transaction.commit();
+  const auto delete_rows = [&] {
+    Transaction transaction(db_);
+    auto s = db_.prepare("DELETE FROM models WHERE id = ?");
+    s.bind(1, id).run();
+    const bool deleted = db_.changes() > 0;
+    transaction.commit();
+    return deleted;
+  };
+  const std::uint64_t full_before = db_.error_counts().full;
+  bool deleted = false;
+  try {
+    deleted = delete_rows();
+  } catch (const Error&) {
+    // The disk is full: the reserve makes room for the deletion's few pages in the WAL.
+    if (db_.error_counts().full == full_before || !reserve_.release()) throw;
+    deleted = delete_rows();
+  }
+  // A deletion only frees pages, which later models reuse; checkpointing at once hands the WAL's
+  // space back to the disk.
+  if (deleted && db_.checkpoint_and_truncate()) reserve_.restore();
   return deleted;
 }
 
@@ -195,14 +252,44 @@ std::optional<std::vector<std::uint32_t>> Store::tour(const std::string& id,
   return path;
 }
 
-JobRecord Store::create_job(const std::string& model_id, const std::string& name,
-                            const std::string& content_hash, const std::string& format_hint,
-                            std::span<const std::byte> upload) {
+std::optional<std::vector<std::byte>> Store::geometry(
+    const std::string& id, const std::function<std::vector<std::byte>()>& compute) {
+  const auto stored = [&]() -> std::optional<std::vector<std::byte>> {
+    std::lock_guard lock(mutex_);
+    auto s = db_.prepare("SELECT ply FROM model_geometry WHERE model_id = ?");
+    s.bind(1, id);
+    if (!s.step()) return std::nullopt;
+    return s.column_blob(0);
+  };
+  if (auto ply = stored()) return ply;
+  // Stored before geometry was kept: computed once (the others wait here, then read it).
+  std::lock_guard once(geometry_mutex_);
+  if (auto ply = stored()) return ply;
+  std::vector<std::byte> ply = compute();
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(
-      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, upload) "
-      "VALUES (?, ?, ?, ?, 'pending', ?)");
+      "INSERT INTO model_geometry (model_id, ply) SELECT ?, ? "
+      "WHERE EXISTS (SELECT 1 FROM models WHERE id = ?)");
+  s.bind(1, id).bind_blob(2, ply).bind(3, id).run();
+  if (db_.changes() == 0) return std::nullopt;  // deleted meanwhile
+  after_write(ply.size());
+  return ply;
+}
+
+JobRecord Store::create_job(const std::string& model_id, const std::string& name,
+                            const std::string& content_hash, const std::string& format_hint,
+                            std::span<const std::byte> upload,
+                            std::span<const std::byte> geometry) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare(
+      "INSERT INTO jobs (model_id, name, content_hash, format_hint, state, upload, geometry) "
+      "VALUES (?, ?, ?, ?, 'pending', ?, ?)");
   s.bind(1, model_id).bind(2, name).bind(3, content_hash).bind(4, format_hint).bind_blob(5, upload);
+  if (geometry.empty()) {
+    s.bind_null(6);
+  } else {
+    s.bind_blob(6, geometry);
+  }
   s.run();
   JobRecord job;
   job.id = db_.last_insert_rowid();
@@ -210,6 +297,7 @@ JobRecord Store::create_job(const std::string& model_id, const std::string& name
   job.name = name;
   job.content_hash = content_hash;
   job.format_hint = format_hint;
+  after_write(upload.size() + geometry.size());
   return job;
 }
 
@@ -259,6 +347,14 @@ std::optional<std::vector<std::byte>> Store::job_upload(std::int64_t id) {
   return s.column_blob(0);
 }
 
+std::optional<std::vector<std::byte>> Store::job_geometry(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  auto s = db_.prepare("SELECT geometry FROM jobs WHERE id = ? AND geometry IS NOT NULL");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return s.column_blob(0);
+}
+
 void Store::mark_job_running(std::int64_t id) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(
@@ -278,7 +374,7 @@ void Store::set_job_progress(std::int64_t id, double progress) {
 void Store::fail_job(std::int64_t id, const std::string& message) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(
-      "UPDATE jobs SET state = 'failed', error = ?, upload = NULL, "
+      "UPDATE jobs SET state = 'failed', error = ?, upload = NULL, geometry = NULL, "
       "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?");
   s.bind(1, message).bind(2, id).run();
 }
@@ -286,13 +382,13 @@ void Store::fail_job(std::int64_t id, const std::string& message) {
 void Store::mark_job_done(std::int64_t id) {
   std::lock_guard lock(mutex_);
   auto s = db_.prepare(
-      "UPDATE jobs SET state = 'done', progress = 1, upload = NULL, "
+      "UPDATE jobs SET state = 'done', progress = 1, upload = NULL, geometry = NULL, "
       "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?");
   s.bind(1, id).run();
 }
 
 void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<const std::byte> file,
-                         const ModelAnalysis& analysis) {
+                         const ModelAnalysis& analysis, std::span<const std::byte> geometry) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
   {
@@ -334,6 +430,12 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       s.run();
     }
   }
+  if (!geometry.empty()) {
+    db_.prepare("INSERT INTO model_geometry (model_id, ply) VALUES (?, ?)")
+        .bind(1, m.id)
+        .bind_blob(2, geometry)
+        .run();
+  }
   db_.prepare("INSERT INTO thumbnails (model_id, png) VALUES (?, ?)")
       .bind(1, m.id)
       .bind_blob(2, as_bytes(analysis.thumbnail_png))
@@ -374,10 +476,11 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
   }
   db_.prepare(
          "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "
-         "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
+         "geometry = NULL, updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
       .bind(1, job_id)
       .run();
   transaction.commit();
+  after_write(file.size() + geometry.size());
 }
 
 std::map<std::string, std::int64_t> Store::job_counts() {

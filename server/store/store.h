@@ -1,9 +1,12 @@
 #pragma once
 // The server's storage: models with all their descriptors, and ingestion jobs, in one SQLite file.
 // Thread-safe: one connection, each operation under a lock (SQLite serializes writers anyway, and
-// every operation here is short; the heavy work happens before the write).
+// every operation here is short; the heavy work happens before the write). A second connection,
+// with its own lock, answers the health probe, so /healthz never waits behind a long write.
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -11,6 +14,8 @@
 
 #include "pipeline/ingest.h"
 #include "store/database.h"
+#include "store/database_identity.h"
+#include "store/disk_reserve.h"
 
 namespace vp::server {
 
@@ -56,14 +61,17 @@ struct JobRecord {
 
 class Store {
  public:
-  /// Opens the database (a path or ":memory:") and applies the migrations.
+  /// Takes ownership of the database (a path or ":memory:"; see DatabaseOwner), refuses a file
+  /// that is not a Viewpoint store or fails PRAGMA quick_check (vp::Error, the file untouched),
+  /// then turns on WAL and applies the migrations.
   explicit Store(const std::string& path);
 
   // Models.
   std::optional<ModelRecord> find_model(const std::string& id);
   std::vector<ModelRecord> list_models();
   std::size_t model_count();
-  /// Deletes a model and all its rows; false if there was none.
+  /// Deletes a model and all its rows; false if there was none. Works on a full disk: the space
+  /// reserve is given back for it.
   bool delete_model(const std::string& id);
   std::optional<StoredDescriptor> descriptor(const std::string& id);
   /// Every model's id and features (for rebuilding the index).
@@ -78,12 +86,26 @@ class Store {
                                                       const std::string& kind);
   /// kind: "guided" or "exploratory"; the viewpoint ids in tour order.
   std::optional<std::vector<std::uint32_t>> tour(const std::string& id, const std::string& kind);
+  /// The analysed geometry (binary PLY) stored at ingestion. A model stored before geometry was
+  /// kept gets it from `compute` once: one caller computes and stores it while the others wait,
+  /// then read it. nullopt when the model does not exist (or was deleted meanwhile).
+  std::optional<std::vector<std::byte>> geometry(
+      const std::string& id, const std::function<std::vector<std::byte>()>& compute);
+
+  // Health.
+  /// The number of stored models, read on the probe connection; throws vp::Error(unavailable)
+  /// with the reason when the store is failing: the probe fails, or a corrupt page or an I/O
+  /// error was met since start (those do not heal by themselves).
+  std::size_t check_health();
+  /// SQLite failures since start on both connections.
+  StoreErrorCounts error_counts() const;
 
   // Jobs.
-  /// A new pending job holding the upload.
+  /// A new pending job holding the upload and, when the upload was validated, the PLY of its
+  /// analysed geometry.
   JobRecord create_job(const std::string& model_id, const std::string& name,
                        const std::string& content_hash, const std::string& format_hint,
-                       std::span<const std::byte> upload);
+                       std::span<const std::byte> upload, std::span<const std::byte> geometry = {});
   std::optional<JobRecord> find_job(std::int64_t id);
   /// The pending or running job for this content, if any.
   std::optional<JobRecord> active_job_for_hash(const std::string& hash);
@@ -93,19 +115,31 @@ class Store {
   /// first.
   std::vector<std::int64_t> requeue_unfinished_jobs();
   std::optional<std::vector<std::byte>> job_upload(std::int64_t id);
+  /// The geometry PLY computed when the job was created (absent for jobs of older servers).
+  std::optional<std::vector<std::byte>> job_geometry(std::int64_t id);
   void mark_job_running(std::int64_t id);
   void set_job_progress(std::int64_t id, double progress);
   void fail_job(std::int64_t id, const std::string& message);
   /// Marks a job done whose model is already stored (the same content arrived twice).
   void mark_job_done(std::int64_t id);
-  /// Writes the model and all its rows and marks the job done, in one transaction.
+  /// Writes the model and all its rows (its geometry PLY when given) and marks the job done, in
+  /// one transaction.
   void complete_job(std::int64_t job_id, const ModelRecord& model, std::span<const std::byte> file,
-                    const ModelAnalysis& analysis);
+                    const ModelAnalysis& analysis, std::span<const std::byte> geometry = {});
   std::map<std::string, std::int64_t> job_counts();
 
  private:
+  /// After a transaction that wrote this much, the WAL is checkpointed and truncated.
+  static constexpr std::size_t kLargeWrite = 4 << 20;
+  void after_write(std::size_t bytes);
+
+  DatabaseOwner owner_;
   std::mutex mutex_;
   Database db_;
+  DiskReserve reserve_;  ///< given back when a deletion meets a full disk
+  std::mutex probe_mutex_;
+  std::unique_ptr<Database> probe_;  ///< files only; :memory: probes db_ itself
+  std::mutex geometry_mutex_;        ///< one lazy geometry computation at a time
 };
 
 /// The stored record of an analysis (id, name, hash and file size from the upload).

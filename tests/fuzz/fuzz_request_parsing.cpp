@@ -1,7 +1,8 @@
 // libFuzzer target: the server's request parsing as plain functions — the request target (path
-// segments, query, percent-decoding), multipart/form-data uploads, and the JSON error answer built
-// from whatever text an error carries. HttpError is a correct answer; a crash, a sanitizer report,
-// another exception or a broken promise is a bug.
+// segments, query, percent-decoding), multipart/form-data uploads, the RFC 9112 framing checks of
+// a header block, and the JSON error answer built
+// from whatever text an error carries. A vp::Error with a 4xx status is a correct answer; a crash,
+// a sanitizer report, another exception or a broken promise is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "http/request_framing.h"
 #include "routes/multipart.h"
 #include "routes/responses.h"
 #include "routes/target.h"
@@ -28,8 +30,8 @@ void parse_target_of(const std::string& text) {
       if (segment.empty()) broken("empty path segment kept");
       if (segment.find('\0') != std::string::npos) broken("NUL byte in a decoded segment");
     }
-  } catch (const vp::server::HttpError& e) {
-    if (e.status() != 400) broken("a malformed target is not a 400");
+  } catch (const vp::Error& e) {
+    if (vp::server::http_status(e.code()) != 400) broken("a malformed target is not a 400");
   }
 }
 
@@ -49,13 +51,20 @@ void multipart(std::string_view input) {
     if (!boundary) return;
     const auto file = vp::server::extract_multipart_file(body, *boundary);
     if (body.find(file.content) == std::string_view::npos) broken("file content not in the body");
-  } catch (const vp::server::HttpError& e) {
-    if (e.status() < 400 || e.status() >= 500) broken("a malformed upload is not a 4xx");
+  } catch (const vp::Error& e) {
+    const int status = vp::server::http_status(e.code());
+    if (status < 400 || status >= 500) broken("a malformed upload is not a 4xx");
   }
 }
 
+void framing(const std::string& header_block) {
+  // Any header block: a reason or none, never a crash or an exception.
+  const auto problem = vp::server::framing_problem(header_block);
+  if (problem && problem->empty()) broken("an empty framing reason");
+}
+
 void error_answer(const std::string& message) {
-  const auto response = vp::server::error_response(400, "bad_input", message);
+  const auto response = vp::server::error_response(vp::Error(vp::ErrorCode::bad_input, message));
   const auto parsed = nlohmann::json::parse(response.body, nullptr, false);
   if (parsed.is_discarded() || !parsed["error"]["message"].is_string()) {
     broken("error answer is not valid JSON");
@@ -68,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
-    switch (data[0] % 4) {
+    switch (data[0] % 5) {
       case 0:
         parse_target_of(text);
         break;
@@ -77,6 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         break;
       case 2:
         multipart(text);
+        break;
+      case 3:
+        framing(text);
         break;
       default:
         error_answer(text);

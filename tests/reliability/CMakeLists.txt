@@ -17,4 +17,10 @@ if(TARGET vp_server)
   vp_test(test_server_concurrency SOURCES test_server_concurrency.cpp bad_corpus.cpp
           LIBS vp_server_test_support LABELS integration sanitize tsan TIMEOUT 900)
   add_dependencies(test_server_concurrency viewpoint-server)
+  vp_test(test_server_framing SOURCES test_server_framing.cpp LIBS vp_server_test_support
+          LABELS integration sanitize tsan TIMEOUT 600)
+  add_dependencies(test_server_framing viewpoint-server)
+  vp_test(test_server_store_safety SOURCES test_server_store_safety.cpp
+          LIBS vp_server_test_support LABELS integration sanitize TIMEOUT 600)
+  add_dependencies(test_server_store_safety viewpoint-server)
 endif()

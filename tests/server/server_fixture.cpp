@@ -33,8 +33,9 @@ ServerFixture::ServerFixture(ServiceSettings settings, const std::string& databa
   services_ = std::make_unique<Services>(
       Services{settings_, *store_, *index_, *search_, *metrics_, nullptr});
   workers_ = std::make_unique<WorkerPool>(
-      settings_.workers, settings_.queue_capacity, [this](std::int64_t job) {
-        run_ingestion_job(job, *services_, [this] { return workers_->stopping(); });
+      settings_.workers, settings_.queue_capacity,
+      [this](std::int64_t job, std::chrono::duration<double> waited) {
+        run_ingestion_job(job, waited, *services_, [this] { return workers_->stopping(); });
       });
   services_->workers = workers_.get();
   resume_unfinished_jobs(*services_);

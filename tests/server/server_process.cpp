@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <boost/asio.hpp>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <fstream>
 #include <stdexcept>
@@ -23,8 +25,40 @@ std::vector<std::string> small_server_args(const std::string& database) {
           "160x120", "--thumbnail-size", "64",           "--log-level", "warn"};
 }
 
-ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) : log_(log) {
+namespace {
+
+/// In the child: sets the environment and executes the server (under the launch prefix).
+[[noreturn]] void exec_server(std::vector<std::string> args, const Launch& launch) {
   const std::string binary = (vp::test::binary_dir() / "bin" / "viewpoint-server").string();
+  std::vector<std::string> command = launch.prefix;
+  command.push_back(binary);
+  command.insert(command.end(), args.begin(), args.end());
+  for (const std::string& assignment : launch.environment) {
+    const auto eq = assignment.find('=');
+    setenv(assignment.substr(0, eq).c_str(), assignment.substr(eq + 1).c_str(), 1);
+  }
+  std::vector<char*> argv;
+  for (auto& arg : command) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  execvp(argv[0], argv.data());
+  _exit(127);
+}
+
+std::string read_all(int fd) {
+  std::string text;
+  char buffer[4096];
+  for (;;) {
+    const auto n = read(fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+}  // namespace
+
+ServerProcess::ServerProcess(std::vector<std::string> args, std::string log, const Launch& launch)
+    : log_(log) {
   args.insert(args.begin(), {"--listen", "127.0.0.1:0"});
   int out[2];
   if (pipe(out) != 0) throw std::runtime_error("pipe failed");
@@ -35,11 +69,7 @@ ServerProcess::ServerProcess(std::vector<std::string> args, std::string log) : l
     const int err = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (err >= 0) dup2(err, STDERR_FILENO);
     close(out[0]);
-    std::vector<char*> argv{const_cast<char*>(binary.c_str())};
-    for (auto& arg : args) argv.push_back(arg.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
+    exec_server(args, launch);
   }
   close(out[1]);
   // The first stdout line is "listening on 127.0.0.1:PORT".
@@ -83,6 +113,16 @@ void ServerProcess::kill() {
   pid_ = -1;
 }
 
+std::pair<long, long> ServerProcess::resident_kib() const {
+  std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
+  long rss = -1, peak = -1;
+  for (std::string line; std::getline(status, line);) {
+    if (line.starts_with("VmRSS:")) rss = std::stol(line.substr(6));
+    if (line.starts_with("VmHWM:")) peak = std::stol(line.substr(6));
+  }
+  return {rss, peak};
+}
+
 vp::cli::HttpReply ServerProcess::get(const std::string& target) const {
   return exchange(vp::cli::make_call("GET", target));
 }
@@ -119,6 +159,45 @@ std::string ServerProcess::log_tail() const {
   std::string tail = "server log " + log_ + " ends with:\n";
   for (const auto& line : lines) tail += "  | " + line + "\n";
   return tail;
+}
+
+ServerExit run_server_to_exit(const std::vector<std::string>& args, const Launch& launch,
+                              int timeout_seconds) {
+  int out[2], err[2];
+  if (pipe(out) != 0 || pipe(err) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    dup2(err[1], STDERR_FILENO);
+    close(out[0]);
+    close(err[0]);
+    std::vector<std::string> listening{"--listen", "127.0.0.1:0"};
+    listening.insert(listening.end(), args.begin(), args.end());
+    exec_server(listening, launch);
+  }
+  close(out[1]);
+  close(err[1]);
+  // The streams are read after the exit: a refusing server writes a few lines only.
+  ServerExit result;
+  int status = 0;
+  for (int waited = 0;; waited += 50) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      break;
+    }
+    if (waited > timeout_seconds * 1000) {
+      ::kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  result.out = read_all(out[0]);
+  result.err = read_all(err[0]);
+  close(out[0]);
+  close(err[0]);
+  return result;
 }
 
 void run_in_threads(std::size_t count, const std::function<void(std::size_t)>& body) {

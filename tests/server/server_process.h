@@ -6,17 +6,26 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "http_client.h"
 
 namespace vp::server::test {
 
+/// How to start the server besides its arguments.
+struct Launch {
+  /// A command the server runs under: e.g. {"unshare", "--mount", "sh", "-c", SCRIPT, NAME}, the
+  /// server's path and arguments following as "$@".
+  std::vector<std::string> prefix;
+  std::vector<std::string> environment;  ///< "NAME=VALUE" set in the child
+};
+
 class ServerProcess {
  public:
   /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to
   /// `log`. A server that exits by itself before the test stops it fails the test with its log.
-  ServerProcess(std::vector<std::string> args, std::string log);
+  ServerProcess(std::vector<std::string> args, std::string log, const Launch& launch = {});
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -27,6 +36,10 @@ class ServerProcess {
   int stop();
   /// SIGKILL and wait (a crash).
   void kill();
+
+  pid_t pid() const { return pid_; }
+  /// The server's resident memory now and at its peak (VmRSS, VmHWM), KiB.
+  std::pair<long, long> resident_kib() const;
 
   vp::cli::HttpReply get(const std::string& target) const;
   vp::cli::HttpReply post(const std::string& target, const std::string& body,
@@ -43,6 +56,18 @@ class ServerProcess {
   pid_t pid_ = -1;
   unsigned short port_ = 0;
 };
+
+/// What a server that refuses to start leaves: its exit status and everything it wrote.
+struct ServerExit {
+  int status = -1;  ///< exit status, -1 if it was still running after the timeout (then killed)
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0) until it exits by
+/// itself (or is killed after the timeout).
+ServerExit run_server_to_exit(const std::vector<std::string>& args, const Launch& launch = {},
+                              int timeout_seconds = 20);
 
 /// Settings that keep ingestion fast in tests.
 std::vector<std::string> small_server_args(const std::string& database);

@@ -22,11 +22,11 @@ TEST(Target, SplitsDecodesAndReadsQueries) {
   EXPECT_EQ(t.query.at("name"), "x y+z");
   EXPECT_EQ(t.query.at("flag"), "");
   EXPECT_TRUE(parse_target("/").segments.empty());
-  EXPECT_THROW(parse_target("api"), HttpError);
-  EXPECT_THROW(parse_target("/a%2"), HttpError);
-  EXPECT_THROW(parse_target("/a%g0"), HttpError);
-  EXPECT_THROW(parse_target("/a%00"), HttpError);
-  EXPECT_THROW(parse_target("/a?x=%"), HttpError);
+  EXPECT_THROW(parse_target("api"), Error);
+  EXPECT_THROW(parse_target("/a%2"), Error);
+  EXPECT_THROW(parse_target("/a%g0"), Error);
+  EXPECT_THROW(parse_target("/a%00"), Error);
+  EXPECT_THROW(parse_target("/a?x=%"), Error);
 }
 
 TEST(Target, PercentDecodeRoundTripsEveryByte) {
@@ -45,18 +45,18 @@ TEST(Target, QueryNumbersAndFlagsAreChecked) {
   const Target t = parse_target("/x?k=12&bad=1x&on=true&off=0&odd=maybe");
   EXPECT_EQ(query_integer(t, "k", 10, 1, 100), 12);
   EXPECT_EQ(query_integer(t, "missing", 10, 1, 100), 10);
-  EXPECT_THROW(query_integer(t, "k", 10, 1, 5), HttpError);
-  EXPECT_THROW(query_integer(t, "bad", 10, 1, 100), HttpError);
+  EXPECT_THROW(query_integer(t, "k", 10, 1, 5), Error);
+  EXPECT_THROW(query_integer(t, "bad", 10, 1, 100), Error);
   EXPECT_TRUE(query_flag(t, "on", false));
   EXPECT_FALSE(query_flag(t, "off", true));
-  EXPECT_THROW(query_flag(t, "odd", false), HttpError);
+  EXPECT_THROW(query_flag(t, "odd", false), Error);
 }
 
 TEST(Multipart, FindsTheFilePart) {
   EXPECT_EQ(multipart_boundary("multipart/form-data; boundary=abc"), "abc");
   EXPECT_EQ(multipart_boundary("Multipart/Form-Data; boundary=\"a b\""), "a b");
   EXPECT_FALSE(multipart_boundary("application/octet-stream"));
-  EXPECT_THROW(multipart_boundary("multipart/form-data"), HttpError);
+  EXPECT_THROW(multipart_boundary("multipart/form-data"), Error);
   const std::string body =
       "--b\r\nContent-Disposition: form-data; name=\"file\"; filename=\"x.stl\"\r\n\r\n"
       "solid\r\n--b\r\n\r\n--b--\r\n";
@@ -68,9 +68,9 @@ TEST(Multipart, FindsTheFilePart) {
   EXPECT_EQ(extract_multipart_file(named, "b").content, "abc");
   EXPECT_THROW(extract_multipart_file(
                    "--b\r\nContent-Disposition: form-data; name=\"x\"\r\n\r\n1\r\n--b--", "b"),
-               HttpError);
-  EXPECT_THROW(extract_multipart_file("no boundary here", "b"), HttpError);
-  EXPECT_THROW(extract_multipart_file("--b\r\nheaders without end", "b"), HttpError);
+               Error);
+  EXPECT_THROW(extract_multipart_file("no boundary here", "b"), Error);
+  EXPECT_THROW(extract_multipart_file("--b\r\nheaders without end", "b"), Error);
 }
 
 TEST(Settings, FlagsOverDefaults) {
