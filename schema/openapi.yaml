@@ -2,12 +2,22 @@ openapi: 3.0.3
 info:
   title: Viewpoint retrieval server
   version: 0.1.0
+  license:
+    name: MIT
+    url: https://opensource.org/licenses/MIT
   description: >-
     Shape retrieval by the viewpoint channel. Uploads are analyzed by a worker pool; stored models are
     compared by spherical registration of their VMI and saliency spheres, with a FLANN prefilter over
     rotation-invariant features. Errors are {"error":{"code","message"}}. With an API key configured,
-    writes (upload, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads). The web
-    client is served at "/" (files of client/web; /vendor/three/... from node_modules/three).
+    writes (upload, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads, which
+    is why reads declare the key as optional); the scheme is case-insensitive, a repeated
+    Authorization header is a 400. The key and an announced Content-Length are checked on the
+    headers, before the body is read (no "100 Continue" to a request that will be refused).
+    Expensive requests (uploads, /api/query, reports, geometry, exhaustive similarity) run on their
+    own bounded pool: beyond --max-heavy-requests they are answered 503 with Retry-After at once.
+    Ambiguous framing (a Transfer-Encoding other than chunked, Transfer-Encoding with
+    Content-Length, obs-fold, a missing or repeated Host) is a 400 that closes the connection. The
+    web client is served at "/" (files of client/web; /vendor/three/... from node_modules/three).
 servers:
   - url: http://127.0.0.1:8080
 components:
@@ -60,7 +70,7 @@ components:
           properties:
             code:
               type: string
-              description: bad_input, invalid_argument, unsupported_format, too_large, not_found, conflict, unauthorized, unavailable, method_not_allowed, bad_request, internal
+              description: bad_input, invalid_argument, bad_request (400); unauthorized (401); not_found (404); method_not_allowed (405); conflict (409); too_large (413); unsupported_format (415); headers_too_large (431); unavailable (503, with Retry-After); internal (500)
             message:
               type: string
     Accepted:
@@ -199,7 +209,9 @@ components:
 paths:
   /healthz:
     get:
-      summary: liveness (the database answers)
+      operationId: health
+      security: []
+      summary: liveness (the database answers, on its own connection, and has met no corrupt page or I/O error)
       responses:
         "200":
           description: ok
@@ -216,9 +228,22 @@ paths:
                     type: integer
                   queue:
                     type: integer
+                  store_errors:
+                    type: integer
+                    description: SQLite failures since start (by kind in /metrics)
+        "400":
+          $ref: "#/components/responses/Error"
+        "503":
+          description: the store is failing (a corrupt page, an I/O error, or the probe query fails); the reason is in the message
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /metrics:
     get:
-      summary: Prometheus text (requests by route and status, latency histogram, jobs by state, models, index size)
+      operationId: metrics
+      security: []
+      summary: Prometheus text (requests by route and status, latency histogram, jobs by state, ingestion time by stage, store errors by kind, models, index size)
       responses:
         "200":
           description: metrics
@@ -226,11 +251,14 @@ paths:
             text/plain:
               schema:
                 type: string
+        "400":
+          $ref: "#/components/responses/Error"
   /api/models:
     post:
-      summary: upload a mesh (raw body or multipart/form-data); analysis runs on the worker pool
+      operationId: upload_model
       security:
         - bearer: []
+      summary: upload a mesh (raw body or multipart/form-data); analysis runs on the worker pool
       parameters:
         - name: name
           in: query
@@ -282,6 +310,10 @@ paths:
         "503":
           $ref: "#/components/responses/Error"
     get:
+      operationId: list_models
+      security:
+        - {}
+        - bearer: []
       summary: every stored model
       responses:
         "200":
@@ -292,10 +324,20 @@ paths:
                 type: array
                 items:
                   $ref: "#/components/schemas/Model"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_model
+      security:
+        - {}
+        - bearer: []
       summary: one model
       responses:
         "200":
@@ -306,10 +348,17 @@ paths:
                 $ref: "#/components/schemas/Model"
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
     delete:
-      summary: delete a model and all its rows
+      operationId: delete_model
       security:
         - bearer: []
+      summary: delete a model and all its rows
       responses:
         "200":
           description: deleted
@@ -330,6 +379,10 @@ paths:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_descriptor
+      security:
+        - {}
+        - bearer: []
       summary: VMI sphere, saliency sphere (one value per viewpoint), viewpoint positions, prefilter features
       responses:
         "200":
@@ -368,10 +421,20 @@ paths:
                       type: number
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/views:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_views
+      security:
+        - {}
+        - bearer: []
       summary: best views (greedy VMI merging, thesis 4.1)
       responses:
         "200":
@@ -414,10 +477,20 @@ paths:
                           type: integer
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/thumbnail.png:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_thumbnail
+      security:
+        - {}
+        - bearer: []
       summary: picture of the model from its best view
       responses:
         "200":
@@ -429,10 +502,20 @@ paths:
                 format: binary
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/saliency:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_saliency
+      security:
+        - {}
+        - bearer: []
       summary: mesh saliency (5.6) at the vertices of the normalized mesh
       responses:
         "200":
@@ -443,10 +526,20 @@ paths:
                 $ref: "#/components/schemas/VertexValues"
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/ao:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_ao
+      security:
+        - {}
+        - bearer: []
       summary: information-theoretic ambient occlusion (6.1) at the vertices
       responses:
         "200":
@@ -457,10 +550,20 @@ paths:
                 $ref: "#/components/schemas/VertexValues"
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/mesh:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_mesh
+      security:
+        - {}
+        - bearer: []
       summary: the original uploaded file
       responses:
         "200":
@@ -472,10 +575,20 @@ paths:
                 format: binary
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/geometry:
     parameters:
       - $ref: "#/components/parameters/ModelId"
     get:
+      operationId: get_geometry
+      security:
+        - {}
+        - bearer: []
       summary: the mesh the server analysed, as binary little-endian PLY
       description: >
         Vertices (float x, y, z in the file's own coordinates) and triangles (uchar count, int
@@ -491,12 +604,24 @@ paths:
                 format: binary
         "404":
           $ref: "#/components/responses/Error"
+        "503":
+          $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/models/{id}/similar:
     parameters:
       - $ref: "#/components/parameters/ModelId"
       - $ref: "#/components/parameters/K"
       - $ref: "#/components/parameters/Exhaustive"
     get:
+      operationId: similar_models
+      security:
+        - {}
+        - bearer: []
       summary: the most similar stored models (the model itself first, at d = 0)
       responses:
         "200":
@@ -509,6 +634,14 @@ paths:
           $ref: "#/components/responses/Error"
         "404":
           $ref: "#/components/responses/Error"
+        "503":
+          $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/jobs/{id}:
     parameters:
       - name: id
@@ -517,6 +650,10 @@ paths:
         schema:
           type: integer
     get:
+      operationId: get_job
+      security:
+        - {}
+        - bearer: []
       summary: state of an ingestion job
       responses:
         "200":
@@ -527,11 +664,21 @@ paths:
                 $ref: "#/components/schemas/Job"
         "404":
           $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/query:
     parameters:
       - $ref: "#/components/parameters/K"
       - $ref: "#/components/parameters/Exhaustive"
     post:
+      operationId: query_by_mesh
+      security:
+        - {}
+        - bearer: []
       summary: the stored models most similar to an uploaded mesh (nothing is stored)
       requestBody:
         required: true
@@ -553,8 +700,20 @@ paths:
           $ref: "#/components/responses/Error"
         "415":
           $ref: "#/components/responses/Error"
+        "503":
+          $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"
   /api/reports/dissimilarity:
     get:
+      operationId: dissimilarity_report
+      security:
+        - {}
+        - bearer: []
       summary: pairwise dissimilarities of stored models (thesis 7.3)
       parameters:
         - name: ids
@@ -596,3 +755,12 @@ paths:
           $ref: "#/components/responses/Error"
         "409":
           $ref: "#/components/responses/Error"
+
+        "503":
+          $ref: "#/components/responses/Error"
+        "401":
+          description: with --protect-reads, a missing or wrong key
+          content:
+            application/json:
+              schema:
+                $ref: "#/components/schemas/Error"

@@ -129,6 +129,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void on_header_block(std::string_view block) {
     started_ = Clock::now();
     request_.request_id = std::to_string(++shared_.next_request_id);
+    if (block.size() > shared_.settings.max_header_bytes) {
+      return refuse(shared_.error(ErrorCode::headers_too_large, "request headers too large"));
+    }
     if (const auto problem = framing_problem(block)) {
       return refuse(shared_.error(ErrorCode::bad_request, *problem));
     }
@@ -136,6 +139,11 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::size_t used = parser_->put(asio::buffer(block.data(), block.size()), ec);
     if (ec == http::error::header_limit) {
       return refuse(shared_.error(ErrorCode::headers_too_large, "request headers too large"));
+    }
+    if (ec == http::error::body_limit) {  // the announced Content-Length, before any body byte
+      return refuse(shared_.error(ErrorCode::too_large,
+                                  "the announced body exceeds the limit of " +
+                                      std::to_string(shared_.settings.max_body_bytes) + " bytes"));
     }
     if (ec || !parser_->is_header_done()) {
       return refuse(shared_.error(ErrorCode::bad_request, "malformed HTTP request"));
@@ -152,14 +160,6 @@ class Session : public std::enable_shared_from_this<Session> {
     for (const auto& field : header) {
       request_.headers[lowercase(std::string(field.name_string()))] = std::string(field.value());
       header_field_bytes_ += field.name_string().size() + field.value().size();
-    }
-    // Refuse an announced oversized body before reading a byte of it.
-    const auto length = parser_->content_length();
-    if (length && *length > shared_.settings.max_body_bytes) {
-      return refuse(
-          shared_.error(ErrorCode::too_large, "body of " + std::to_string(*length) +
-                                                  " bytes exceeds the limit of " +
-                                                  std::to_string(shared_.settings.max_body_bytes)));
     }
     Admission admission;
     try {

@@ -16,4 +16,16 @@ vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support
 vp_test(test_server_http SOURCES test_http_integration.cpp LIBS vp_server_test_support
         LABELS integration sanitize tsan TIMEOUT 900)
 add_dependencies(test_server_http viewpoint-server viewpoint)
+vp_test(test_server_heavy SOURCES test_heavy_requests.cpp LIBS vp_server_test_support
+        LABELS integration TIMEOUT 600)
+add_dependencies(test_server_heavy viewpoint-server)
+vp_test(test_help_and_version SOURCES test_help_and_version.cpp LIBS vp_server_test_support
+        LABELS unit)
+add_dependencies(test_help_and_version viewpoint-server viewpoint)
 vp_test(test_dockerfile SOURCES test_dockerfile.cpp LABELS unit)
+# The API contract under Redocly's recommended rules, warnings as errors.
+find_program(VP_NODE node)
+if(VP_NODE)
+  add_test(NAME openapi_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openapi_lint.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(openapi_lint PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

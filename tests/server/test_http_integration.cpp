@@ -1,13 +1,17 @@
 // viewpoint-server over real HTTP on loopback, on an ephemeral port and a temporary database.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <nlohmann/json.hpp>
 
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
+#include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "mesh/procedural.h"
@@ -211,6 +215,107 @@ TEST(HttpIntegration, CommandLineUploadAndQuery) {
   EXPECT_NE(
       std::system((cli + " query --id 0000000000000000 --server " + url + " 2>/dev/null").c_str()),
       0);
+}
+
+/// %XX for every byte outside the unreserved set.
+std::string url_encoded(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      char escaped[4];
+      std::snprintf(escaped, sizeof escaped, "%%%02X", c);
+      out += escaped;
+    }
+  }
+  return out;
+}
+
+/// The cells of one CSV line (RFC 4180 quoting).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cells.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+TEST(HttpIntegration, CsvReportsKeepFormulaLikeNamesAsText) {
+  ServerProcess server(small_server_args(temp_db("http-csv")), temp_db("http-csv-log") + ".log");
+  const std::vector<std::string> names = {"=HYPERLINK(\"http://example.com\",\"x\")", "@SUM(1+1)",
+                                          "+1+2", "-3", "plain"};
+  std::vector<std::string> ids;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    ids.push_back(
+        upload(server, obj_text(make_torus(1.0, 0.2 + 0.05 * i, 16, 8)), url_encoded(names[i])));
+  }
+  // Repeated ids count once.
+  std::string list = ids[0];
+  for (int repeat = 0; repeat < 50; ++repeat) {
+    for (const std::string& id : ids) list += "," + id;
+  }
+  const auto report = server.get("/api/reports/dissimilarity?format=csv&ids=" + list);
+  ASSERT_EQ(report.status, 200) << report.body;
+  std::istringstream lines(report.body);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(csv_cells(line));
+  ASSERT_EQ(rows.size(), names.size() + 1);
+  std::vector<std::string> row_names;
+  for (std::size_t i = 1; i < rows.size(); ++i) row_names.push_back(rows[i][0]);
+  const std::vector<std::string> header_names(rows[0].begin() + 1, rows[0].end());
+  EXPECT_EQ(header_names, row_names);
+  for (const std::string& cell : row_names) {
+    ASSERT_FALSE(cell.empty());
+    EXPECT_EQ(std::string("=+-@\t\r").find(cell[0]), std::string::npos)
+        << "a spreadsheet would run " << cell;
+  }
+  // The names are all there, the formula-like ones behind a quote.
+  for (const std::string& name : names) {
+    const bool formula = std::string("=+-@").find(name[0]) != std::string::npos;
+    EXPECT_NE(std::find(row_names.begin(), row_names.end(), formula ? "'" + name : name),
+              row_names.end())
+        << name;
+  }
+}
+
+TEST(HttpIntegration, MetricsPassPromtool) {
+  ServerProcess server(small_server_args(temp_db("http-metrics")),
+                       temp_db("http-metrics-log") + ".log");
+  upload(server, obj_text(make_cube()), "cube");
+  EXPECT_EQ(server.get("/api/models/0123456789abcdef").status, 404);
+  EXPECT_EQ(server.post("/api/models", "garbage\x01").status, 415);
+  const auto metrics = server.get("/metrics");
+  ASSERT_EQ(metrics.status, 200);
+  for (const char* series :
+       {"viewpoint_store_errors_total{kind=\"corrupt\"} 0",
+        "viewpoint_ingestion_stage_duration_seconds_count{stage=\"analysis\"} 1",
+        "viewpoint_ingestion_stage_duration_seconds_count{stage=\"queue\"} 1",
+        "viewpoint_ingestion_stage_duration_seconds_count{stage=\"store\"} 1"}) {
+    EXPECT_NE(metrics.body.find(series), std::string::npos) << series << "\n" << metrics.body;
+  }
+  const auto dir = vp::test::temporary_directory("http-metrics-files");
+  std::ofstream(dir / "metrics.txt") << metrics.body;
+  // promtool (Debian's prometheus package, .ci/packages.txt) checks the format and lints names.
+  const std::string command = "promtool check metrics < " + (dir / "metrics.txt").string() + " > " +
+                              (dir / "promtool.txt").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream report(dir / "promtool.txt");
+  const std::string output(std::istreambuf_iterator<char>(report), {});
+  ASSERT_NE(WEXITSTATUS(status), 127) << "promtool not installed (package prometheus)";
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_EQ(output, "") << output;
 }
 
 }  // namespace

@@ -65,11 +65,46 @@ TEST(OpenApi, ListsEveryRouteAndNothingElse) {
   EXPECT_EQ(documented, served);
 }
 
-TEST(OpenApi, WritesNeedTheBearerScheme) {
+TEST(OpenApi, SecurityMatchesEachRouteAccess) {
   const auto document = openapi();
+  const nlohmann::json bearer = {{"bearer", nlohmann::json::array()}};
+  const nlohmann::json anyone = nlohmann::json::object();
   for (const Route& route : api_routes()) {
     const auto& operation = document["paths"][route.pattern][lowercase(route.method)];
-    EXPECT_EQ(operation.contains("security"), route.access == Access::write) << route.pattern;
+    ASSERT_TRUE(operation.contains("security")) << route.pattern;
+    const auto& security = operation["security"];
+    switch (route.access) {
+      case Access::open:
+        EXPECT_EQ(security, nlohmann::json::array()) << route.pattern;
+        break;
+      case Access::read:  // the key is needed only with --protect-reads
+        EXPECT_EQ(security, nlohmann::json::array({anyone, bearer})) << route.pattern;
+        EXPECT_TRUE(operation["responses"].contains("401")) << route.pattern;
+        break;
+      case Access::write:
+        EXPECT_EQ(security, nlohmann::json::array({bearer})) << route.pattern;
+        EXPECT_TRUE(operation["responses"].contains("401")) << route.pattern;
+        break;
+    }
+  }
+}
+
+TEST(OpenApi, HeavyRoutesDocumentTheirBound) {
+  const auto document = openapi();
+  for (const Route& route : api_routes()) {
+    if (route.cost == Cost::cheap) continue;
+    const auto& operation = document["paths"][route.pattern][lowercase(route.method)];
+    EXPECT_TRUE(operation["responses"].contains("503")) << route.pattern;
+  }
+}
+
+TEST(OpenApi, EveryOperationHasAUniqueId) {
+  const auto document = openapi();
+  std::set<std::string> ids;
+  for (const Route& route : api_routes()) {
+    const auto& operation = document["paths"][route.pattern][lowercase(route.method)];
+    ASSERT_TRUE(operation["operationId"].is_string()) << route.pattern;
+    EXPECT_TRUE(ids.insert(operation["operationId"].get<std::string>()).second) << route.pattern;
   }
 }
 
@@ -93,6 +128,7 @@ TEST(YamlSubset, ReadsTheConstructsTheDocumentUses) {
   EXPECT_EQ(parsed["b"]["d"], nlohmann::json::array({"p", "q"}));
   EXPECT_EQ(parsed["b"]["e"][0]["h"], "i");
   EXPECT_EQ(parsed["b"]["e"][1], "j");
+  EXPECT_EQ(parse_yaml_subset("s:\n  - {}\n  - b: []\n")["s"][0], nlohmann::json::object());
   EXPECT_EQ(parsed["k"], "folded text");
   EXPECT_EQ(parsed["200"]["z"], true);
   EXPECT_THROW(parse_yaml_subset("a: 1\na: 2\n"), std::runtime_error);

@@ -42,6 +42,7 @@ nlohmann::json scalar(const std::string& raw) {
     }
     return items;
   }
+  if (text == "{}") return nlohmann::json::object();
   if (text == "true") return true;
   if (text == "false") return false;
   if (text == "null" || text == "~") return nullptr;
