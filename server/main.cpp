@@ -43,8 +43,8 @@ int serve(const ServerSettings& settings) {
   callbacks.handle = [&services](const Request& request) {
     return handle_request(request, services);
   };
-  callbacks.admit = [&settings](const Request& request) {
-    return admit_request(request, settings.service);
+  callbacks.admit = [&services](const Request& request) {
+    return admit_request(request, services);
   };
   callbacks.error_response = [](const vp::Error& error) { return error_response(error); };
   callbacks.observe = [&metrics](const Request& request, const Response& response,

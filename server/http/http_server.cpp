@@ -11,13 +11,13 @@
 #include <boost/asio/thread_pool.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <cctype>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
+#include "http/ascii.h"
 #include "http/request_framing.h"
 
 namespace vp::server {
@@ -33,12 +33,6 @@ using Clock = std::chrono::steady_clock;
 /// one chunk-size line with its extensions, or the trailer section must fit in the buffer whole;
 /// body bytes are moved out as they arrive.
 constexpr std::size_t kBufferSlack = 64 << 10;
-
-std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 struct Shared {
   HttpSettings settings;
@@ -158,7 +152,8 @@ class Session : public std::enable_shared_from_this<Session> {
     request_.target = std::string(header.target());
     header_field_bytes_ = 0;
     for (const auto& field : header) {
-      request_.headers[lowercase(std::string(field.name_string()))] = std::string(field.value());
+      request_.headers[ascii_lowercase(std::string(field.name_string()))] =
+          std::string(field.value());
       header_field_bytes_ += field.name_string().size() + field.value().size();
     }
     Admission admission;

@@ -1,19 +1,12 @@
 #include "http/request_framing.h"
 
-#include <algorithm>
-#include <cctype>
 #include <map>
 #include <vector>
 
+#include "http/ascii.h"
+
 namespace vp::server {
 namespace {
-
-std::string lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
 
 std::string_view trim_whitespace(std::string_view text) {
   const auto begin = text.find_first_not_of(" \t");
@@ -58,7 +51,7 @@ std::optional<std::string> framing_problem(std::string_view header_block) {
     }
     const auto colon = line.find(':');
     if (colon == std::string_view::npos) continue;
-    const std::string name = lowercase(line.substr(0, colon));
+    const std::string name = ascii_lowercase(line.substr(0, colon));
     ++count[name];
     if (name == "transfer-encoding") {
       transfer_encoding += std::string(line.substr(colon + 1)) + ",";
@@ -76,7 +69,7 @@ std::optional<std::string> framing_problem(std::string_view header_block) {
   while (at < transfer_encoding.size()) {
     const auto comma = transfer_encoding.find(',', at);
     const auto coding = trim_whitespace(std::string_view(transfer_encoding).substr(at, comma - at));
-    if (!coding.empty()) codings.push_back(lowercase(coding));
+    if (!coding.empty()) codings.push_back(ascii_lowercase(coding));
     at = comma + 1;
   }
   if (codings.size() != 1 || codings.front() != "chunked") {

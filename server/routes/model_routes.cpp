@@ -1,9 +1,8 @@
 // Models and jobs: upload (202 + job), list, get, delete, and each stored artifact.
 #include <spdlog/spdlog.h>
-#include <algorithm>
-#include <cctype>
 #include <charconv>
 
+#include "http/ascii.h"
 #include "jobs/geometry_ply.h"
 #include "mesh/load_mesh.h"
 #include "routes/handlers.h"
@@ -18,17 +17,11 @@ namespace {
 
 constexpr std::size_t kMaxNameBytes = 200;
 
-std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 /// The extension of a file name if it names a mesh format we read, else "".
 std::string format_from_name(const std::string& name) {
   const auto dot = name.rfind('.');
   if (dot == std::string::npos) return "";
-  const std::string extension = lowercase(name.substr(dot + 1));
+  const std::string extension = ascii_lowercase(name.substr(dot + 1));
   static const char* formats[] = {"obj", "off", "ply", "stl", "gltf", "glb"};
   for (const char* format : formats) {
     if (extension == format) return extension;
@@ -119,8 +112,8 @@ Response upload_model(const RouteCall& call, Services& services) {
   name = checked_name(name);
   if (body.empty()) throw Error(ErrorCode::bad_input, "empty mesh file");
   const auto bytes = std::as_bytes(std::span(body.data(), body.size()));
-  std::string format = lowercase(call.target.query.count("format") ? call.target.query.at("format")
-                                                                   : format_from_name(name));
+  std::string format = ascii_lowercase(
+      call.target.query.count("format") ? call.target.query.at("format") : format_from_name(name));
   if (format.empty()) format = sniff_mesh_format(bytes);
   if (format.empty() || format_from_name("x." + format).empty()) {
     throw Error(ErrorCode::unsupported_format,

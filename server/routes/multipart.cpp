@@ -1,23 +1,14 @@
 #include "routes/multipart.h"
 
-#include <algorithm>
-#include <cctype>
-
 #include "common/error.h"
+#include "http/ascii.h"
 
 namespace vp::server {
 namespace {
 
-std::string lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 /// The value of `name="..."` (or name=token) inside a header value.
 std::optional<std::string> parameter(std::string_view header, std::string_view name) {
-  const std::string lower = lowercase(header);
+  const std::string lower = ascii_lowercase(header);
   std::size_t at = 0;
   while ((at = lower.find(name, at)) != std::string::npos) {
     const bool starts = at == 0 || lower[at - 1] == ';' || lower[at - 1] == ' ';
@@ -45,7 +36,7 @@ std::optional<std::string> parameter(std::string_view header, std::string_view n
 }  // namespace
 
 std::optional<std::string> multipart_boundary(std::string_view content_type) {
-  if (!lowercase(content_type).starts_with("multipart/form-data")) return std::nullopt;
+  if (!ascii_lowercase(content_type).starts_with("multipart/form-data")) return std::nullopt;
   auto boundary = parameter(content_type, "boundary");
   if (!boundary || boundary->empty() || boundary->size() > 70) {
     throw Error(ErrorCode::bad_input, "multipart/form-data without a valid boundary");
@@ -75,7 +66,7 @@ UploadedFile extract_multipart_file(std::string_view body, const std::string& bo
       auto line_end = headers.find("\r\n", line_begin);
       if (line_end == std::string_view::npos) line_end = headers.size();
       const auto line = headers.substr(line_begin, line_end - line_begin);
-      if (lowercase(line).starts_with("content-disposition:")) {
+      if (ascii_lowercase(line).starts_with("content-disposition:")) {
         disposition = std::string(line.substr(20));
       }
       line_begin = line_end + 2;

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "http/ascii.h"
 #include "routes/handlers.h"
 #include "routes/responses.h"
 
@@ -21,7 +22,8 @@ constexpr Route kRoutes[] = {
     {"GET", "/api/models/{id}/saliency", Access::read, Cost::cheap, get_saliency},
     {"GET", "/api/models/{id}/ao", Access::read, Cost::cheap, get_ao},
     {"GET", "/api/models/{id}/mesh", Access::read, Cost::cheap, get_mesh},
-    {"GET", "/api/models/{id}/geometry", Access::read, Cost::heavy, get_geometry},
+    {"GET", "/api/models/{id}/geometry", Access::read, Cost::heavy_until_geometry_stored,
+     get_geometry},
     {"GET", "/api/models/{id}/similar", Access::read, Cost::heavy_if_exhaustive, similar_models},
     {"GET", "/api/jobs/{id}", Access::read, Cost::cheap, get_job},
     {"POST", "/api/query", Access::read, Cost::heavy, query_by_mesh},
@@ -53,12 +55,16 @@ bool method_matches(const Request& request, const Route& route) {
          (request.method == "HEAD" && std::string(route.method) == "GET");
 }
 
-/// The route serving this method and path, if any.
-const Route* find_route(const Request& request, const Target& target) {
+/// The route serving this method and path, and its placeholder values, if any.
+std::optional<std::pair<const Route*, std::vector<std::string>>> find_route(const Request& request,
+                                                                            const Target& target) {
   for (const Route& route : kRoutes) {
-    if (method_matches(request, route) && match(route, target.segments)) return &route;
+    if (!method_matches(request, route)) continue;
+    if (auto parameters = match(route, target.segments)) {
+      return std::pair(&route, std::move(*parameters));
+    }
   }
-  return nullptr;
+  return std::nullopt;
 }
 
 /// Compares in time that depends only on the lengths, so the key cannot be guessed byte by byte.
@@ -75,9 +81,7 @@ bool constant_time_equal(const std::string& a, const std::string& b) {
 std::optional<std::string> bearer_token(const std::string& header) {
   const auto space = header.find(' ');
   if (space != 6) return std::nullopt;
-  std::string scheme = header.substr(0, space);
-  for (char& c : scheme) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (scheme != "bearer") return std::nullopt;
+  if (ascii_lowercase(header.substr(0, space)) != "bearer") return std::nullopt;
   const auto token = header.find_first_not_of(' ', space);
   if (token == std::string::npos) return std::nullopt;
   return header.substr(token);
@@ -162,19 +166,31 @@ std::span<const Route> api_routes() {
   return kRoutes;
 }
 
-Admission admit_request(const Request& request, const ServiceSettings& settings) {
+Admission admit_request(const Request& request, Services& services) {
   Admission admission;
   try {
     const Target target = parse_target(request.target);
-    const Route* route = find_route(request, target);
-    if (!route) return admission;  // 404, 405 or the web client: answered after the body
-    if (!authorized(request, settings, route->access)) {
+    const auto found = find_route(request, target);
+    if (!found) return admission;  // 404, 405 or the web client: answered after the body
+    const auto& [route, parameters] = *found;
+    if (!authorized(request, services.settings, route->access)) {
       admission.refusal = error_response(kUnauthorized);
       admission.refusal->route = route->pattern;
       return admission;
     }
-    admission.heavy = route->cost == Cost::heavy ||
-                      (route->cost == Cost::heavy_if_exhaustive && exhaustive_asked(target));
+    switch (route->cost) {
+      case Cost::cheap:
+        break;
+      case Cost::heavy:
+        admission.heavy = true;
+        break;
+      case Cost::heavy_if_exhaustive:
+        admission.heavy = exhaustive_asked(target);
+        break;
+      case Cost::heavy_until_geometry_stored:
+        admission.heavy = !services.store.geometry_stored(parameters.at(0));
+        break;
+    }
   } catch (const Error& e) {
     admission.refusal = error_response(e);  // a malformed target
   }

@@ -25,7 +25,9 @@ enum class Access { open, read, write };
 
 /// Where a route runs: cheap routes on the handler threads that also answer /healthz; heavy ones
 /// (parsing a mesh, analysing a query mesh, registering many pairs) on the bounded heavy pool.
-enum class Cost { cheap, heavy, heavy_if_exhaustive };
+/// Some are heavy only for some requests: exhaustive similarity, and the geometry of a model
+/// stored before geometry was kept (parsed once).
+enum class Cost { cheap, heavy, heavy_if_exhaustive, heavy_until_geometry_stored };
 
 struct Route {
   const char* method;
@@ -40,8 +42,9 @@ std::span<const Route> api_routes();
 
 /// Decides on the headers alone, before the body is read: a refusal (401 when the route needs the
 /// key and the request does not carry it, 400 for a malformed target) and whether the request is
-/// heavy. Never blocks: no store, no index.
-Admission admit_request(const Request& request, const ServiceSettings& settings);
+/// heavy. Never blocks: it reads no database (only the store's in-memory list of models whose
+/// geometry is not stored yet).
+Admission admit_request(const Request& request, Services& services);
 
 /// Answers one request: never throws, every failure becomes a JSON error.
 Response handle_request(const Request& request, Services& services);

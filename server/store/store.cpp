@@ -91,6 +91,23 @@ Store::Store(const std::string& path) : owner_(path), db_(path), reserve_(path) 
   apply_migrations(db_);          // 004 records the application_id
   reserve_.restore();
   if (path != ":memory:") probe_ = std::make_unique<Database>(path);
+  auto s =
+      db_.prepare("SELECT id FROM models WHERE id NOT IN (SELECT model_id FROM model_geometry)");
+  while (s.step()) missing_geometry_.insert(s.column_text(0));
+}
+
+void Store::note_geometry(const std::string& id, bool stored) {
+  std::lock_guard lock(missing_geometry_mutex_);
+  if (stored) {
+    missing_geometry_.erase(id);
+  } else {
+    missing_geometry_.insert(id);
+  }
+}
+
+bool Store::geometry_stored(const std::string& id) const {
+  std::lock_guard lock(missing_geometry_mutex_);
+  return !missing_geometry_.contains(id);
 }
 
 void Store::after_write(std::size_t bytes) {
@@ -168,6 +185,7 @@ bool Store::delete_model(const std::string& id) {
   }
   // A deletion only frees pages, which later models reuse; checkpointing at once hands the WAL's
   // space back to the disk.
+  if (deleted) note_geometry(id, true);
   if (deleted && db_.checkpoint_and_truncate()) reserve_.restore();
   return deleted;
 }
@@ -272,6 +290,7 @@ std::optional<std::vector<std::byte>> Store::geometry(
       "WHERE EXISTS (SELECT 1 FROM models WHERE id = ?)");
   s.bind(1, id).bind_blob(2, ply).bind(3, id).run();
   if (db_.changes() == 0) return std::nullopt;  // deleted meanwhile
+  note_geometry(id, true);
   after_write(ply.size());
   return ply;
 }
@@ -480,6 +499,7 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       .bind(1, job_id)
       .run();
   transaction.commit();
+  note_geometry(m.id, !geometry.empty());
   after_write(file.size() + geometry.size());
 }
 

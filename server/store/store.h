@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "pipeline/ingest.h"
@@ -91,6 +92,9 @@ class Store {
   /// then read it. nullopt when the model does not exist (or was deleted meanwhile).
   std::optional<std::vector<std::byte>> geometry(
       const std::string& id, const std::function<std::vector<std::byte>()>& compute);
+  /// False for a stored model whose geometry is not stored yet (kept in memory: no database
+  /// access, so the HTTP layer may ask before it decides where a request runs).
+  bool geometry_stored(const std::string& id) const;
 
   // Health.
   /// The number of stored models, read on the probe connection; throws vp::Error(unavailable)
@@ -140,6 +144,9 @@ class Store {
   std::mutex probe_mutex_;
   std::unique_ptr<Database> probe_;  ///< files only; :memory: probes db_ itself
   std::mutex geometry_mutex_;        ///< one lazy geometry computation at a time
+  mutable std::mutex missing_geometry_mutex_;
+  std::unordered_set<std::string> missing_geometry_;  ///< models stored without their geometry
+  void note_geometry(const std::string& id, bool stored);
 };
 
 /// The stored record of an analysis (id, name, hash and file size from the upload).

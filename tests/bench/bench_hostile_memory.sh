@@ -22,7 +22,7 @@ trap 'stop_server; rm -rf "$work"' EXIT
 
 # start_server NAME [flags...]: a server on a free port; sets `server` (PID) and `port`.
 start_server() {
-  local name=$1
+  local name=${1// /-}
   shift
   rm -rf "$work/$name"
   mkdir -p "$work/$name"
@@ -50,19 +50,19 @@ report() {
     "$1" "$2" "$3" "$(kib VmHWM)" "$(kib VmRSS)"
 }
 
-start_server chunk --max-body-bytes 1048576
-before=$(kib VmRSS)
-answer=$(stream 'POST /api/query HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n1;' 314572800)
-sleep 1
-report "chunk extension" "$answer" "$before"
-stop_server
-
-start_server trailer --max-body-bytes 1048576
-before=$(kib VmRSS)
-answer=$(stream 'POST /api/query HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n1\r\na\r\n0\r\nX-Trailer: ' 314572800)
-sleep 1
-report "trailer" "$answer" "$before"
-stop_server
+# stream_attack NAME HEAD: a fresh server with a 1 MiB body limit, HEAD followed by 300 MB.
+stream_attack() {
+  start_server "$1" --max-body-bytes 1048576
+  local before answer
+  before=$(kib VmRSS)
+  answer=$(stream "$2" 314572800)
+  sleep 1
+  report "$1" "$answer" "$before"
+  stop_server
+}
+chunked='POST /api/query HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n'
+stream_attack "chunk extension" "${chunked}1;"
+stream_attack "trailer" "${chunked}1\r\na\r\n0\r\nX-Trailer: "
 
 start_server unauthorized --api-key right-key
 head -c 52428800 /dev/zero | tr '\0' v > "$work/upload.bin"

@@ -31,19 +31,6 @@ std::string temp_db(const std::string& tag) {
   return (vp::test::temporary_directory(tag) / "viewpoint.db").string();
 }
 
-json parse_or_null(const vp::cli::HttpReply& reply) {
-  return json::parse(reply.body, nullptr, /*allow_exceptions=*/false);
-}
-
-json wait_for_job(const ServerProcess& server, long job) {
-  for (int i = 0; i < 2400; ++i) {
-    const json state = parse_or_null(server.get("/api/jobs/" + std::to_string(job)));
-    if (state.is_object() && (state["state"] == "done" || state["state"] == "failed")) return state;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return {};
-}
-
 std::size_t model_count(const ServerProcess& server) {
   const json models = parse_or_null(server.get("/api/models"));
   EXPECT_TRUE(models.is_array());
@@ -90,17 +77,6 @@ bool is_json_error(const vp::cli::HttpReply& reply) {
   const json body = parse_or_null(reply);
   return body.is_object() && body.contains("error") && body["error"]["code"].is_string() &&
          body["error"]["message"].is_string();
-}
-
-std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh,
-                            const std::string& name) {
-  const auto reply = server.post("/api/models?name=" + name, obj_text(mesh));
-  EXPECT_TRUE(reply.status == 202 || reply.status == 200) << reply.body;
-  const json accepted = parse_or_null(reply);
-  if (accepted.contains("job") && !accepted["job"].is_null()) {
-    EXPECT_EQ(wait_for_job(server, accepted["job"])["state"], "done");
-  }
-  return accepted.value("id", "");
 }
 
 TEST(ServerHostile, EveryCorpusFileIsRefusedAndStoresNothing) {

@@ -3,7 +3,6 @@
 // no silent empty API key, deletion on a full disk, and a WAL that does not keep the size of the
 // largest upload.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -13,6 +12,7 @@
 #include <optional>
 #include <thread>
 
+#include "database_file.h"
 #include "mesh/procedural.h"
 #include "server_fixture.h"
 #include "server_process.h"
@@ -27,60 +27,9 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-json parse_or_null(const vp::cli::HttpReply& reply) {
-  return json::parse(reply.body, nullptr, /*allow_exceptions=*/false);
-}
-
-json wait_for_job(const ServerProcess& server, long job) {
-  for (int i = 0; i < 2400; ++i) {
-    const json state = parse_or_null(server.get("/api/jobs/" + std::to_string(job)));
-    if (state.is_object() && (state["state"] == "done" || state["state"] == "failed")) return state;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return {};
-}
-
-std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh,
-                            const std::string& name) {
-  const auto reply = server.post("/api/models?name=" + name, obj_text(mesh));
-  EXPECT_TRUE(reply.status == 202 || reply.status == 200) << reply.body;
-  const json accepted = parse_or_null(reply);
-  if (accepted.contains("job") && !accepted["job"].is_null()) {
-    EXPECT_EQ(wait_for_job(server, accepted["job"])["state"], "done");
-  }
-  return accepted.value("id", "");
-}
-
 std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-/// Runs SQL on the file with the sqlite3 API directly (no server code), returning the first
-/// column of the first row as text.
-std::string sqlite_scalar(const fs::path& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  std::string value;
-  if (sqlite3_open(path.c_str(), &db) == SQLITE_OK) {
-    sqlite3_stmt* statement = nullptr;
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) == SQLITE_OK &&
-        sqlite3_step(statement) == SQLITE_ROW && sqlite3_column_text(statement, 0)) {
-      value = reinterpret_cast<const char*>(sqlite3_column_text(statement, 0));
-    }
-    sqlite3_finalize(statement);
-  }
-  sqlite3_close(db);
-  return value;
-}
-
-void sqlite_execute(const fs::path& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
-  EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
-  sqlite3_free(error);
-  sqlite3_close(db);
 }
 
 /// Overwrites the b-tree header of `table`'s root page with garbage.

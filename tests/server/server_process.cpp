@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "server_fixture.h"
 #include "support/test_paths.h"
 
 namespace vp::server::test {
@@ -198,6 +199,30 @@ ServerExit run_server_to_exit(const std::vector<std::string>& args, const Launch
   close(out[0]);
   close(err[0]);
   return result;
+}
+
+nlohmann::json parse_or_null(const vp::cli::HttpReply& reply) {
+  return nlohmann::json::parse(reply.body, nullptr, /*allow_exceptions=*/false);
+}
+
+nlohmann::json wait_for_job(const ServerProcess& server, long job) {
+  for (int i = 0; i < 2400; ++i) {
+    const auto state = parse_or_null(server.get("/api/jobs/" + std::to_string(job)));
+    if (state.is_object() && (state["state"] == "done" || state["state"] == "failed")) return state;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return {};
+}
+
+std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh,
+                            const std::string& name) {
+  const auto reply = server.post("/api/models?name=" + name, obj_text(mesh));
+  EXPECT_TRUE(reply.status == 202 || reply.status == 200) << reply.body;
+  const auto accepted = parse_or_null(reply);
+  if (accepted.contains("job") && !accepted["job"].is_null()) {
+    EXPECT_EQ(wait_for_job(server, accepted["job"])["state"], "done");
+  }
+  return accepted.value("id", "");
 }
 
 void run_in_threads(std::size_t count, const std::function<void(std::size_t)>& body) {

@@ -9,7 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "http_client.h"
+#include "mesh/mesh.h"
 
 namespace vp::server::test {
 
@@ -68,6 +71,14 @@ struct ServerExit {
 /// itself (or is killed after the timeout).
 ServerExit run_server_to_exit(const std::vector<std::string>& args, const Launch& launch = {},
                               int timeout_seconds = 20);
+
+/// The reply's body as JSON, or a discarded value when it is not JSON.
+nlohmann::json parse_or_null(const vp::cli::HttpReply& reply);
+/// Polls a job until it is done or failed (two minutes at most); returns its last state.
+nlohmann::json wait_for_job(const ServerProcess& server, long job);
+/// Uploads the mesh as OBJ, waits for its job (the test fails if it does not end done) and
+/// returns the model id.
+std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh, const std::string& name);
 
 /// Settings that keep ingestion fast in tests.
 std::vector<std::string> small_server_args(const std::string& database);

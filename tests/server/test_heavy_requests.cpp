@@ -3,7 +3,6 @@
 // at once with 503, Retry-After and a JSON error; the viewer's geometry is stored at ingestion and
 // served without parsing the original file again.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "database_file.h"
 #include "mesh/procedural.h"
 #include "server_fixture.h"
 #include "server_process.h"
@@ -27,14 +27,10 @@ std::string temp_path(const std::string& tag) {
   return (vp::test::temporary_directory(tag) / "viewpoint.db").string();
 }
 
-json parse_or_null(const vp::cli::HttpReply& reply) {
-  return json::parse(reply.body, nullptr, /*allow_exceptions=*/false);
-}
-
-/// Settings under which one query takes seconds: the full default analysis.
+/// Settings under which one query takes a second or more (642 viewpoints, 320x240).
 std::vector<std::string> slow_query_args(const std::string& tag) {
   auto args = small_server_args(temp_path(tag));
-  args.insert(args.end(), {"--viewpoints", "642", "--resolution", "640x480"});
+  args.insert(args.end(), {"--viewpoints", "642", "--resolution", "320x240"});
   return args;
 }
 
@@ -51,7 +47,7 @@ TEST(HeavyRequests, HealthAndCheapReadsAnswerWhileQueriesAreAnalysed) {
   std::atomic<int> finished{0};
   std::vector<Clock::time_point> done(3);
   std::vector<int> statuses(3);
-  std::thread queries([&] {
+  std::jthread queries([&] {
     run_in_threads(3, [&](std::size_t i) {
       statuses[i] = server.post("/api/query?k=1", query_mesh()).status;
       done[i] = Clock::now();
@@ -84,7 +80,7 @@ TEST(HeavyRequests, BeyondTheBoundAnExpensiveRequestIsRefusedAtOnce) {
   ServerProcess server(args, temp_path("heavy-bound-log") + ".log");
   std::atomic<bool> first_done{false};
   int first_status = 0;
-  std::thread first([&] {
+  std::jthread first([&] {
     first_status = server.post("/api/query?k=1", query_mesh()).status;
     first_done = true;
   });
@@ -108,30 +104,8 @@ TEST(HeavyRequests, BeyondTheBoundAnExpensiveRequestIsRefusedAtOnce) {
   EXPECT_NE(server.get("/metrics").body.find("status=\"503\""), std::string::npos);
 }
 
-/// Runs one statement on the database with the sqlite3 API (no server code).
-void sqlite_execute(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error), SQLITE_OK)
-      << (error ? error : "");
-  sqlite3_free(error);
-  sqlite3_close(db);
-}
-
 long sqlite_count(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  long count = -1;
-  if (sqlite3_open(path.c_str(), &db) == SQLITE_OK) {
-    sqlite3_stmt* statement = nullptr;
-    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) == SQLITE_OK &&
-        sqlite3_step(statement) == SQLITE_ROW) {
-      count = sqlite3_column_int64(statement, 0);
-    }
-    sqlite3_finalize(statement);
-  }
-  sqlite3_close(db);
-  return count;
+  return std::stol(sqlite_scalar(path, sql));
 }
 
 TEST(HeavyRequests, GeometryIsStoredAtIngestionAndNeverParsedPerRequest) {

@@ -29,16 +29,6 @@ json parse(const vp::cli::HttpReply& reply) {
   return json::parse(reply.body);
 }
 
-/// Polls a job until it ends; returns its last state.
-json wait_for_job(const ServerProcess& server, long job) {
-  for (int i = 0; i < 1200; ++i) {
-    const json state = parse(server.get("/api/jobs/" + std::to_string(job)));
-    if (state["state"] == "done" || state["state"] == "failed") return state;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return {};
-}
-
 std::string upload(const ServerProcess& server, const std::string& obj, const std::string& name) {
   const auto reply = server.post("/api/models?name=" + name, obj);
   EXPECT_TRUE(reply.status == 202 || reply.status == 200) << reply.body;

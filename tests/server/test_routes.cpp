@@ -7,6 +7,7 @@
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
 #include "render/png.h"
+#include "routes/router.h"
 #include "server_fixture.h"
 #include "sphere/viewpoint_sphere.h"
 #include "store/database.h"
@@ -378,6 +379,57 @@ TEST(Routes, ApiKeyGuardsWritesAndOptionallyReads) {
             200);
 }
 
+Admission admit(ServerFixture& server, const std::string& method, const std::string& target,
+                std::map<std::string, std::string> headers = {}) {
+  Request request;
+  request.method = method;
+  request.target = target;
+  request.headers = std::move(headers);
+  return admit_request(request, server.services());
+}
+
+TEST(Routes, AdmissionDecidesOnTheHeadersAlone) {
+  ServiceSettings settings = small_settings();
+  settings.api_key = "s3cret";
+  ServerFixture keyed(settings);
+  // The key, before any body: refused at once, or admitted.
+  const Admission anonymous = admit(keyed, "POST", "/api/models");
+  ASSERT_TRUE(anonymous.refusal);
+  EXPECT_EQ(anonymous.refusal->status, 401);
+  EXPECT_TRUE(has_header(*anonymous.refusal, "WWW-Authenticate"));
+  EXPECT_FALSE(admit(keyed, "POST", "/api/models", {{"authorization", "bearer s3cret"}}).refusal);
+  EXPECT_TRUE(admit(keyed, "DELETE", "/api/models/0123456789abcdef").refusal);
+  EXPECT_FALSE(admit(keyed, "GET", "/api/models").refusal);  // reads stay open
+  EXPECT_EQ(admit(keyed, "GET", "/a%2").refusal->status, 400);
+  // Where each request runs.
+  const std::map<std::string, std::string> key = {{"authorization", "Bearer s3cret"}};
+  EXPECT_TRUE(admit(keyed, "POST", "/api/models", key).heavy);
+  EXPECT_TRUE(admit(keyed, "POST", "/api/query").heavy);
+  EXPECT_TRUE(admit(keyed, "GET", "/api/reports/dissimilarity?ids=all").heavy);
+  EXPECT_TRUE(admit(keyed, "GET", "/api/models/0123456789abcdef/similar?exhaustive=true").heavy);
+  EXPECT_FALSE(admit(keyed, "GET", "/api/models/0123456789abcdef/similar?k=3").heavy);
+  EXPECT_FALSE(admit(keyed, "GET", "/api/models/0123456789abcdef/similar?exhaustive=odd").heavy);
+  for (const std::string target : {"/healthz", "/metrics", "/api/models", "/api/jobs/1", "/"}) {
+    EXPECT_FALSE(admit(keyed, "GET", target).heavy) << target;
+  }
+  // Geometry is cheap once stored; a model an older server stored gets it on the heavy pool once.
+  const auto path = (vp::test::temporary_directory("routes") / "admission.db").string();
+  std::string id;
+  {
+    ServerFixture server(small_settings(), path);
+    id = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
+    EXPECT_FALSE(admit(server, "GET", "/api/models/" + id + "/geometry").heavy);
+  }
+  {
+    Database other(path);
+    other.execute("DELETE FROM model_geometry");
+  }
+  ServerFixture server(small_settings(), path);
+  EXPECT_TRUE(admit(server, "GET", "/api/models/" + id + "/geometry").heavy);
+  EXPECT_EQ(server.request("GET", "/api/models/" + id + "/geometry").status, 200);
+  EXPECT_FALSE(admit(server, "GET", "/api/models/" + id + "/geometry").heavy);
+}
+
 TEST(Routes, FullQueueAnswers503WithRetryAfter) {
   ServiceSettings settings = small_settings();
   settings.queue_capacity = 0;
@@ -396,12 +448,17 @@ TEST(Routes, HealthAndMetrics) {
   const json health = body(server.request("GET", "/healthz"));
   EXPECT_EQ(health["status"], "ok");
   EXPECT_EQ(health["models"], 1);
+  EXPECT_EQ(health["store_errors"], 0);
   const Response metrics = server.request("GET", "/metrics");
   EXPECT_TRUE(metrics.content_type.starts_with("text/plain"));
   EXPECT_NE(metrics.body.find("viewpoint_jobs{state=\"done\"} 1"), std::string::npos);
   EXPECT_NE(metrics.body.find("viewpoint_models 1"), std::string::npos);
   EXPECT_NE(metrics.body.find("viewpoint_index_size 1"), std::string::npos);
   EXPECT_NE(metrics.body.find("viewpoint_ingestions_total{outcome=\"done\"} 1"), std::string::npos);
+  EXPECT_NE(metrics.body.find("viewpoint_store_errors_total{kind=\"io\"} 0"), std::string::npos);
+  EXPECT_NE(
+      metrics.body.find("viewpoint_ingestion_stage_duration_seconds_count{stage=\"store\"} 1"),
+      std::string::npos);
 }
 
 TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
