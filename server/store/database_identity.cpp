@@ -29,7 +29,10 @@ DatabaseOwner::DatabaseOwner(const std::string& path) {
   if (path == ":memory:") return;
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
-  const std::string lock_path = path + "-lock";
+  // Through symlinks and relative paths, so that two names of one file share one lock.
+  std::error_code ec;
+  const auto canonical = std::filesystem::weakly_canonical(path, ec);
+  const std::string lock_path = (ec ? path : canonical.string()) + "-lock";
   lock_path_ = lock_path;
   fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   created_ = fd_ >= 0;
