@@ -128,14 +128,14 @@ TEST(ServerStoreSafety, ACorruptPageFailsHealthAndTheNextStart) {
   }
   {
     ServerProcess server(small_server_args(db.string()), log);
-    EXPECT_EQ(server.get("/api/models/" + id + "/descriptor").status, 200);
+    EXPECT_EQ(server.get("/api/models/" + id + "/thumbnail.png").status, 200);
     EXPECT_EQ(parse_or_null(server.get("/healthz"))["status"], "ok");
     // A page goes bad under the running server; a write from elsewhere makes the server's
     // connections drop the copies they cache, as any later write would.
-    damage_root_page(db, "descriptors");
+    damage_root_page(db, "thumbnails");  // read from the file on every request
     sqlite_execute(
         db, "UPDATE jobs SET progress = progress + 1; UPDATE jobs SET progress = progress - 1;");
-    EXPECT_EQ(server.get("/api/models/" + id + "/descriptor").status, 500);
+    EXPECT_EQ(server.get("/api/models/" + id + "/thumbnail.png").status, 500);
     const auto health = server.get("/healthz");
     EXPECT_EQ(health.status, 503) << health.body;
     EXPECT_NE(parse_or_null(health)["error"]["message"].get<std::string>().find("malformed"),
