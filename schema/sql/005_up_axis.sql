@@ -8,7 +8,7 @@ ALTER TABLE models ADD COLUMN up_axis TEXT NOT NULL DEFAULT '+Z'
 -- Jobs gain the kind 'thumbnail' (draw a stored model's thumbnail again after its up axis
 -- changed; no upload) and the up axis an ingestion draws its thumbnail with (NULL: the format's
 -- convention). SQLite cannot alter a CHECK, so the table is rebuilt with every kind a job may have
--- (version 3 added 'ingest' and 'reanalyze').
+-- (version 3 added 'ingest' and 'reanalyze'; version 4 the validated upload's geometry).
 CREATE TABLE jobs_v5 (
   id           INTEGER PRIMARY KEY AUTOINCREMENT,
   model_id     TEXT NOT NULL,
@@ -22,12 +22,13 @@ CREATE TABLE jobs_v5 (
   created_at   TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
   updated_at   TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
   kind         TEXT NOT NULL DEFAULT 'ingest' CHECK (kind IN ('ingest', 'reanalyze', 'thumbnail')),
-  up_axis      TEXT CHECK (up_axis IS NULL OR up_axis IN ('+X', '-X', '+Y', '-Y', '+Z', '-Z'))
+  up_axis      TEXT CHECK (up_axis IS NULL OR up_axis IN ('+X', '-X', '+Y', '-Y', '+Z', '-Z')),
+  geometry     BLOB
 );
 INSERT INTO jobs_v5 (id, model_id, name, content_hash, format_hint, state, progress, error, upload,
-                     created_at, updated_at, kind)
+                     created_at, updated_at, kind, geometry)
   SELECT id, model_id, name, content_hash, format_hint, state, progress, error, upload,
-         created_at, updated_at, kind
+         created_at, updated_at, kind, geometry
   FROM jobs;
 DROP TABLE jobs;
 ALTER TABLE jobs_v5 RENAME TO jobs;

@@ -14,6 +14,10 @@ namespace {
 /// Thrown through the pipeline's progress callback to abandon a job at shutdown.
 struct Abandoned {};
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 namespace {
@@ -55,26 +59,32 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
   }
   IngestSettings settings = services.settings.ingest;
   if (job.up_axis) settings.up_axis = parse_up_axis(*job.up_axis);
+  const auto analysing = std::chrono::steady_clock::now();
   const ModelAnalysis analysis = ingest_mesh(
       *upload, job.format_hint, settings, services.search.comparer(), [&](double fraction) {
         if (stopping()) throw Abandoned{};
         services.store.set_job_progress(job.id, 0.95 * fraction);
       });
   if (stopping()) throw Abandoned{};
+  services.metrics.observe_ingestion_stage("analysis", seconds_since(analysing));
+  // Jobs created by an older server carry no geometry: the model gets it on its first request.
+  const auto geometry = services.store.job_geometry(job.id);
   const ModelRecord record = model_record(job.model_id, job.name, job.content_hash,
                                           static_cast<std::int64_t>(upload->size()), analysis);
   // Indexed before the commit that shows the job done, so a client that sees "done" finds the
   // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
   services.index.insert(record.id, index_features(analysis.features));
+  const auto storing = std::chrono::steady_clock::now();
   try {
-    services.store.complete_job(job.id, record, *upload, analysis,
-                                services.search.comparer().signature_key());
+    services.store.complete_job(
+        job.id, record, *upload, analysis, services.search.comparer().signature_key(),
+        geometry ? std::span<const std::byte>(*geometry) : std::span<const std::byte>());
   } catch (...) {
     services.index.remove(record.id);
     throw;
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  services.metrics.observe_ingestion_stage("store", seconds_since(storing));
+  const double seconds = seconds_since(started);
   services.metrics.count_ingestion(true, seconds);
   spdlog::info("job {} done: model {} '{}' ({} triangles) in {:.2f} s", job.id, record.id,
                record.name, record.triangles, seconds);
@@ -82,11 +92,12 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
 
 }  // namespace
 
-void run_ingestion_job(std::int64_t job_id, Services& services,
-                       const std::function<bool()>& stopping) {
+void run_ingestion_job(std::int64_t job_id, std::chrono::duration<double> waited,
+                       Services& services, const std::function<bool()>& stopping) {
   const auto job = services.store.find_job(job_id);
   if (!job || job->state == JobState::done || job->state == JobState::failed) return;
   if (job->kind == JobKind::thumbnail) return run_thumbnail_job(*job, services);
+  services.metrics.observe_ingestion_stage("queue", waited.count());
   const auto started = std::chrono::steady_clock::now();
   services.store.mark_job_running(job_id);
   try {

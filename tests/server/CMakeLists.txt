@@ -3,7 +3,8 @@
 if(NOT TARGET vp_server)
   return()
 endif()
-add_library(vp_server_test_support STATIC server_fixture.cpp server_process.cpp yaml_subset.cpp)
+add_library(vp_server_test_support STATIC server_fixture.cpp server_process.cpp database_file.cpp
+            yaml_subset.cpp)
 target_include_directories(vp_server_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_test_support
                       GTest::gtest PRIVATE vp_warnings)
@@ -16,4 +17,16 @@ vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support
 vp_test(test_server_http SOURCES test_http_integration.cpp LIBS vp_server_test_support
         LABELS integration sanitize tsan TIMEOUT 900)
 add_dependencies(test_server_http viewpoint-server viewpoint)
+vp_test(test_server_heavy SOURCES test_heavy_requests.cpp LIBS vp_server_test_support
+        LABELS integration TIMEOUT 600)
+add_dependencies(test_server_heavy viewpoint-server)
+vp_test(test_help_and_version SOURCES test_help_and_version.cpp LIBS vp_server_test_support
+        LABELS unit)
+add_dependencies(test_help_and_version viewpoint-server viewpoint)
 vp_test(test_dockerfile SOURCES test_dockerfile.cpp LABELS unit)
+# The API contract under Redocly's recommended rules, warnings as errors.
+find_program(VP_NODE node)
+if(VP_NODE)
+  add_test(NAME openapi_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openapi_lint.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(openapi_lint PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

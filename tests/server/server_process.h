@@ -6,17 +6,29 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "http_client.h"
+#include "mesh/mesh.h"
 
 namespace vp::server::test {
+
+/// How to start the server besides its arguments.
+struct Launch {
+  /// A command the server runs under: e.g. {"unshare", "--mount", "sh", "-c", SCRIPT, NAME}, the
+  /// server's path and arguments following as "$@".
+  std::vector<std::string> prefix;
+  std::vector<std::string> environment;  ///< "NAME=VALUE" set in the child
+};
 
 class ServerProcess {
  public:
   /// Starts build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0); stderr goes to
   /// `log`. A server that exits by itself before the test stops it fails the test with its log.
-  ServerProcess(std::vector<std::string> args, std::string log);
+  ServerProcess(std::vector<std::string> args, std::string log, const Launch& launch = {});
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -27,6 +39,10 @@ class ServerProcess {
   int stop();
   /// SIGKILL and wait (a crash).
   void kill();
+
+  pid_t pid() const { return pid_; }
+  /// The server's resident memory now and at its peak (VmRSS, VmHWM), KiB.
+  std::pair<long, long> resident_kib() const;
 
   vp::cli::HttpReply get(const std::string& target) const;
   vp::cli::HttpReply post(const std::string& target, const std::string& body,
@@ -44,6 +60,26 @@ class ServerProcess {
   pid_t pid_ = -1;
   unsigned short port_ = 0;
 };
+
+/// What a server that refuses to start leaves: its exit status and everything it wrote.
+struct ServerExit {
+  int status = -1;  ///< exit status, -1 if it was still running after the timeout (then killed)
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs build/bin/viewpoint-server with `args` (plus --listen 127.0.0.1:0) until it exits by
+/// itself (or is killed after the timeout).
+ServerExit run_server_to_exit(const std::vector<std::string>& args, const Launch& launch = {},
+                              int timeout_seconds = 20);
+
+/// The reply's body as JSON, or a discarded value when it is not JSON.
+nlohmann::json parse_or_null(const vp::cli::HttpReply& reply);
+/// Polls a job until it is done or failed (two minutes at most); returns its last state.
+nlohmann::json wait_for_job(const ServerProcess& server, long job);
+/// Uploads the mesh as OBJ, waits for its job (the test fails if it does not end done) and
+/// returns the model id.
+std::string upload_and_wait(const ServerProcess& server, const Mesh& mesh, const std::string& name);
 
 /// Settings that keep ingestion fast in tests.
 std::vector<std::string> small_server_args(const std::string& database);
