@@ -185,7 +185,7 @@ std::vector<Option> options() {
        [](S& s, V v) {
          s.service.similarity.weights = thesis_weights(number("--alpha", v, 0, 1));
        }},
-      {"--bands", nullptr, true, "spherical-harmonic bands of the SO(3) registration (default 12)",
+      {"--bands", nullptr, true, "spherical-harmonic bands of the SO(3) registration (default 8)",
        [](S& s, V v) {
          s.service.similarity.bands = static_cast<int>(integer("--bands", v, 1, 32));
        }},

@@ -151,10 +151,18 @@ int run(const std::vector<std::string>& raw) {
   const LabelledFiles files = labelled_files(args.positional()[0]);
   const auto descriptors = descriptors_of_files(files.paths, args);
 
-  const DissimilarityMatrices m =
-      dissimilarity_matrices(comparer, descriptors, 0, terminal_progress("registration"));
   const DissimilarityMatrices single =
       dissimilarity_matrices(alone, descriptors, 0, terminal_progress("single spheres"));
+  // With each sphere on its own rotation the combination is the weighted sum of the single
+  // spheres' distances, computed once already; a shared rotation is registered again.
+  const bool recombine =
+      !settings.shared_rotation && settings.normalization != ScaleNormalization::collection_mean;
+  DissimilarityMatrices m;
+  if (recombine) {
+    m.d = combine_distances(single, settings.weights, false);
+  } else {
+    m = dissimilarity_matrices(comparer, descriptors, 0, terminal_progress("registration"));
+  }
 
   struct Row {
     std::string name;

@@ -19,7 +19,6 @@ SimilaritySettings similarity_settings_from(const Arguments& args) {
   const std::string search = args.value_or("search", "so3");
   if (search == "thesis") {
     s.registration.search = RotationSearch::thesis_grid;
-    s.shared_rotation = false;  // the thesis registers each sphere on its own
   } else if (search != "so3") {
     throw UsageError("--search must be so3 or thesis, got '" + search + "'");
   }

@@ -99,11 +99,18 @@ std::vector<SphereWeight> thesis_weights(double alpha) {
 }
 
 std::vector<SphereWeight> default_sphere_weights() {
-  return thesis_weights(0.5);
+  // Chosen by 5-fold cross-validation on two labelled collections (README, "Retrieval"):
+  // VKL carries most; projected area, VE and unstability add what it misses. The search gave
+  // VMI no weight beside VKL, and saliency changes by up to 81 % under subdivision of the same
+  // shape: both are computed, stored and reported, but weigh 0.
+  return {{SphereKind::kullback, 0.4, 1},
+          {SphereKind::area, 0.2, 1},
+          {SphereKind::entropy, 0.2, 1},
+          {SphereKind::unstability, 0.2, 1}};
 }
 
 int default_harmonic_bands(int sphere_level) {
-  return std::min(12, max_fitted_band(viewpoint_count_for_level(sphere_level)));
+  return std::min(8, max_fitted_band(viewpoint_count_for_level(sphere_level)));
 }
 
 SimilaritySettings thesis_similarity_settings(double alpha) {
@@ -264,18 +271,37 @@ Dissimilarity Comparer::compare(const HarmonicSignature& a, const HarmonicSignat
     }
     result.d = std::sqrt(squared);
   } else {
+    // Each weighted sphere on its own rotation; the others reported (the thesis's two when
+    // unweighted) at the rotation of the heaviest, which is the registration's rotation.
+    result.spheres.resize(kinds_.size());
     double heaviest = -1;
+    EulerZyz main_angles;
+    bool main_mirrored = false;
     for (std::size_t i = 0; i < kinds_.size(); ++i) {
-      const auto [best, mirrored] = best_of(powers[i]);
-      SphereDistance sd;
+      SphereDistance& sd = result.spheres[i];
       sd.kind = kinds_[i];
+      const double w = weight_of(settings_.weights, sd.kind);
+      if (w <= 0) continue;
+      const auto [best, mirrored] = best_of(powers[i]);
       sd.distance = registered_distance(energy_f[i], energy_g[i], best.value, viewpoints_);
       const Matrix3 rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
       sd.registration = {sd.distance, rotation, {rotation}};
-      const double w = weight_of(settings_.weights, sd.kind);
       result.d += w * sd.distance / scale_of(settings_.weights, sd.kind);  // eq. (7.3)
-      if (w > heaviest) heaviest = w, result.rotation = rotation;
-      result.spheres.push_back(sd);
+      if (w > heaviest) {
+        heaviest = w;
+        result.rotation = rotation;
+        main_angles = best.angles;
+        main_mirrored = mirrored;
+      }
+    }
+    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      SphereDistance& sd = result.spheres[i];
+      if (weight_of(settings_.weights, sd.kind) > 0) continue;
+      const CrossPower at_main = main_mirrored ? powers[i].mirrored() : powers[i];
+      const CrossPower* one[] = {&at_main};
+      const double c = correlation_->correlations(one, main_angles).front();
+      sd.distance = registered_distance(energy_f[i], energy_g[i], c, viewpoints_);
+      sd.registration = {sd.distance, result.rotation, {result.rotation}};
     }
   }
   if (swapped) {  // the rotation found turns a onto b; the caller asked for b onto a

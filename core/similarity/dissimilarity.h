@@ -41,9 +41,9 @@ struct SimilaritySettings {
   std::vector<SphereWeight> weights = default_sphere_weights();
   ScaleNormalization normalization = ScaleNormalization::sphere_zscore;
   int bands = 0;  ///< harmonic bands of the SO(3) search; 0: the default
-  /// One rotation for every sphere (quadratic combination) or each its own (sum). The thesis
-  /// grid shares one only for its two spheres, VMI and saliency.
-  bool shared_rotation = true;
+  /// One rotation for every sphere (quadratic combination) or each its own (sum, the default:
+  /// it ranks better, README). The thesis grid shares one only for its two spheres.
+  bool shared_rotation = false;
 };
 
 /// The settings of the thesis's experiment (7.2, 7.3): its grid, each sphere on its own rotation,

@@ -68,7 +68,8 @@ UpAxis checked_up_axis(std::string text) {
   if (text.size() == 2 && text[0] == ' ') text[0] = '+';
   const auto axis = parse_up_axis(text);
   if (!axis) {
-    throw Error(ErrorCode::invalid_argument, "up must be " + std::string(up_axis_choices) + ", got '" + text + "'");
+    throw Error(ErrorCode::invalid_argument,
+                "up must be " + std::string(up_axis_choices) + ", got '" + text + "'");
   }
   return *axis;
 }
@@ -162,10 +163,9 @@ Response upload_model(const RouteCall& call, Services& services) {
     throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }
   // The geometry the viewer will ask for, from this parse: stored with the model at ingestion.
-  const JobRecord job =
-      services.store.create_job(id, name, hash, format, bytes,
-                                up_axis_name(up.value_or(format_up_axis(format))),
-                                geometry_ply(loaded.mesh));
+  const JobRecord job = services.store.create_job(id, name, hash, format, bytes,
+                                                  up_axis_name(up.value_or(format_up_axis(format))),
+                                                  geometry_ply(loaded.mesh));
   if (!services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
     throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
@@ -191,10 +191,12 @@ Response update_model(const RouteCall& call, Services& services) {
   try {
     body = nlohmann::json::parse(call.request.body);
   } catch (const nlohmann::json::exception&) {
-    throw Error(ErrorCode::invalid_argument, "the body must be a JSON object such as {\"up\":\"+Y\"}");
+    throw Error(ErrorCode::invalid_argument,
+                "the body must be a JSON object such as {\"up\":\"+Y\"}");
   }
   if (!body.is_object() || body.empty()) {
-    throw Error(ErrorCode::invalid_argument, "the body must be a JSON object with \"up\" or \"name\"");
+    throw Error(ErrorCode::invalid_argument,
+                "the body must be a JSON object with \"up\" or \"name\"");
   }
   for (const auto& [key, value] : body.items()) {
     if (key != "up" && key != "name") {

@@ -62,7 +62,7 @@ TEST(ComputeDescriptor, RotatedModelRegistersToNearlyZero) {
   const Descriptor da = compute_descriptor(a, small_settings());
   const Descriptor db = compute_descriptor(b, small_settings());
   const Descriptor dother = compute_descriptor(other, small_settings());
-  const Comparer comparer(2, SimilaritySettings{});  // the default: SO(3), shared rotation
+  const Comparer comparer(2, SimilaritySettings{});  // the default: SO(3), the fused spheres
   const Dissimilarity same = comparer.compare(da, db);
   const Dissimilarity different = comparer.compare(da, dother);
   EXPECT_LT(same.d, 0.2 * different.d);

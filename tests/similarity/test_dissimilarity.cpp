@@ -116,20 +116,27 @@ TEST(Dissimilarity, CollectionMeanDividesEachSphereByItsMeanDistance) {
 
 TEST(So3Dissimilarity, FindsARotatedCopyAsItself) {
   const ViewpointSphere sphere = make_viewpoint_sphere(3);
-  SimilaritySettings settings;
-  settings.weights = three_spheres();
-  const Comparer comparer(3, settings);
-  for (unsigned seed = 0; seed < 5; ++seed) {
-    const Matrix3 rotation = test::random_rotation(900 + seed);
-    const Descriptor a = test::synthetic_descriptor(sphere, seed);
-    const Descriptor turned = test::synthetic_descriptor(sphere, seed, rotation);
-    const Descriptor other = test::synthetic_descriptor(sphere, seed + 50, rotation);
-    const Dissimilarity same = comparer.compare(a, turned);
-    EXPECT_LT(same.d, 0.05 * comparer.compare(a, other).d) << seed;
-    // R turns the floating (rotated) copy back onto the fixed one.
-    EXPECT_LT(rotation_angle_between(same.rotation, transpose(rotation)), 2.0) << seed;
-    for (const SphereDistance& s : same.spheres) {
-      EXPECT_LT(rotation_angle_between(s.registration.rotation, same.rotation), 1e-4);
+  for (bool shared : {false, true}) {
+    SimilaritySettings settings;
+    settings.weights = three_spheres();
+    settings.shared_rotation = shared;
+    const Comparer comparer(3, settings);
+    for (unsigned seed = 0; seed < 5; ++seed) {
+      const Matrix3 rotation = test::random_rotation(900 + seed);
+      const Descriptor a = test::synthetic_descriptor(sphere, seed);
+      const Descriptor turned = test::synthetic_descriptor(sphere, seed, rotation);
+      const Descriptor other = test::synthetic_descriptor(sphere, seed + 50, rotation);
+      const Dissimilarity same = comparer.compare(a, turned);
+      EXPECT_LT(same.d, 0.05 * comparer.compare(a, other).d) << seed;
+      // R turns the floating (rotated) copy back onto the fixed one, for every sphere: one
+      // rotation when shared, each sphere's own (all near the truth) otherwise.
+      EXPECT_LT(rotation_angle_between(same.rotation, transpose(rotation)), 2.0) << seed;
+      for (const SphereDistance& s : same.spheres) {
+        EXPECT_LT(rotation_angle_between(s.registration.rotation,
+                                         shared ? same.rotation : transpose(rotation)),
+                  shared ? 1e-4 : 2.0)
+            << sphere_name(s.kind);
+      }
     }
   }
 }
@@ -186,12 +193,19 @@ TEST(So3Dissimilarity, EachRotationAddsTheSpheresOwnDistances) {
     sum += w.weight * one.find(w.kind)->distance;
   }
   EXPECT_NEAR(each.d, sum, 1e-6 * sum);
-  // One shared rotation cannot beat each sphere's own.
+  // One shared rotation cannot beat each weighted sphere's own.
   settings.shared_rotation = true;
   const Dissimilarity shared = Comparer(2, settings).compare(a, b);
-  for (const auto& s : shared.spheres) {
-    EXPECT_GE(s.distance, each.find(s.kind)->distance * (1 - 1e-6));
+  for (const auto& w : three_spheres()) {
+    EXPECT_GE(shared.find(w.kind)->distance, each.find(w.kind)->distance * (1 - 1e-6));
   }
+  // The unweighted saliency sphere is reported at the heaviest sphere's (VMI's) rotation.
+  const SphereDistance* saliency = each.find(SphereKind::saliency);
+  ASSERT_NE(saliency, nullptr);
+  EXPECT_LT(rotation_angle_between(saliency->registration.rotation, each.rotation), 1e-4);
+  EXPECT_LT(
+      rotation_angle_between(each.find(SphereKind::vmi)->registration.rotation, each.rotation),
+      1e-4);
 }
 
 TEST(So3Dissimilarity, FeaturesBoundTheDissimilarityFromBelow) {
