@@ -23,9 +23,9 @@ add_library(vp_server STATIC
   routes/ops_routes.cpp routes/static_routes.cpp
   store/database.cpp store/migrations.cpp store/store.cpp store/content_hash.cpp
   ${vp_migrations_cpp}
-  index/feature_index.cpp
+  index/feature_index.cpp index/model_index.cpp index/prepare_index.cpp
   jobs/worker_pool.cpp jobs/ingestion_job.cpp
-  query/similarity_search.cpp
+  query/similarity_search.cpp query/low_band_bound.cpp
   ops/metrics.cpp ops/access_log.cpp)
 target_include_directories(vp_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vp_server SYSTEM PRIVATE ${VP_FLANN_INCLUDE})

@@ -11,6 +11,7 @@
 #include "common/thread_sanitizer.h"
 
 #include "http/http_server.h"
+#include "index/prepare_index.h"
 #include "jobs/ingestion_job.h"
 #include "ops/access_log.h"
 #include "routes/router.h"
@@ -22,15 +23,24 @@ namespace {
 using namespace vp::server;
 
 int serve(const ServerSettings& settings) {
+  const auto opening = std::chrono::steady_clock::now();
   Store store(settings.service.database);
-  FeatureIndex index;
   Metrics metrics;
-  SimilaritySearch search(vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints),
-                          settings.service.similarity, settings.service.prefilter_candidates, store,
-                          index);
-  // Signatures of other settings made again, the index rebuilt, older models queued for their
-  // descriptor record (resumed below with the other pending jobs).
-  const std::size_t reanalyses = prepare_index(store, index, search.comparer()).size();
+  const vp::Comparer comparer(
+      vp::level_for_viewpoint_count(settings.service.ingest.channel.viewpoints),
+      settings.service.similarity);
+  ModelIndex index(comparer, settings.service.index_precision);
+  SimilaritySearch search(comparer, settings.service.search, index);
+  // The index filled from the stored signatures (other settings' made again), older models queued
+  // for their descriptor record (resumed below with the other pending jobs).
+  const IndexLoad load = prepare_index(store, index, comparer);
+  const std::size_t reanalyses = load.jobs.size();
+  spdlog::info(
+      "index: {} models ({} signatures made again, {} left out) in {:.1f} s, {} MiB of {} "
+      "signatures and features",
+      load.indexed, load.remade, load.left_out,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - opening).count(),
+      index.memory_bytes() >> 20, to_string(index.precision()));
   Services services{settings.service, store, index, search, metrics, nullptr};
   WorkerPool workers(
       settings.service.workers, settings.service.queue_capacity, [&services](std::int64_t job) {

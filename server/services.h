@@ -3,11 +3,11 @@
 // metrics. Built once by main (or by a test on a :memory: database).
 #include <functional>
 
-#include "index/feature_index.h"
+#include "index/model_index.h"
 #include "jobs/worker_pool.h"
 #include "ops/metrics.h"
 #include "query/similarity_search.h"
-#include "settings.h"
+#include "service_settings.h"
 #include "store/store.h"
 
 namespace vp::server {
@@ -15,7 +15,7 @@ namespace vp::server {
 struct Services {
   const ServiceSettings& settings;
   Store& store;
-  FeatureIndex& index;
+  ModelIndex& index;
   SimilaritySearch& search;
   Metrics& metrics;
   WorkerPool* workers = nullptr;  ///< null in handler tests that do not ingest

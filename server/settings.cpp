@@ -144,10 +144,27 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "candidates taken from the index before registration (default 20)",
+       "models registered on all bands per query, at most (default 32)",
        [](S& s, V v) {
-         s.service.prefilter_candidates =
+         s.service.search.candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
+       }},
+      {"--prefilter-bounds", nullptr, true,
+       "models given the low-band bound per query, at most (default 1024)",
+       [](S& s, V v) {
+         s.service.search.bounds =
+             static_cast<std::size_t>(integer("--prefilter-bounds", v, 1, 10000000));
+       }},
+      {"--index-precision", nullptr, true,
+       "how the in-memory index holds signatures: half (default) or float32",
+       [](S& s, V v) {
+         if (v == "half") {
+           s.service.index_precision = CoefficientPrecision::half;
+         } else if (v == "float32") {
+           s.service.index_precision = CoefficientPrecision::float32;
+         } else {
+           bad("--index-precision", v, "not half or float32");
+         }
        }},
       {"--weights", "VIEWPOINT_WEIGHTS", true,
        "the descriptor's spheres and weights, e.g. vmi:0.5,vkl:0.5 (default: the cross-validated "

@@ -6,23 +6,9 @@
 #include <vector>
 
 #include "http/http_server.h"
-#include "pipeline/ingest.h"
+#include "service_settings.h"
 
 namespace vp::server {
-
-struct ServiceSettings {
-  std::string database = "./var/viewpoint.db";
-  std::string web_root;                   ///< client/web of the source tree unless --web-root
-  std::string api_key;                    ///< empty: writes are open
-  bool protect_reads = false;             ///< with an API key: reads need it too
-  std::size_t workers = 1;                ///< ingestion worker threads
-  std::size_t queue_capacity = 64;        ///< uploads waiting beyond this: 503 + Retry-After
-  std::size_t prefilter_candidates = 20;  ///< K nearest by features, then registered exactly
-  std::size_t max_results = 1000;         ///< most results a query may ask for (?k=)
-  std::size_t max_report_models = 64;     ///< most models in one dissimilarity report
-  IngestSettings ingest;
-  SimilaritySettings similarity;  ///< how queries (and the signatures stored) compare models
-};
 
 struct ServerSettings {
   HttpSettings http;

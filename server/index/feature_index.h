@@ -1,46 +1,43 @@
 #pragma once
-// The prefilter: a FLANN k-d tree over the models' rotation-invariant feature vectors, rebuilt from
-// the store at start-up and updated in place on insert and delete. Readers share, writers exclude.
+// The prefilter's tree: FLANN's k-d tree over feature rows the caller owns (one tree searched
+// exactly, so the nearest are the true nearest), points numbered in the order they were added.
+// Points are added and removed in place; the tree is rebuilt by FLANN when it has doubled since its
+// last build, and by `rebuild` on demand. Not synchronized: ModelIndex guards it.
 #include <cstddef>
 #include <memory>
-#include <optional>
-#include <shared_mutex>
 #include <span>
-#include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 namespace vp::server {
 
-struct Neighbour {
-  std::string id;
-  double distance = 0;  ///< Euclidean distance between feature vectors
-};
-
 class FeatureIndex {
  public:
-  FeatureIndex();
+  explicit FeatureIndex(std::size_t dimension);
   ~FeatureIndex();
   FeatureIndex(const FeatureIndex&) = delete;
   FeatureIndex& operator=(const FeatureIndex&) = delete;
 
-  /// Replaces the whole content. All vectors must have one length (throws internal otherwise).
-  void rebuild(const std::vector<std::pair<std::string, std::vector<double>>>& rows);
-  /// Adds (or replaces) one model's features.
-  void insert(const std::string& id, std::span<const double> features);
-  /// Removes a model; false if it was not indexed.
-  bool remove(const std::string& id);
-  /// The k nearest models to `features` (fewer if the index holds fewer), nearest first.
-  std::vector<Neighbour> nearest(std::span<const double> features, std::size_t k) const;
-  std::size_t size() const;
-  std::size_t dimension() const;
+  std::size_t dimension() const { return dimension_; }
+  /// Adds `count` contiguous rows of `dimension` floats as the next points. The rows must stay
+  /// valid and unchanged for as long as the index lives.
+  void add(const float* rows, std::size_t count);
+  /// Removes a point (its number stays taken).
+  void remove(std::size_t point);
+  /// Rebuilds a balanced tree over the points not removed.
+  void rebuild();
+  /// The `count` nearest points to `query` (#dimension), nearest first, with their Euclidean
+  /// distances.
+  std::vector<std::pair<std::size_t, double>> nearest(std::span<const float> query,
+                                                      std::size_t count) const;
+  /// Points added and not removed.
+  std::size_t size() const { return size_; }
 
  private:
-  struct Impl;
-  void rebuild_locked();
-  std::unique_ptr<Impl> impl_;
-  mutable std::shared_mutex mutex_;
+  struct Tree;
+  std::size_t dimension_;
+  std::size_t size_ = 0;
+  std::unique_ptr<Tree> tree_;
 };
 
 }  // namespace vp::server

@@ -35,7 +35,7 @@ void reanalyze(const JobRecord& job, Services& services, const std::function<boo
   if (stopping()) throw Abandoned{};
   services.store.complete_reanalysis(job.id, job.model_id, analysis,
                                      services.search.comparer().signature_key());
-  services.index.insert(job.model_id, index_features(analysis.features));
+  services.index.insert({job.model_id, job.name, analysis.signature});
   spdlog::info("job {} done: model {} reanalysed", job.id, job.model_id);
 }
 
@@ -63,7 +63,7 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
                                           static_cast<std::int64_t>(upload->size()), analysis);
   // Indexed before the commit that shows the job done, so a client that sees "done" finds the
   // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
-  services.index.insert(record.id, index_features(analysis.features));
+  services.index.insert({record.id, record.name, analysis.signature});
   try {
     services.store.complete_job(job.id, record, *upload, analysis,
                                 services.search.comparer().signature_key());

@@ -3,96 +3,135 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <limits>
+#include <queue>
+
+#include "query/best_matches.h"
 
 namespace vp::server {
 
-std::vector<double> index_features(std::span<const float> features) {
-  return std::vector<double>(features.begin(), features.end());
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+// Work handed to the cores at once: enough to keep them busy, few enough not to register much past
+// the point where the search could have stopped.
+constexpr std::size_t kBoundBatch = 32;
+constexpr std::size_t kRegistrationBatch = 4;
+
+struct ById {
+  bool operator()(const Match& a, const Match& b) const { return a.id < b.id; }
+};
+
+Match match_of(const Candidate& c, const Dissimilarity& r) {
+  return {c.id, c.name, r.d, r.d_vmi, r.d_saliency, r.rotation};
 }
 
-SimilaritySearch::SimilaritySearch(int sphere_level, const SimilaritySettings& similarity_settings,
-                                   std::size_t prefilter_candidates, Store& store,
-                                   FeatureIndex& index)
-    : comparer_(sphere_level, similarity_settings),
-      signature_key_(comparer_.signature_key()),
-      prefilter_candidates_(prefilter_candidates),
-      store_(store),
-      index_(index) {}
+}  // namespace
+
+SimilaritySearch::SimilaritySearch(const Comparer& comparer, SearchBudget budget, ModelIndex& index)
+    : comparer_(comparer), low_band_bound_(comparer), budget_(budget), index_(index) {}
 
 QueryDescriptor SimilaritySearch::from_signature(HarmonicSignature signature) const {
   QueryDescriptor query;
-  query.features = comparer_.features(signature);
-  query.signature = std::move(signature);
+  query.signature = index_.as_held(std::move(signature));
+  query.features = comparer_.features(query.signature);
   return query;
 }
 
 std::optional<QueryDescriptor> SimilaritySearch::stored(const std::string& id) const {
-  auto stored = store_.descriptor(id);
-  // Models of another sphere size (a server run with other --viewpoints) are not comparable.
-  if (!stored || stored->descriptor.viewpoint_count() != comparer_.viewpoint_count()) {
-    return std::nullopt;
-  }
-  if (stored->signature_key != signature_key_) {
-    return from_signature(comparer_.signature(stored->descriptor));
-  }
-  return from_signature(std::move(stored->signature));
+  auto model = index_.find(id);
+  if (!model) return std::nullopt;
+  return from_signature(std::move(model->signature));
 }
 
 std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::size_t k,
                                             bool exhaustive) const {
-  // Candidates: everything, or the prefilter's nearest (at least k, so k results are possible).
-  std::vector<std::string> candidates;
-  if (exhaustive) {
-    for (const auto& row : store_.all_signatures()) candidates.push_back(row.id);
-  } else {
-    for (const Neighbour& n :
-         index_.nearest(index_features(query.features), std::max(prefilter_candidates_, k))) {
-      candidates.push_back(n.id);
-    }
-  }
-  // Registration is the cost of a query; candidates are independent, so spread them over cores.
-  std::vector<std::optional<Match>> scored(candidates.size());
-  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
-    const auto candidate = stored(candidates[i]);
-    if (!candidate) return;
-    const Dissimilarity r = comparer_.compare(query.signature, candidate->signature);
-    scored[i] = Match{candidates[i], "", r.d, r.d_vmi, r.d_saliency, r.rotation};
-  });
-  std::vector<Match> matches;
-  for (auto& match : scored) {
-    if (match) matches.push_back(std::move(*match));
-  }
-  // Ties (e.g. identical spheres) fall back to the id, so the order is reproducible.
-  std::sort(matches.begin(), matches.end(),
-            [](const Match& a, const Match& b) { return a.d != b.d ? a.d < b.d : a.id < b.id; });
-  if (matches.size() > k) matches.resize(k);
-  for (Match& match : matches) {
-    if (const auto model = store_.find_model(match.id)) match.name = model->name;
-  }
-  return matches;
+  return exhaustive ? register_all(query, k) : search(query, k, budget_);
 }
 
-std::vector<std::int64_t> prepare_index(Store& store, FeatureIndex& index,
-                                        const Comparer& comparer) {
-  const std::string key = comparer.signature_key();
-  std::vector<std::pair<std::string, std::vector<double>>> rows;
-  for (auto& row : store.all_signatures()) {
-    if (row.signature_key != key) {
-      const auto stored = store.descriptor(row.id);
-      // Deleted meanwhile, or of another sphere size (not comparable: not indexed).
-      if (!stored || stored->descriptor.viewpoint_count() != comparer.viewpoint_count()) continue;
-      row.signature = comparer.signature(stored->descriptor);
-      store.replace_signature(row.id, row.signature, key);
+std::vector<Match> SimilaritySearch::register_all(const QueryDescriptor& query,
+                                                  std::size_t k) const {
+  const std::vector<std::string> ids = index_.ids();
+  std::vector<std::optional<Match>> scored(ids.size());
+  tbb::parallel_for(std::size_t{0}, ids.size(), [&](std::size_t i) {
+    const auto model = index_.find(ids[i]);  // deleted meanwhile: skipped
+    if (!model) return;
+    const Dissimilarity r = comparer_.compare(query.signature, model->signature);
+    scored[i] = Match{model->id, model->name, r.d, r.d_vmi, r.d_saliency, r.rotation};
+  });
+  BestMatches<Match, ById> best(k);
+  for (auto& match : scored) {
+    if (match) best.offer(*match, match->d);
+  }
+  return std::move(best).take();
+}
+
+std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::size_t k,
+                                            SearchBudget budget, SearchReport* report) const {
+  SearchReport done;
+  const std::size_t candidates = std::max(budget.candidates, k);
+  const std::size_t bounds = std::max(budget.bounds, candidates);
+  // 1. The models nearest by features; the one after the last to be bounded gives the bound of
+  // every model not fetched.
+  const std::size_t fetch = bounds == std::numeric_limits<std::size_t>::max()
+                                ? index_.size()
+                                : std::min(index_.size(), bounds + 1);
+  const std::vector<Candidate> ranked = index_.nearest(query.features, fetch);
+  const bool fetched_all = ranked.size() < fetch || fetch >= index_.size();
+  const std::size_t bounded_limit = std::min(ranked.size(), bounds);
+  std::vector<double> tight(ranked.size(), 0.0);
+
+  // Candidates bounded but not registered, smallest low-band bound first.
+  auto later = [&](std::size_t a, std::size_t b) { return tight[a] > tight[b]; };
+  std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> waiting(later);
+  BestMatches<Match, ById> best(k);
+  std::size_t next = 0;  // the next ranked candidate to bound
+  for (;;) {
+    // What every model not yet bounded is at least: the next one's feature distance.
+    const double rest = next < bounded_limit            ? ranked[next].bound
+                        : bounded_limit < ranked.size() ? ranked[bounded_limit].bound
+                        : fetched_all                   ? infinity
+                                                        : ranked.back().bound;
+    const double lowest_waiting = waiting.empty() ? infinity : tight[waiting.top()];
+    if (best.proves_exact(std::min(rest, lowest_waiting))) {
+      done.exact = true;
+      break;
     }
-    rows.emplace_back(row.id, index_features(comparer.features(row.signature)));
+    if (done.registered >= candidates) break;
+    if (!waiting.empty() && (lowest_waiting <= rest || next >= bounded_limit)) {
+      // 3. Register the best-bounded candidates (those no unbounded model can undercut).
+      std::vector<std::size_t> batch;
+      while (!waiting.empty() && batch.size() < kRegistrationBatch &&
+             done.registered + batch.size() < candidates &&
+             (batch.empty() || tight[waiting.top()] <= rest)) {
+        batch.push_back(waiting.top());
+        waiting.pop();
+      }
+      std::vector<Dissimilarity> results(batch.size());
+      tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t i) {
+        results[i] = comparer_.compare(query.signature, ranked[batch[i]].signature);
+      });
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        best.offer(match_of(ranked[batch[i]], results[i]), results[i].d);
+      }
+      done.registered += batch.size();
+      continue;
+    }
+    if (next >= bounded_limit) {  // nothing left to bound or register
+      done.exact = fetched_all && bounded_limit == ranked.size();
+      break;
+    }
+    // 2. Bound the next candidates by their low bands.
+    const std::size_t end = std::min(bounded_limit, next + kBoundBatch);
+    tbb::parallel_for(next, end, [&](std::size_t i) {
+      tight[i] = std::max(ranked[i].bound, low_band_bound_(query.signature, ranked[i].signature));
+    });
+    for (std::size_t i = next; i < end; ++i) waiting.push(i);
+    done.bounded += end - next;
+    next = end;
   }
-  index.rebuild(rows);
-  std::vector<std::int64_t> jobs;
-  for (const ModelRecord& model : store.models_without_descriptor()) {
-    if (store.active_reanalysis(model.id)) continue;  // requeued with the unfinished jobs
-    jobs.push_back(store.create_reanalysis_job(model).id);
-  }
-  return jobs;
+  if (report) *report = done;
+  return std::move(best).take();
 }
 
 }  // namespace vp::server

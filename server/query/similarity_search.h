@@ -1,17 +1,22 @@
 #pragma once
-// Answering "which stored models look like this one?": the K nearest models by rotation-invariant
-// features (FLANN prefilter over lower bounds of D), each registered over SO(3) on its harmonic
-// signature (thesis 7.2 generalized), ranked by the combined D (7.3). `exhaustive` registers
-// against every stored model instead.
+// Answering "which stored models look like this one?" from memory alone (ModelIndex: no store, no
+// store lock), by a multi-step search on bounds of D (Seidl and Kriegel, "Optimal multi-step
+// k-nearest neighbor search", SIGMOD 1998):
+//   1. the `bounds` nearest models by their features (band norms: a lower bound of D, FLANN);
+//   2. for those, the low-band bound (query/low_band_bound.h: ~0.9 D, a twelfth of the cost);
+//   3. registration over SO(3) on the whole signature (thesis 7.2 generalized) in order of that
+//      bound, until the k-th best D is at most the next bound (then no model left can enter the k
+//      best: exact) or `candidates` models are registered (near exact).
+// `exhaustive` registers every model instead (the reference the prefilter is measured against).
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "index/feature_index.h"
+#include "index/model_index.h"
+#include "query/low_band_bound.h"
 #include "similarity/dissimilarity.h"
-#include "store/store.h"
 
 namespace vp::server {
 
@@ -29,38 +34,44 @@ struct QueryDescriptor {
   std::vector<float> features;  ///< prefilter features (lower bounds of D)
 };
 
+/// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
+struct SearchBudget {
+  std::size_t candidates = 32;  ///< most models registered on all bands (at least k)
+  std::size_t bounds = 1024;    ///< most models given the low-band bound (at least candidates)
+};
+
+/// What a query did (for figures and tests).
+struct SearchReport {
+  std::size_t bounded = 0;     ///< low-band bounds computed
+  std::size_t registered = 0;  ///< full registrations
+  bool exact = false;          ///< the k best are provably the k best (given the bounds)
+};
+
 class SimilaritySearch {
  public:
-  SimilaritySearch(int sphere_level, const SimilaritySettings& similarity_settings,
-                   std::size_t prefilter_candidates, Store& store, FeatureIndex& index);
+  SimilaritySearch(const Comparer& comparer, SearchBudget budget, ModelIndex& index);
 
-  /// The k best matches, best first.
+  /// The k best matches, best first, within the default budget (or all models, exhaustive).
   std::vector<Match> search(const QueryDescriptor& query, std::size_t k, bool exhaustive) const;
+  /// The same within `budget`.
+  std::vector<Match> search(const QueryDescriptor& query, std::size_t k, SearchBudget budget,
+                            SearchReport* report = nullptr) const;
 
-  /// A stored model's query form; nullopt if it has no descriptor (yet).
+  /// A stored model's query form (from the index); nullopt if it is not indexed (yet).
   std::optional<QueryDescriptor> stored(const std::string& id) const;
   /// The query form of a signature made by this search's comparer.
   QueryDescriptor from_signature(HarmonicSignature signature) const;
 
   const Comparer& comparer() const { return comparer_; }
-  std::size_t prefilter_candidates() const { return prefilter_candidates_; }
+  const SearchBudget& budget() const { return budget_; }
 
  private:
+  std::vector<Match> register_all(const QueryDescriptor& query, std::size_t k) const;
+
   Comparer comparer_;
-  std::string signature_key_;
-  std::size_t prefilter_candidates_;
-  Store& store_;
-  FeatureIndex& index_;
+  LowBandBound low_band_bound_;
+  SearchBudget budget_;
+  ModelIndex& index_;
 };
-
-/// Brings the store in line with the comparer at start-up: signatures made under other settings
-/// are made again from their descriptor records, the index is rebuilt from the signatures, and
-/// models without a record (stored before the schema's version 3) get a reanalysis job each
-/// unless one is pending. Returns the new jobs' ids.
-std::vector<std::int64_t> prepare_index(Store& store, FeatureIndex& index,
-                                        const Comparer& comparer);
-
-/// The features as the index holds them.
-std::vector<double> index_features(std::span<const float> features);
 
 }  // namespace vp::server

@@ -1,6 +1,7 @@
 #include "store/store.h"
 
 #include "common/error.h"
+#include "store/database.h"
 #include "store/migrations.h"
 
 namespace vp::server {
@@ -97,9 +98,12 @@ const char* to_string(JobState state) {
   return "failed";
 }
 
-Store::Store(const std::string& path) : db_(path) {
+Store::Store(const std::string& path)
+    : database_(std::make_unique<Database>(path)), db_(*database_) {
   apply_migrations(db_);
 }
+
+Store::~Store() = default;
 
 std::optional<ModelRecord> Store::find_model(const std::string& id) {
   std::lock_guard lock(mutex_);
@@ -137,30 +141,48 @@ bool Store::delete_model(const std::string& id) {
 
 std::optional<StoredDescriptor> Store::descriptor(const std::string& id) {
   std::lock_guard lock(mutex_);
-  auto s =
-      db_.prepare("SELECT record, signature, signature_key FROM descriptors WHERE model_id = ?");
+  auto s = db_.prepare(
+      "SELECT d.record, s.signature, s.signature_key FROM descriptors d "
+      "JOIN signatures s ON s.model_id = d.model_id WHERE d.model_id = ?");
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   return StoredDescriptor{decode_descriptor(as_unsigned(s.column_blob(0))),
                           decode_signature(as_unsigned(s.column_blob(1))), s.column_text(2)};
 }
 
-std::vector<SignatureRow> Store::all_signatures() {
+std::optional<Descriptor> Store::descriptor_record(const std::string& id) {
   std::lock_guard lock(mutex_);
-  auto s =
-      db_.prepare("SELECT model_id, signature, signature_key FROM descriptors ORDER BY model_id");
+  auto s = db_.prepare("SELECT record FROM descriptors WHERE model_id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return decode_descriptor(as_unsigned(s.column_blob(0)));
+}
+
+void Store::visit_signatures(std::size_t batch,
+                             const std::function<void(std::vector<SignatureRow>&)>& visit) {
+  std::lock_guard lock(mutex_);
+  // Storage (rowid) order reads the table front to back; each name is one primary-key lookup.
+  auto s = db_.prepare(
+      "SELECT s.model_id, m.name, s.signature, s.signature_key FROM signatures s "
+      "JOIN models m ON m.id = s.model_id ORDER BY s.rowid");
   std::vector<SignatureRow> rows;
   while (s.step()) {
+    const std::vector<std::byte> blob = s.column_blob(2);
+    const auto bytes = as_unsigned(blob);
     rows.push_back(
-        {s.column_text(0), decode_signature(as_unsigned(s.column_blob(1))), s.column_text(2)});
+        {s.column_text(0), s.column_text(1), {bytes.begin(), bytes.end()}, s.column_text(3)});
+    if (rows.size() >= batch) {
+      visit(rows);
+      rows.clear();
+    }
   }
-  return rows;
+  if (!rows.empty()) visit(rows);
 }
 
 void Store::replace_signature(const std::string& id, const HarmonicSignature& signature,
                               const std::string& key) {
   std::lock_guard lock(mutex_);
-  db_.prepare("UPDATE descriptors SET signature = ?, signature_key = ? WHERE model_id = ?")
+  db_.prepare("UPDATE signatures SET signature = ?, signature_key = ? WHERE model_id = ?")
       .bind_blob(1, to_blob(encode_signature(signature)))
       .bind(2, key)
       .bind(3, id)
@@ -375,6 +397,26 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
                          const ModelAnalysis& analysis, const std::string& signature_key) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
+  write_model_locked(m, file, analysis, signature_key);
+  db_.prepare(
+         "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "
+         "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
+      .bind(1, job_id)
+      .run();
+  transaction.commit();
+}
+
+void Store::insert_models(std::span<const NewModel> models, const std::string& signature_key) {
+  std::lock_guard lock(mutex_);
+  Transaction transaction(db_);
+  for (const NewModel& model : models) {
+    write_model_locked(model.record, model.file, *model.analysis, signature_key);
+  }
+  transaction.commit();
+}
+
+void Store::write_model_locked(const ModelRecord& m, std::span<const std::byte> file,
+                               const ModelAnalysis& analysis, const std::string& signature_key) {
   {
     auto s = db_.prepare(std::string("INSERT INTO models (") + kModelColumns +
                          ") VALUES (?, ?, ?, ?, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'), ?, ?, ?, ?, "
@@ -392,12 +434,14 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       .bind(1, m.id)
       .bind_blob(2, file)
       .run();
-  db_.prepare(
-         "INSERT INTO descriptors (model_id, record, signature, signature_key) VALUES (?, ?, ?, ?)")
+  db_.prepare("INSERT INTO descriptors (model_id, record) VALUES (?, ?)")
       .bind(1, m.id)
       .bind_blob(2, to_blob(encode_descriptor(analysis.descriptor)))
-      .bind_blob(3, to_blob(encode_signature(analysis.signature)))
-      .bind(4, signature_key)
+      .run();
+  db_.prepare("INSERT INTO signatures (model_id, signature, signature_key) VALUES (?, ?, ?)")
+      .bind(1, m.id)
+      .bind_blob(2, to_blob(encode_signature(analysis.signature)))
+      .bind(3, signature_key)
       .run();
   {
     auto s = db_.prepare(
@@ -449,25 +493,21 @@ void Store::complete_job(std::int64_t job_id, const ModelRecord& m, std::span<co
       }
     }
   }
-  db_.prepare(
-         "UPDATE jobs SET state = 'done', progress = 1, error = NULL, upload = NULL, "
-         "updated_at = strftime('%Y-%m-%dT%H:%M:%SZ', 'now') WHERE id = ?")
-      .bind(1, job_id)
-      .run();
-  transaction.commit();
 }
 
 void Store::complete_reanalysis(std::int64_t job_id, const std::string& model_id,
                                 const ModelAnalysis& analysis, const std::string& signature_key) {
   std::lock_guard lock(mutex_);
   Transaction transaction(db_);
-  db_.prepare(
-         "INSERT OR REPLACE INTO descriptors (model_id, record, signature, signature_key) "
-         "VALUES (?, ?, ?, ?)")
+  db_.prepare("INSERT OR REPLACE INTO descriptors (model_id, record) VALUES (?, ?)")
       .bind(1, model_id)
       .bind_blob(2, to_blob(encode_descriptor(analysis.descriptor)))
-      .bind_blob(3, to_blob(encode_signature(analysis.signature)))
-      .bind(4, signature_key)
+      .run();
+  db_.prepare(
+         "INSERT OR REPLACE INTO signatures (model_id, signature, signature_key) VALUES (?, ?, ?)")
+      .bind(1, model_id)
+      .bind_blob(2, to_blob(encode_signature(analysis.signature)))
+      .bind(3, signature_key)
       .run();
   db_.prepare("INSERT OR IGNORE INTO viewpoint_values (model_id, kind, vals) VALUES (?, ?, ?)")
       .bind(1, model_id)

@@ -1,18 +1,23 @@
 #pragma once
 // The server's storage: models with all their descriptors, and ingestion jobs, in one SQLite file.
 // Thread-safe: one connection, each operation under a lock (SQLite serializes writers anyway, and
-// every operation here is short; the heavy work happens before the write).
+// every operation here is short; the heavy work happens before the write). SQLite stays behind
+// this header (store/database.h is included by store.cpp only).
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "pipeline/ingest.h"
-#include "store/database.h"
 
 namespace vp::server {
+
+class Database;
 
 struct ModelRecord {
   std::string id;
@@ -40,11 +45,20 @@ struct StoredDescriptor {
   std::string signature_key;    ///< the comparer settings the signature was made with
 };
 
-/// A model's signature as the index loads it.
+/// A model's signature as the index loads it: the encoded signature (decoded by the caller, in
+/// parallel) and the model's name.
 struct SignatureRow {
   std::string id;
-  HarmonicSignature signature;
+  std::string name;
+  std::vector<std::uint8_t> signature;  ///< encode_signature's bytes
   std::string signature_key;
+};
+
+/// A model written directly, without an ingestion job (bench_server's synthetic stores).
+struct NewModel {
+  ModelRecord record;
+  const ModelAnalysis* analysis = nullptr;
+  std::span<const std::byte> file;
 };
 
 enum class JobState { pending, running, done, failed };
@@ -70,6 +84,9 @@ class Store {
  public:
   /// Opens the database (a path or ":memory:") and applies the migrations.
   explicit Store(const std::string& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
 
   // Models.
   std::optional<ModelRecord> find_model(const std::string& id);
@@ -78,9 +95,12 @@ class Store {
   /// Deletes a model and all its rows; false if there was none.
   bool delete_model(const std::string& id);
   std::optional<StoredDescriptor> descriptor(const std::string& id);
-  /// Every stored signature (for rebuilding the index), by model id. Throws bad_input on a
-  /// corrupt row.
-  std::vector<SignatureRow> all_signatures();
+  /// The descriptor record alone (every sphere); nullopt if there is none.
+  std::optional<Descriptor> descriptor_record(const std::string& id);
+  /// Every stored signature in storage order, handed to `visit` in batches of up to `batch` rows
+  /// (the index loads them at start-up without holding them all twice).
+  void visit_signatures(std::size_t batch,
+                        const std::function<void(std::vector<SignatureRow>&)>& visit);
   /// Replaces a model's signature (made again under other comparer settings).
   void replace_signature(const std::string& id, const HarmonicSignature& signature,
                          const std::string& key);
@@ -130,10 +150,16 @@ class Store {
   void complete_reanalysis(std::int64_t job_id, const std::string& model_id,
                            const ModelAnalysis& analysis, const std::string& signature_key);
   std::map<std::string, std::int64_t> job_counts();
+  /// Writes models and all their rows in one transaction, without jobs.
+  void insert_models(std::span<const NewModel> models, const std::string& signature_key);
 
  private:
+  void write_model_locked(const ModelRecord& model, std::span<const std::byte> file,
+                          const ModelAnalysis& analysis, const std::string& signature_key);
+
   std::mutex mutex_;
-  Database db_;
+  std::unique_ptr<Database> database_;
+  Database& db_;
 };
 
 /// The stored record of an analysis (id, name, hash and file size from the upload).

@@ -9,7 +9,8 @@ target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_
                       GTest::gtest PRIVATE vp_warnings)
 
 vp_test(test_server_store SOURCES test_store.cpp LIBS vp_server_test_support LABELS unit)
-vp_test(test_server_index SOURCES test_feature_index.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_index SOURCES test_feature_index.cpp test_similarity_search.cpp
+        LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_routes SOURCES test_routes.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_parsing SOURCES test_request_parsing.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support LABELS unit)

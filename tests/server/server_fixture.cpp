@@ -5,6 +5,7 @@
 
 #include <sstream>
 
+#include "index/prepare_index.h"
 #include "jobs/ingestion_job.h"
 #include "routes/router.h"
 #include "sphere/viewpoint_sphere.h"
@@ -24,12 +25,12 @@ ServiceSettings small_settings() {
 ServerFixture::ServerFixture(ServiceSettings settings, const std::string& database)
     : settings_(std::move(settings)) {
   store_ = std::make_unique<Store>(database);
-  index_ = std::make_unique<FeatureIndex>();
+  const Comparer comparer(level_for_viewpoint_count(settings_.ingest.channel.viewpoints),
+                          settings_.similarity);
+  index_ = std::make_unique<ModelIndex>(comparer, settings_.index_precision);
   metrics_ = std::make_unique<Metrics>();
-  search_ = std::make_unique<SimilaritySearch>(
-      level_for_viewpoint_count(settings_.ingest.channel.viewpoints), settings_.similarity,
-      settings_.prefilter_candidates, *store_, *index_);
-  prepare_index(*store_, *index_, search_->comparer());
+  search_ = std::make_unique<SimilaritySearch>(comparer, settings_.search, *index_);
+  prepare_index(*store_, *index_, comparer);
   services_ = std::make_unique<Services>(
       Services{settings_, *store_, *index_, *search_, *metrics_, nullptr});
   workers_ = std::make_unique<WorkerPool>(

@@ -23,7 +23,7 @@ class ServerFixture {
   Services& services() { return *services_; }
   ServiceSettings& settings() { return settings_; }
   Store& store() { return *store_; }
-  FeatureIndex& index() { return *index_; }
+  ModelIndex& index() { return *index_; }
   WorkerPool& workers() { return *workers_; }
 
   /// Runs a request through the router.
@@ -35,7 +35,7 @@ class ServerFixture {
  private:
   ServiceSettings settings_;
   std::unique_ptr<Store> store_;
-  std::unique_ptr<FeatureIndex> index_;
+  std::unique_ptr<ModelIndex> index_;
   std::unique_ptr<Metrics> metrics_;
   std::unique_ptr<SimilaritySearch> search_;
   std::unique_ptr<Services> services_;

@@ -1,121 +1,262 @@
-// The FLANN prefilter: the same neighbours as brute force, and correct after inserts and deletes.
+// The in-memory index: the FLANN tree finds the same neighbours as brute force after inserts,
+// deletes and rebuilds; the model index gives back what it was given (exactly in float32, within
+// binary16 rounding when compact), across replacements, removals and compaction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
+#include <thread>
 
 #include "common/error.h"
 #include "index/feature_index.h"
+#include "index/half_float.h"
+#include "index/model_index.h"
+#include "similarity/synthetic_spheres.h"
 
 namespace vp::server {
 namespace {
 
-std::vector<std::pair<std::string, std::vector<double>>> random_rows(std::size_t count,
-                                                                     std::size_t dimension,
-                                                                     unsigned seed) {
+// prefix + n (not "m" + std::to_string(n): GCC 12 misreports -Wrestrict there).
+std::string named(const char* prefix, unsigned n) {
+  std::string out = prefix;
+  out += std::to_string(n);
+  return out;
+}
+
+std::vector<float> random_rows(std::size_t count, std::size_t dimension, unsigned seed) {
   std::mt19937 random(seed);
-  std::normal_distribution<double> normal;
-  std::vector<std::pair<std::string, std::vector<double>>> rows;
-  for (std::size_t i = 0; i < count; ++i) {
-    std::vector<double> v(dimension);
-    for (double& x : v) x = normal(random);
-    std::string id = "m";  // (not "m" + ...: GCC 12 misreports -Wrestrict there)
-    id += std::to_string(i);
-    rows.emplace_back(id, v);
-  }
+  std::normal_distribution<float> normal;
+  std::vector<float> rows(count * dimension);
+  for (float& x : rows) x = normal(random);
   return rows;
 }
 
-std::vector<std::string> brute_force(
-    const std::vector<std::pair<std::string, std::vector<double>>>& rows,
-    const std::vector<double>& query, std::size_t k) {
-  std::vector<std::pair<double, std::string>> scored;
-  for (const auto& [id, v] : rows) {
-    double d = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) d += (v[i] - query[i]) * (v[i] - query[i]);
-    scored.emplace_back(d, id);
-  }
-  std::sort(scored.begin(), scored.end());
-  std::vector<std::string> ids;
-  for (std::size_t i = 0; i < std::min(k, scored.size()); ++i) ids.push_back(scored[i].second);
-  return ids;
+double distance(const float* a, const float* b, std::size_t dimension) {
+  double sum = 0;
+  for (std::size_t i = 0; i < dimension; ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return std::sqrt(sum);
 }
 
-std::vector<std::string> ids_of(const std::vector<Neighbour>& neighbours) {
-  std::vector<std::string> ids;
-  for (const auto& n : neighbours) ids.push_back(n.id);
-  return ids;
+// The k nearest live points by brute force, nearest first (ties by point number).
+std::vector<std::size_t> brute_force(const std::vector<float>& rows, std::size_t dimension,
+                                     const std::set<std::size_t>& removed, const float* query,
+                                     std::size_t k) {
+  std::vector<std::pair<double, std::size_t>> scored;
+  for (std::size_t p = 0; p < rows.size() / dimension; ++p) {
+    if (!removed.count(p)) scored.emplace_back(distance(&rows[p * dimension], query, dimension), p);
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < std::min(k, scored.size()); ++i) out.push_back(scored[i].second);
+  return out;
+}
+
+std::vector<std::size_t> points_of(const std::vector<std::pair<std::size_t, double>>& found) {
+  std::vector<std::size_t> out;
+  for (const auto& [point, d] : found) out.push_back(point);
+  return out;
 }
 
 TEST(FeatureIndex, EmptyIndexAnswersNothing) {
-  FeatureIndex index;
+  FeatureIndex index(4);
+  EXPECT_TRUE(index.nearest(std::vector<float>(4, 0.0f), 5).empty());
   EXPECT_EQ(index.size(), 0u);
-  EXPECT_TRUE(index.nearest(std::vector<double>{1, 2}, 5).empty());
-  index.rebuild({});
-  EXPECT_TRUE(index.nearest(std::vector<double>{1, 2}, 5).empty());
+  EXPECT_THROW(FeatureIndex(0), Error);
 }
 
-TEST(FeatureIndex, NearestMatchesBruteForce) {
-  const auto rows = random_rows(500, 16, 1);
-  FeatureIndex index;
-  index.rebuild(rows);
-  const auto queries = random_rows(20, 16, 2);
-  for (const auto& [name, query] : queries) {
-    EXPECT_EQ(ids_of(index.nearest(query, 10)), brute_force(rows, query, 10));
-  }
-}
-
-TEST(FeatureIndex, EveryPointIsItsOwnNearestAtDistanceZero) {
-  const auto rows = random_rows(200, 8, 3);
-  FeatureIndex index;
-  index.rebuild(rows);
-  for (const auto& [id, v] : rows) {
-    const auto nearest = index.nearest(v, 1);
-    ASSERT_EQ(nearest.size(), 1u);
-    EXPECT_EQ(nearest[0].id, id);
-    EXPECT_EQ(nearest[0].distance, 0.0);
-  }
-}
-
-TEST(FeatureIndex, InsertsAndDeletesKeepMatchingBruteForce) {
-  auto rows = random_rows(300, 12, 4);
-  FeatureIndex index;
-  std::vector<std::pair<std::string, std::vector<double>>> live;
-  std::mt19937 random(5);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    index.insert(rows[i].first, rows[i].second);
-    live.push_back(rows[i]);
-    if (i % 3 == 2) {  // delete a random live point every third insert
-      const std::size_t victim = random() % live.size();
-      EXPECT_TRUE(index.remove(live[victim].first));
-      live.erase(live.begin() + static_cast<long>(victim));
+TEST(FeatureIndex, NearestMatchesBruteForceWithDistances) {
+  const std::size_t dimension = 13;
+  const auto rows = random_rows(500, dimension, 1);
+  FeatureIndex index(dimension);
+  index.add(rows.data(), 200);  // the first build, then points added to the tree
+  index.add(rows.data() + 200 * dimension, 300);
+  const auto queries = random_rows(20, dimension, 2);
+  for (std::size_t q = 0; q < 20; ++q) {
+    const float* query = &queries[q * dimension];
+    const auto found = index.nearest(std::span(query, dimension), 25);
+    EXPECT_EQ(points_of(found), brute_force(rows, dimension, {}, query, 25));
+    for (const auto& [point, d] : found) {
+      EXPECT_NEAR(d, distance(&rows[point * dimension], query, dimension), 1e-4);
     }
   }
-  EXPECT_EQ(index.size(), live.size());
-  EXPECT_FALSE(index.remove("never-there"));
-  for (const auto& [name, query] : random_rows(20, 12, 6)) {
-    EXPECT_EQ(ids_of(index.nearest(query, 7)), brute_force(live, query, 7));
+  EXPECT_EQ(index.nearest(std::span(&queries[0], dimension), 10000).size(), 500u);
+  EXPECT_THROW(index.nearest(std::vector<float>(3, 0.0f), 1), Error);
+}
+
+TEST(FeatureIndex, RemovalsAndRebuildsKeepMatchingBruteForce) {
+  const std::size_t dimension = 8;
+  const auto rows = random_rows(400, dimension, 3);
+  FeatureIndex index(dimension);
+  std::set<std::size_t> removed;
+  for (std::size_t p = 0; p < 400; ++p) {
+    index.add(&rows[p * dimension], 1);
+    if (p % 3 == 1) {
+      index.remove(p - 1);
+      removed.insert(p - 1);
+    }
   }
-  // Asking for more than there is returns everything, nearest first.
-  EXPECT_EQ(index.nearest(live[0].second, 10000).size(), live.size());
+  EXPECT_EQ(index.size(), 400 - removed.size());
+  const auto queries = random_rows(10, dimension, 4);
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t q = 0; q < 10; ++q) {
+      const float* query = &queries[q * dimension];
+      EXPECT_EQ(points_of(index.nearest(std::span(query, dimension), 15)),
+                brute_force(rows, dimension, removed, query, 15));
+    }
+    index.rebuild();  // the same answers from a balanced tree
+  }
 }
 
-TEST(FeatureIndex, ReinsertingAnIdReplacesIt) {
-  FeatureIndex index;
-  index.insert("a", std::vector<double>{0, 0});
-  index.insert("b", std::vector<double>{10, 10});
-  index.insert("a", std::vector<double>{20, 20});
-  EXPECT_EQ(index.size(), 2u);
-  EXPECT_EQ(index.nearest(std::vector<double>{19, 19}, 1)[0].id, "a");
-  EXPECT_EQ(index.nearest(std::vector<double>{1, 1}, 1)[0].id, "b");
+TEST(HalfFloat, RoundsToNearestAndBack) {
+  for (float x : {0.0f, 1.0f, -2.5f, 65504.0f, 6.103515625e-05f, 5.9604645e-08f}) {
+    EXPECT_EQ(half_to_float(float_to_half(x)), x) << x;  // representable: exact
+  }
+  std::mt19937 random(5);
+  std::normal_distribution<float> normal(0, 3);
+  for (int i = 0; i < 10000; ++i) {
+    const float x = normal(random);
+    EXPECT_LE(std::abs(half_to_float(float_to_half(x)) - x), std::abs(x) * 0x1p-11f) << x;
+  }
+  EXPECT_TRUE(std::isinf(half_to_float(float_to_half(1e6f))));
+  EXPECT_TRUE(std::isnan(half_to_float(float_to_half(std::nanf("")))));
+  EXPECT_EQ(half_to_float(float_to_half(1e-9f)), 0.0f);
 }
 
-TEST(FeatureIndex, RefusesMixedDimensions) {
-  FeatureIndex index;
-  index.insert("a", std::vector<double>{0, 0});
-  EXPECT_THROW(index.insert("b", std::vector<double>{0, 0, 0}), Error);
-  EXPECT_THROW(index.nearest(std::vector<double>{0, 0, 0}, 1), Error);
+// Models of a comparer on 162 viewpoints (8 bands).
+struct Models {
+  Comparer comparer{2, SimilaritySettings{}};
+  ViewpointSphere sphere = make_viewpoint_sphere(2);
+
+  IndexedModel model(unsigned seed) const {
+    const Descriptor d = test::synthetic_descriptor(sphere, seed, test::random_rotation(seed));
+    return {named("m", seed), named("name ", seed), comparer.signature(d)};
+  }
+  std::vector<float> features(unsigned seed) const {
+    return comparer.features(model(seed).signature);
+  }
+};
+
+TEST(ModelIndex, GivesBackWhatItHolds) {
+  const Models m;
+  std::vector<std::size_t> bytes;
+  for (auto precision : {CoefficientPrecision::float32, CoefficientPrecision::half}) {
+    ModelIndex index(m.comparer, precision);
+    for (unsigned seed = 0; seed < 10; ++seed) index.insert(m.model(seed));
+    EXPECT_EQ(index.size(), 10u);
+    bytes.push_back(index.memory_bytes());
+    const IndexedModel original = m.model(3);
+    const auto found = index.find("m3");
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->name, "name 3");
+    ASSERT_EQ(found->signature.coefficients.size(), original.signature.coefficients.size());
+    for (std::size_t i = 0; i < original.signature.coefficients.size(); ++i) {
+      const float x = original.signature.coefficients[i];
+      if (precision == CoefficientPrecision::float32) {
+        EXPECT_EQ(found->signature.coefficients[i], x);
+      } else {
+        EXPECT_LE(std::abs(found->signature.coefficients[i] - x), std::abs(x) * 0x1p-11f + 1e-7f);
+      }
+    }
+    // What registration compares: the same D (up to the rounding of half precision).
+    EXPECT_NEAR(m.comparer.compare(found->signature, m.model(4).signature).d,
+                m.comparer.compare(original.signature, m.model(4).signature).d,
+                precision == CoefficientPrecision::half ? 1e-2 : 1e-9);
+    EXPECT_FALSE(index.find("m99"));
+  }
+  EXPECT_LT(bytes[1], bytes[0]);
+}
+
+TEST(ModelIndex, NearestAreSortedByTheirFeatureDistance) {
+  const Models m;
+  ModelIndex index(m.comparer);
+  std::vector<IndexedModel> batch;
+  for (unsigned seed = 0; seed < 40; ++seed) batch.push_back(m.model(seed));
+  index.insert(std::move(batch));
+  const IndexedModel query = m.model(7);
+  const std::vector<float> query_features = m.features(7);
+  const auto near = index.nearest(query_features, 12);
+  ASSERT_EQ(near.size(), 12u);
+  EXPECT_EQ(near.front().id, "m7");
+  EXPECT_NEAR(near.front().bound, 0, 1e-6);
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    const auto held = m.features(static_cast<unsigned>(std::stoi(near[i].id.substr(1))));
+    EXPECT_NEAR(near[i].bound, distance(held.data(), query_features.data(), held.size()), 1e-4);
+    if (i > 0) {
+      EXPECT_LE(near[i - 1].bound, near[i].bound);
+    }
+    // The bound is one: D is never below it.
+    EXPECT_LE(near[i].bound, m.comparer.compare(query.signature, near[i].signature).d + 1e-6);
+  }
+}
+
+TEST(ModelIndex, ReplacesRemovesAndCompacts) {
+  const Models m;
+  ModelIndex index(m.comparer);
+  for (unsigned seed = 0; seed < 30; ++seed) index.insert(m.model(seed));
+  IndexedModel renamed = m.model(5);
+  renamed.name = "renamed";
+  index.insert(renamed);  // the same id again: replaced
+  EXPECT_EQ(index.size(), 30u);
+  EXPECT_EQ(index.find("m5")->name, "renamed");
+  // Removing more than a quarter compacts the storage; every model left is still found.
+  for (unsigned seed = 0; seed < 20; ++seed) EXPECT_TRUE(index.remove(named("m", seed)));
+  EXPECT_FALSE(index.remove("m0"));
+  EXPECT_EQ(index.size(), 10u);
+  for (unsigned seed = 20; seed < 30; ++seed) {
+    const auto found = index.find(named("m", seed));
+    ASSERT_TRUE(found);
+    EXPECT_EQ(found->signature.coefficients, m.model(seed).signature.coefficients);
+  }
+  const auto near = index.nearest(m.features(25), 100);
+  ASSERT_EQ(near.size(), 10u);
+  EXPECT_EQ(near.front().id, "m25");
+  std::vector<std::string> ids = index.ids();
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids.size(), 10u);
+  EXPECT_EQ(ids.front(), "m20");
+  index.rebalance();
+  EXPECT_EQ(index.nearest(m.features(25), 1).front().id, "m25");
+}
+
+TEST(ModelIndex, RefusesSignaturesOfAnotherLayout) {
+  const Models m;
+  ModelIndex index(m.comparer);
+  IndexedModel other = m.model(1);
+  other.signature.bands = 4;
+  EXPECT_THROW(index.insert(other), Error);
+  IndexedModel fewer_spheres = m.model(1);
+  fewer_spheres.signature.kinds.pop_back();
+  EXPECT_THROW(index.insert(fewer_spheres), Error);
+  EXPECT_EQ(index.size(), 0u);
+}
+
+// Readers (nearest, find) and writers (insert, remove) at once; under TSan a data race stops it.
+TEST(ModelIndex, ConcurrentReadersAndWriters) {
+  const Models m;
+  ModelIndex index(m.comparer);
+  std::vector<IndexedModel> models;
+  std::vector<std::vector<float>> features;
+  for (unsigned seed = 0; seed < 60; ++seed) {
+    models.push_back(m.model(seed));
+    features.push_back(m.features(seed));
+  }
+  for (unsigned seed = 0; seed < 30; ++seed) index.insert(models[seed]);
+  std::thread writer([&] {
+    for (unsigned seed = 30; seed < 60; ++seed) {
+      index.insert(models[seed]);
+      index.remove(named("m", seed - 30));
+    }
+  });
+  std::size_t answers = 0;
+  for (int i = 0; i < 200; ++i) {
+    answers += index.nearest(features[static_cast<std::size_t>(i % 60)], 5).size();
+    if (index.find("m59")) ++answers;
+  }
+  writer.join();
+  EXPECT_GT(answers, 0u);
+  EXPECT_EQ(index.size(), 30u);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "index/prepare_index.h"
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
 #include "render/png.h"
@@ -259,7 +260,8 @@ TEST(Routes, ModelsWithoutADescriptorRecordAreReanalysedFromTheirFiles) {
     cube = server.ingest(obj_text(make_cube()), "cube.obj");
     before = body(server.request("GET", "/api/models/" + torus + "/descriptor"));
   }
-  Database(path).execute("DELETE FROM descriptors");  // what the migration leaves older models
+  // What the migrations leave older models: neither a record nor a signature.
+  Database(path).execute("DELETE FROM descriptors; DELETE FROM signatures;");
   ServerFixture server(small_settings(), path);
   server.workers().wait_idle();
   const json jobs = body(server.request("GET", "/api/jobs"));
@@ -452,13 +454,17 @@ TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
                           {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1, 1.1f, 1.2f});
   }
   coarse.signature = Comparer(0, SimilaritySettings{}).signature(coarse.descriptor);
-  const auto features = body(server.request("GET", "/api/models/" + id + "/descriptor"))["features"]
-                            .get<std::vector<double>>();
   const auto job = server.store().create_job("00000000000000aa", "coarse", "hash-aa", "obj", {});
   server.store().complete_job(job.id,
                               model_record("00000000000000aa", "coarse", "hash-aa", 0, coarse), {},
                               coarse, "12-viewpoint key");
-  server.index().insert("00000000000000aa", features);
+  // Not comparable: the index refuses it, and a start-up on this store leaves it out.
+  EXPECT_THROW(server.index().insert({"00000000000000aa", "coarse", coarse.signature}), Error);
+  const Comparer comparer = server.services().search.comparer();
+  ModelIndex reloaded(comparer);
+  const IndexLoad load = prepare_index(server.store(), reloaded, comparer);
+  EXPECT_EQ(load.indexed, 1u);
+  EXPECT_EQ(load.left_out, 1u);
   const json similar = body(server.request("GET", "/api/models/" + id + "/similar?k=10"));
   ASSERT_EQ(similar.size(), 1u);  // not comparable: left out, not mis-ranked
   EXPECT_EQ(similar[0]["id"], id);

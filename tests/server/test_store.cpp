@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 #include "store/content_hash.h"
+#include "store/database.h"
 #include "store/migrations.h"
 #include "store/store.h"
 #include "support/test_paths.h"
@@ -14,6 +15,16 @@ namespace {
 const Comparer& small_comparer() {
   static const Comparer comparer(0, SimilaritySettings{});
   return comparer;
+}
+
+// Every stored signature row, as the index loads them.
+std::vector<SignatureRow> signatures(Store& store) {
+  std::vector<SignatureRow> all;
+  store.visit_signatures(2, [&](std::vector<SignatureRow>& rows) {
+    EXPECT_LE(rows.size(), 2u);
+    for (auto& row : rows) all.push_back(std::move(row));
+  });
+  return all;
 }
 
 ModelAnalysis small_analysis(std::size_t viewpoints) {
@@ -114,7 +125,7 @@ TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
   Store store(path);  // applies 003
   EXPECT_TRUE(store.find_model("0123456789abcdef"));
   EXPECT_FALSE(store.descriptor("0123456789abcdef"));
-  EXPECT_TRUE(store.all_signatures().empty());
+  EXPECT_TRUE(signatures(store).empty());
   const auto waiting = store.models_without_descriptor();
   ASSERT_EQ(waiting.size(), 1u);
   const JobRecord job = store.create_reanalysis_job(waiting.front());
@@ -141,10 +152,10 @@ TEST(Store, SignaturesAreReplacedInPlace) {
   HarmonicSignature changed = analysis.signature;
   changed.coefficients[1] += 1;
   store.replace_signature("0123456789abcdef", changed, "new key");
-  const auto rows = store.all_signatures();
+  const auto rows = signatures(store);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].signature_key, "new key");
-  EXPECT_EQ(rows[0].signature.coefficients, changed.coefficients);
+  EXPECT_EQ(decode_signature(rows[0].signature).coefficients, changed.coefficients);
 }
 
 TEST(Transaction, RollsBackUnlessCommitted) {
@@ -205,7 +216,7 @@ TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
   EXPECT_EQ(encode_descriptor(stored->descriptor), encode_descriptor(analysis.descriptor));
   EXPECT_EQ(encode_signature(stored->signature), encode_signature(analysis.signature));
   EXPECT_EQ(stored->signature_key, "key");
-  ASSERT_EQ(store.all_signatures().size(), 1u);
+  ASSERT_EQ(signatures(store).size(), 1u);
   EXPECT_TRUE(store.models_without_descriptor().empty());
   EXPECT_EQ(store.best_views(model->id).size(), 2u);
   EXPECT_EQ(store.best_views(model->id)[1].viewpoint, 7u);
@@ -269,7 +280,7 @@ TEST(Store, DeleteRemovesEveryRow) {
   EXPECT_FALSE(store.viewpoint_values("0123456789abcdef", "unstability"));
   EXPECT_FALSE(store.tour("0123456789abcdef", "guided"));
   EXPECT_TRUE(store.best_views("0123456789abcdef").empty());
-  EXPECT_TRUE(store.all_signatures().empty());
+  EXPECT_TRUE(signatures(store).empty());
 }
 
 TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {

@@ -1,0 +1,115 @@
+#pragma once
+// The in-memory descriptor index: for every stored model its name, the harmonic signature that
+// registration compares and the prefilter's features, beside the FLANN tree over the features.
+// Loaded from the store at start-up, updated on insert and delete; the query path reads only this,
+// never the store. Readers share a lock, writers exclude; a query copies out what it needs and
+// registers without holding it.
+//
+// Memory: the signatures of one comparer share one layout (spheres, bands), so each model is a
+// fixed stride of coefficients in blocks of stable addresses (float32, or binary16 when compact:
+// half the bytes, retrieval scores within 0.05 points, see README), its features a row the tree
+// points into.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <shared_mutex>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "index/feature_index.h"
+#include "similarity/dissimilarity.h"
+
+namespace vp::server {
+
+enum class CoefficientPrecision { float32, half };
+/// "float32", "half".
+const char* to_string(CoefficientPrecision precision);
+
+/// One model as the index holds it.
+struct IndexedModel {
+  std::string id;
+  std::string name;
+  HarmonicSignature signature;  ///< of the index's comparer
+};
+
+/// A model near a query: what a query registers, with its prefilter bound.
+struct Candidate {
+  std::string id;
+  std::string name;
+  double bound = 0;  ///< ||features - query features||, a lower bound of D
+  HarmonicSignature signature;
+};
+
+class ModelIndex {
+ public:
+  /// An index of the signatures of `comparer` (its spheres, bands, normalization, features).
+  explicit ModelIndex(const Comparer& comparer,
+                      CoefficientPrecision precision = CoefficientPrecision::float32);
+  ~ModelIndex();
+  ModelIndex(const ModelIndex&) = delete;
+  ModelIndex& operator=(const ModelIndex&) = delete;
+
+  /// Adds (or replaces) a model; its features are those of the signature as held. Throws
+  /// invalid_argument for a signature of another layout.
+  void insert(IndexedModel model);
+  /// Adds many at once (start-up): one lock, the tree extended once.
+  void insert(std::vector<IndexedModel> models);
+  /// Removes a model; false if it was not indexed.
+  bool remove(const std::string& id);
+  /// Rebuilds the tree balanced over every model (after loading).
+  void rebalance();
+
+  std::size_t size() const;
+  CoefficientPrecision precision() const { return precision_; }
+  /// Bytes held for signatures, features, names and ids (not FLANN's tree).
+  std::size_t memory_bytes() const;
+
+  /// A signature rounded as the index holds signatures (unchanged in float32), so a query
+  /// compares on the same footing as stored models: the same content gives D = 0.
+  HarmonicSignature as_held(HarmonicSignature signature) const;
+  /// A model's name and signature as held (rounded when compact).
+  std::optional<IndexedModel> find(const std::string& id) const;
+  /// The `count` models with the nearest features, nearest first, with their signatures.
+  std::vector<Candidate> nearest(std::span<const float> features, std::size_t count) const;
+  /// Every model's id.
+  std::vector<std::string> ids() const;
+
+ private:
+  struct Slot {
+    std::string id;  // empty once removed
+    std::string name;
+  };
+  static constexpr std::size_t kBlockSlots = 4096;
+
+  void insert_locked(IndexedModel& model, std::span<const float> features);
+  void remove_locked(std::size_t slot);
+  void compact_locked();
+  std::byte* coefficients_of(std::size_t slot) const;
+  float* features_of(std::size_t slot) const;
+  HarmonicSignature signature_of(std::size_t slot) const;
+  void check(const IndexedModel& model) const;
+
+  Comparer comparer_;  // the features
+  // The layout every signature shares.
+  int bands_ = 0;
+  std::size_t viewpoints_ = 0;
+  ScaleNormalization normalization_ = ScaleNormalization::sphere_zscore;
+  std::vector<SphereKind> kinds_;
+  std::size_t coefficient_count_ = 0;
+  std::size_t dimension_ = 0;
+  CoefficientPrecision precision_;
+  std::size_t coefficient_bytes_ = 0;  // per slot
+
+  mutable std::shared_mutex mutex_;
+  std::vector<Slot> slots_;  // slot = point number in the tree
+  std::vector<std::unique_ptr<std::byte[]>> coefficient_blocks_;
+  std::vector<std::unique_ptr<float[]>> feature_blocks_;
+  std::unordered_map<std::string, std::size_t> slot_of_;
+  std::size_t removed_ = 0;
+  std::unique_ptr<FeatureIndex> tree_;
+};
+
+}  // namespace vp::server

@@ -1,0 +1,144 @@
+// The query path: the k best kept right, the low-band bound below D and above the features' bound,
+// and the multi-step search giving exhaustive registration's answer when its budget lets it finish,
+// from the in-memory index alone.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+#include <string>
+
+#include "query/best_matches.h"
+#include "query/low_band_bound.h"
+#include "query/similarity_search.h"
+#include "similarity/synthetic_spheres.h"
+
+namespace vp::server {
+namespace {
+
+// prefix + n (not "m" + std::to_string(n): GCC 12 misreports -Wrestrict there).
+std::string named(const char* prefix, unsigned n) {
+  std::string out = prefix;
+  out += std::to_string(n);
+  return out;
+}
+
+TEST(BestMatches, KeepsTheKBestWithTiesInOrder) {
+  BestMatches<int> best(3);
+  EXPECT_FALSE(best.proves_exact(1e9));  // fewer than k: nothing is proven
+  for (const auto& [item, d] : std::vector<std::pair<int, double>>{
+           {7, 5.0}, {3, 1.0}, {9, 4.0}, {1, 4.0}, {8, 9.0}, {2, 0.5}}) {
+    best.offer(item, d);
+  }
+  EXPECT_EQ(best.size(), 3u);
+  EXPECT_TRUE(best.proves_exact(4.0));  // the third best is 4: a bound of 4 cannot beat it
+  EXPECT_FALSE(best.proves_exact(3.9));
+  EXPECT_EQ(std::move(best).take(), (std::vector<int>{2, 3, 1}));  // 1 before 9 at d = 4
+  BestMatches<int> none(0);
+  none.offer(1, 1.0);
+  EXPECT_TRUE(none.proves_exact(0));
+  EXPECT_TRUE(std::move(none).take().empty());
+}
+
+// Descriptors in classes: each member its class's spheres turned by a random rotation, plus a
+// smooth deformation of its own.
+struct Collection {
+  Comparer comparer;
+  ViewpointSphere sphere;
+
+  explicit Collection(const SimilaritySettings& settings = {})
+      : comparer(2, settings), sphere(make_viewpoint_sphere(2)) {}
+
+  HarmonicSignature member(unsigned cls, unsigned seed) const {
+    const Matrix3 r = test::random_rotation(seed + 77);
+    Descriptor base = test::synthetic_descriptor(sphere, 1000 * cls, r);
+    const Descriptor wobble = test::synthetic_descriptor(sphere, seed + 5, r);
+    for (SphereKind kind : all_sphere_kinds) {
+      std::vector<float> v(base.sphere(kind).begin(), base.sphere(kind).end());
+      const auto w = wobble.sphere(kind);
+      for (std::size_t i = 0; i < v.size(); ++i) v[i] += 0.4f * w[i];
+      base.set(kind, std::move(v));
+    }
+    return comparer.signature(base);
+  }
+};
+
+TEST(LowBandBound, LiesBetweenTheFeatureBoundAndD) {
+  for (bool shared : {true, false}) {
+    SimilaritySettings settings;
+    settings.shared_rotation = shared;
+    settings.weights = {{SphereKind::vmi, 0.7, 1}, {SphereKind::saliency, 0.3, 2}};
+    const Collection c(settings);
+    const LowBandBound bound(c.comparer, 3);
+    std::size_t tighter = 0;
+    for (unsigned i = 0; i < 12; ++i) {
+      const HarmonicSignature a = c.member(i % 3, i), b = c.member((i + 1) % 4, 100 + i);
+      const double d = c.comparer.compare(a, b).d;
+      const auto fa = c.comparer.features(a), fb = c.comparer.features(b);
+      double features = 0;
+      for (std::size_t j = 0; j < fa.size(); ++j) features += (fa[j] - fb[j]) * (fa[j] - fb[j]);
+      const double low = bound(a, b);
+      EXPECT_LE(low, d * (1 + 1e-6)) << "pair " << i;
+      if (low > std::sqrt(features) * 1.05) ++tighter;
+      EXPECT_NEAR(bound(a, a), 0, 1e-6);
+    }
+    EXPECT_GE(tighter, 10u) << "the low bands should bound D much better than band norms";
+  }
+}
+
+// Budgets large enough to finish: the multi-step search returns exhaustive registration's k best,
+// proves it, and registers far fewer models than there are.
+TEST(SimilaritySearch, FinishedSearchIsExhaustiveRegistration) {
+  const Collection c;
+  ModelIndex index(c.comparer);
+  for (unsigned cls = 0; cls < 12; ++cls) {
+    for (unsigned m = 0; m < 8; ++m) {
+      index.insert(
+          {named("c", cls) + named("m", m), named("class ", cls), c.member(cls, cls * 10 + m)});
+    }
+  }
+  const SimilaritySearch search(c.comparer, SearchBudget{}, index);
+  constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
+  std::size_t registered = 0;
+  for (unsigned q = 0; q < 6; ++q) {
+    const QueryDescriptor query = search.from_signature(c.member(q * 2, 500 + q));
+    const auto reference = search.search(query, 10, true);
+    SearchReport report;
+    const auto found = search.search(query, 10, SearchBudget{unlimited, unlimited}, &report);
+    EXPECT_TRUE(report.exact);
+    ASSERT_EQ(found.size(), reference.size());
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      EXPECT_EQ(found[i].id, reference[i].id) << "query " << q << " rank " << i;
+      EXPECT_DOUBLE_EQ(found[i].d, reference[i].d);
+      EXPECT_EQ(found[i].name, reference[i].name);
+    }
+    registered += report.registered;
+  }
+  EXPECT_LT(registered, 6u * 96 / 2) << "the bounds should spare most registrations";
+}
+
+TEST(SimilaritySearch, BudgetCapsTheWorkAndStoredModelsFindThemselves) {
+  const Collection c;
+  ModelIndex index(c.comparer, CoefficientPrecision::half);
+  for (unsigned i = 0; i < 60; ++i) {
+    index.insert({named("m", i), "n", c.member(i % 6, i)});
+  }
+  const SimilaritySearch search(c.comparer, SearchBudget{12, 24}, index);
+  const auto query = search.stored("m13");
+  ASSERT_TRUE(query);
+  EXPECT_FALSE(search.stored("nothing"));
+  SearchReport report;
+  const auto found = search.search(*query, 5, search.budget(), &report);
+  ASSERT_EQ(found.size(), 5u);
+  EXPECT_EQ(found.front().id, "m13");
+  EXPECT_EQ(found.front().d, 0.0);
+  EXPECT_LE(report.registered, 12u);
+  EXPECT_LE(report.bounded, 24u);
+  for (std::size_t i = 1; i < found.size(); ++i) EXPECT_LE(found[i - 1].d, found[i].d);
+  // More results than the budget registers: the budget grows to k.
+  EXPECT_EQ(search.search(*query, 30, search.budget(), &report).size(), 30u);
+  EXPECT_EQ(report.registered, 30u);
+  EXPECT_TRUE(search.search(*query, 0, false).empty());
+}
+
+}  // namespace
+}  // namespace vp::server
