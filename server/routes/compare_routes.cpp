@@ -40,7 +40,12 @@ Response compare_models(const RouteCall& call, Services& services) {
                 "the two models were analysed on other viewpoint spheres than this server's " +
                     std::to_string(n) + " viewpoints");
   }
-  const Dissimilarity dissimilarity = comparer.compare(query.descriptor, match.descriptor);
+  // The signatures the index holds, so the distance and rotation are those /similar answered.
+  const auto held_query = services.index.find(query_id);
+  const auto held_match = services.index.find(match_id);
+  const Dissimilarity dissimilarity =
+      held_query && held_match ? comparer.compare(held_query->signature, held_match->signature)
+                               : comparer.compare(query.descriptor, match.descriptor);
   // One rotation turns the match onto the query for every sphere shown.
   const Matrix3& rotation = dissimilarity.rotation;
   const ViewpointSphere sphere = make_viewpoint_sphere(level_for_viewpoint_count(n));

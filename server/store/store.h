@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_set>
 #include <vector>
@@ -19,6 +20,8 @@
 #include "store/disk_reserve.h"
 
 namespace vp::server {
+
+class Database;
 
 struct ModelRecord {
   std::string id;
@@ -47,11 +50,20 @@ struct StoredDescriptor {
   std::string signature_key;    ///< the comparer settings the signature was made with
 };
 
-/// A model's signature as the index loads it.
+/// A model's signature as the index loads it: the encoded signature (decoded by the caller, in
+/// parallel) and the model's name.
 struct SignatureRow {
   std::string id;
-  HarmonicSignature signature;
+  std::string name;
+  std::vector<std::uint8_t> signature;  ///< encode_signature's bytes
   std::string signature_key;
+};
+
+/// A model written directly, without an ingestion job (bench_server's synthetic stores).
+struct NewModel {
+  ModelRecord record;
+  const ModelAnalysis* analysis = nullptr;
+  std::span<const std::byte> file;
 };
 
 enum class JobState { pending, running, done, failed };
@@ -81,6 +93,9 @@ class Store {
   /// that is not a Viewpoint store or fails PRAGMA quick_check (vp::Error, the file untouched),
   /// then turns on WAL and applies the migrations.
   explicit Store(const std::string& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
 
   // Models.
   std::optional<ModelRecord> find_model(const std::string& id);
@@ -90,9 +105,12 @@ class Store {
   /// reserve is given back for it.
   bool delete_model(const std::string& id);
   std::optional<StoredDescriptor> descriptor(const std::string& id);
-  /// Every stored signature (for rebuilding the index), by model id. Throws bad_input on a
-  /// corrupt row.
-  std::vector<SignatureRow> all_signatures();
+  /// The descriptor record alone (every sphere); nullopt if there is none.
+  std::optional<Descriptor> descriptor_record(const std::string& id);
+  /// Every stored signature in storage order, handed to `visit` in batches of up to `batch` rows
+  /// (the index loads them at start-up without holding them all twice).
+  void visit_signatures(std::size_t batch,
+                        const std::function<void(std::vector<SignatureRow>&)>& visit);
   /// Replaces a model's signature (made again under other comparer settings).
   void replace_signature(const std::string& id, const HarmonicSignature& signature,
                          const std::string& key);
@@ -174,8 +192,13 @@ class Store {
   void complete_reanalysis(std::int64_t job_id, const std::string& model_id,
                            const ModelAnalysis& analysis, const std::string& signature_key);
   std::map<std::string, std::int64_t> job_counts();
+  /// Writes models and all their rows in one transaction, without jobs.
+  void insert_models(std::span<const NewModel> models, const std::string& signature_key);
 
  private:
+  void write_model_locked(const ModelRecord& model, std::span<const std::byte> file,
+                          const ModelAnalysis& analysis, const std::string& signature_key,
+                          std::span<const std::byte> geometry);
   /// After a transaction that wrote this much, the WAL is checkpointed and truncated.
   static constexpr std::size_t kLargeWrite = 4 << 20;
   void after_write(std::size_t bytes);

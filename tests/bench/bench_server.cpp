@@ -1,88 +1,60 @@
-// Retrieval server figures: query latency (p50/p99) and recall@10 of the prefilter against
-// exhaustive registration for 1k and 10k stored models (synthetic descriptors: smooth random
-// spheres in classes, each model a randomly rotated, noisy member of its class), and ingestion
-// throughput of real meshes through the whole pipeline. Usage: bench_server [--quick]
+// Retrieval server figures. Scale: a store of N synthetic models
+// (tests/bench/synthetic_collection.h: classes seen in arbitrary SO(3) poses, deformed as much as
+// real classes are, with rotated copies) written directly, then the real viewpoint-server started
+// on it (start-up time, resident memory) and asked GET /api/models/{id}/similar?k=10 over HTTP one
+// query at a time (p50, p99); recall@10 against exhaustive registration, computed here on the same
+// signatures by the multi-step search without a budget (exact: it stops only once no model left can
+// enter the 10 best). Ingestion: real meshes through the whole pipeline, stage by stage.
+//
+// Usage: bench_server [--models N] [--queries Q] [--recall-queries R] [--db PATH] [--json]
+//                     [--truth bounded|exhaustive] [--no-ingest] [--server-arg ARG]...
+//        bench_server --calibrate [DIR [CACHE]]   (synthetic separation against a real set's)
+// --db keeps the store (made again only when it does not hold N models); with --json the last
+// line is {"models","p50_ms","p99_ms","recall_at_10","startup_s","rss_mib"}.
+#include <tbb/parallel_for.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <string>
 
 #include "bench_support.h"
-#include "index/feature_index.h"
+#include "collection_figures.h"
+#include "index/model_index.h"
+#include "index/prepare_index.h"
 #include "mesh/procedural.h"
 #include "mesh/write_mesh.h"
 #include "pipeline/ingest.h"
 #include "query/similarity_search.h"
-#include "similarity/rotation.h"
-#include "sphere/viewpoint_sphere.h"
+#include "server_process.h"
 #include "store/store.h"
+#include "synthetic_collection.h"
 
 namespace {
 
 using namespace vp;
 using namespace vp::server;
 
-/// A smooth function on the sphere: a sum of Gaussian bumps around random centres.
-struct SphereField {
-  std::vector<Vec3> centres;
-  std::vector<double> weights;
-  double width = 0.5;
-
-  double at(const Vec3& unit) const {
-    double value = 0;
-    for (std::size_t i = 0; i < centres.size(); ++i) {
-      value += weights[i] * std::exp(-squared_norm(unit - centres[i]) / width);
-    }
-    return value;
-  }
+struct Options {
+  std::size_t models = 10000;
+  std::size_t queries = 200;
+  std::size_t recall_queries = 50;
+  std::string db;
+  bool json = false;
+  bool ingest = true;
+  bool calibrate = false;
+  bool exhaustive_truth = false;  ///< --truth exhaustive: register every model (slow) for recall
+  std::vector<std::string> calibration_set;  // DIR [CACHE]
+  std::vector<std::string> server_args;
 };
-
-Vec3 random_unit(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  return normalized(Vec3{normal(random), normal(random), normal(random)});
-}
-
-SphereField random_field(std::mt19937& random, double base) {
-  std::uniform_real_distribution<double> weight(0.2, 1.0);
-  SphereField field;
-  for (int i = 0; i < 5; ++i) {
-    field.centres.push_back(random_unit(random));
-    field.weights.push_back(base * weight(random));
-  }
-  return field;
-}
-
-/// A random pose in SO(3) (the default search registers all of it).
-Matrix3 random_rotation(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  return rotation_from_quaternion(normal(random), normal(random), normal(random), normal(random));
-}
-
-/// A member of a class: the class fields seen through a random rotation, plus noise; every
-/// sphere of the descriptor from one of the class's two fields.
-Descriptor member(const SphereField& a, const SphereField& b, const ViewpointSphere& sphere,
-                  std::mt19937& random, double noise) {
-  const Matrix3 rotation = random_rotation(random);
-  std::normal_distribution<double> jitter(0, noise);
-  Descriptor d;
-  d.settings.viewpoints = sphere.size();
-  for (SphereKind kind : all_sphere_kinds) {
-    const SphereField& field = static_cast<int>(kind) % 2 == 0 ? a : b;
-    std::vector<float> values;
-    for (const Vec3& p : sphere.positions) {
-      values.push_back(
-          static_cast<float>(std::max(0.0, field.at(rotation * normalized(p)) + jitter(random))));
-    }
-    d.set(kind, std::move(values));
-  }
-  return d;
-}
 
 double percentile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
@@ -90,85 +62,251 @@ double percentile(std::vector<double> values, double q) {
   return values[i];
 }
 
-void bench_queries(std::size_t model_count, std::size_t query_count, std::size_t recall_queries) {
-  const int level = 3;
-  const ViewpointSphere sphere = make_viewpoint_sphere(level);
-  const std::size_t classes = std::max<std::size_t>(10, model_count / 20);
-  std::mt19937 random(42);
-  std::vector<std::pair<SphereField, SphereField>> fields;
-  for (std::size_t c = 0; c < classes; ++c) {
-    fields.emplace_back(random_field(random, 1.0), random_field(random, 50.0));
+// Resident memory of a process, MiB, from /proc/PID/status ("VmRSS" or the peak "VmHWM").
+double process_memory_mib(pid_t pid, const char* field) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind(field, 0) == 0) {
+      std::istringstream in(line.substr(std::strlen(field) + 1));
+      double kib = 0;
+      in >> kib;
+      return kib / 1024.0;
+    }
   }
-  const auto dir =
-      std::filesystem::temp_directory_path() /
-      ("viewpoint-bench-" + std::to_string(model_count) + "-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  Store store((dir / "bench.db").string());
-  FeatureIndex index;
-  const SimilaritySettings similarity;
-  const Comparer comparer(level, similarity);
-  const double load_start = bench::now_seconds();
-  for (std::size_t i = 0; i < model_count; ++i) {
-    const auto& [a, b] = fields[i % classes];
-    ModelAnalysis analysis;
-    analysis.mesh.format = "obj";
-    analysis.viewpoints = static_cast<int>(sphere.size());
-    analysis.descriptor = member(a, b, sphere, random, 0.02);
-    analysis.signature = comparer.signature(analysis.descriptor);
-    analysis.features = comparer.features(analysis.signature);
-    char id[17];
-    std::snprintf(id, sizeof id, "%016zx", i);
-    const std::string hash = std::string(id) + "hash";
-    const auto job = store.create_job(id, "synthetic", hash, "obj", {});
-    store.complete_job(job.id,
-                       model_record(id, "class-" + std::to_string(i % classes), hash, 0, analysis),
-                       {}, analysis, comparer.signature_key());
-    index.insert(id, index_features(analysis.features));
-  }
-  const double load_seconds = bench::now_seconds() - load_start;
+  return 0;
+}
 
-  // The same queries for each prefilter size K; exhaustive registration is the ground truth.
-  const SimilaritySearch exhaustive(level, similarity, 1, store, index);
-  std::vector<QueryDescriptor> queries;
-  for (std::size_t q = 0; q < query_count; ++q) {
-    const auto& [a, b] = fields[q % classes];
-    queries.push_back(
-        exhaustive.from_signature(comparer.signature(member(a, b, sphere, random, 0.02))));
+// What the store holds of one synthetic model: the record of every sphere, the signature, the
+// model row and its unstability sphere (no file, thumbnail or per-vertex values: they do not enter
+// start-up or queries).
+ModelAnalysis synthetic_analysis(const bench::SyntheticCollection& collection, std::size_t i,
+                                 const Comparer& comparer) {
+  ModelAnalysis a;
+  a.mesh.format = "obj";
+  a.viewpoints = static_cast<int>(comparer.viewpoint_count());
+  a.width = 640;
+  a.height = 480;
+  a.descriptor = collection.descriptor(i, comparer.compared_kinds());
+  a.signature = comparer.signature(a.descriptor);
+  return a;
+}
+
+// Writes models [0, n) in batches, made in parallel.
+void fill_store(Store& store, const bench::SyntheticCollection& collection, std::size_t n,
+                const Comparer& comparer, bool quiet) {
+  const std::size_t batch = 2048;
+  const double start = bench::now_seconds();
+  for (std::size_t first = 0; first < n; first += batch) {
+    const std::size_t count = std::min(batch, n - first);
+    std::vector<ModelAnalysis> analyses(count);
+    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t j) {
+      analyses[j] = synthetic_analysis(collection, first + j, comparer);
+    });
+    std::vector<NewModel> models;
+    for (std::size_t j = 0; j < count; ++j) {
+      const std::size_t i = first + j;
+      const std::string id = collection.id(i);
+      models.push_back(
+          {model_record(id, collection.label(i) + "/" + std::to_string(i), id, 0, analyses[j]),
+           &analyses[j],
+           {}});
+    }
+    store.insert_models(models, comparer.signature_key());
+    if (!quiet && ::isatty(STDERR_FILENO)) {
+      std::fprintf(stderr, "\rstore: %zu / %zu models", first + count, n);
+    }
   }
-  std::vector<std::set<std::string>> truth;
-  const double exhaustive_start = bench::now_seconds();
+  if (!quiet) {
+    const double seconds = bench::now_seconds() - start;
+    std::fprintf(stderr, "\rstore: %zu synthetic models written in %.0f s (%.0f models/s)\n", n,
+                 seconds, static_cast<double>(n) / seconds);
+  }
+}
+
+void bench_scale(const Options& options) {
+  const SimilaritySettings similarity;
+  const Comparer comparer(3, similarity);
+  const bench::SyntheticCollection collection{bench::SyntheticSettings{}};
+  const std::size_t n = options.models;
+  const bool temporary = options.db.empty();
+  const std::filesystem::path dir =
+      temporary ? std::filesystem::temp_directory_path() /
+                      ("viewpoint-bench-" + std::to_string(n) + "-" + std::to_string(getpid()))
+                : std::filesystem::path(options.db).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+  const std::string db = temporary ? (dir / "bench.db").string() : options.db;
+  const auto precision = std::find(options.server_args.begin(), options.server_args.end(),
+                                   "float32") != options.server_args.end()
+                             ? CoefficientPrecision::float32
+                             : CoefficientPrecision::half;
+
+  // The store, and the same signatures in memory here (as the server will hold them) for the
+  // exact answers recall is measured against.
+  ModelIndex truth_index(comparer, precision);
+  {
+    Store store(db);
+    const std::size_t held = store.model_count();
+    if (held != n) {
+      if (held != 0) {
+        throw Error(ErrorCode::conflict,
+                    db + " holds " + std::to_string(held) + " models, not " + std::to_string(n));
+      }
+      fill_store(store, collection, n, comparer, options.json);
+    }
+    prepare_index(store, truth_index, comparer);
+  }
+  std::uintmax_t stored_bytes = std::filesystem::file_size(db);
+  if (std::filesystem::exists(db + "-wal")) stored_bytes += std::filesystem::file_size(db + "-wal");
+
+  // The real server on that store.
+  std::vector<std::string> args{"--db", db, "--log-level", "warn"};
+  args.insert(args.end(), options.server_args.begin(), options.server_args.end());
+  const std::string log = (dir / "server.log").string();
+  const double started = bench::now_seconds();
+  test::ServerProcess server(args, log);
+  const double startup = bench::now_seconds() - started;
+
+  // Queries: stored models spread over the collection, one at a time; three first to warm up.
+  std::vector<std::string> ids;
+  for (std::size_t q = 0; q < options.queries; ++q) {
+    ids.push_back(collection.id((q * (n / options.queries) + q % 7) % n));
+  }
+  std::vector<std::vector<std::string>> answers;
+  std::vector<double> latencies;
+  for (std::size_t q = 0; q < ids.size() + 3; ++q) {
+    const std::string& id = ids[q < 3 ? q : q - 3];
+    const double t = bench::now_seconds();
+    const auto reply = server.get("/api/models/" + id + "/similar?k=10");
+    const double seconds = bench::now_seconds() - t;
+    if (reply.status != 200) {
+      throw Error(ErrorCode::internal,
+                  "similar answered " + std::to_string(reply.status) + ": " + reply.body);
+    }
+    if (q < 3) continue;
+    latencies.push_back(seconds);
+    std::vector<std::string> found;
+    for (const auto& match : nlohmann::json::parse(reply.body)) {
+      if (match.at("rotation").size() != 9) throw Error(ErrorCode::internal, "bad rotation");
+      found.push_back(match.at("id"));
+    }
+    answers.push_back(std::move(found));
+  }
+  const double rss = process_memory_mib(server.pid(), "VmRSS");
+  const double peak = process_memory_mib(server.pid(), "VmHWM");
+  server.stop();
+
+  // Recall@10 against the exact 10 best: the multi-step search without a budget (it stops only
+  // once the 10th best D is at most every bound left), or every model registered.
+  const SimilaritySearch exact(comparer, SearchBudget{}, truth_index);
+  constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
+  double recall = 0, truth_seconds = 0;
+  const std::size_t recall_queries = std::min(options.recall_queries, ids.size());
+  std::size_t registered = 0;
   for (std::size_t q = 0; q < recall_queries; ++q) {
-    std::set<std::string> ids;
-    for (const auto& m : exhaustive.search(queries[q], 10, true)) ids.insert(m.id);
-    truth.push_back(ids);
+    const double t = bench::now_seconds();
+    SearchReport report;
+    const auto query = exact.stored(ids[q]);
+    const auto truth = options.exhaustive_truth
+                           ? exact.search(*query, 10, true)
+                           : exact.search(*query, 10, SearchBudget{unlimited, unlimited}, &report);
+    truth_seconds += bench::now_seconds() - t;
+    registered += report.registered;
+    std::size_t hits = 0;
+    for (const auto& m : truth) hits += std::count(answers[q].begin(), answers[q].end(), m.id);
+    recall += static_cast<double>(hits) / static_cast<double>(truth.size());
   }
-  const double exhaustive_ms =
-      1000 * (bench::now_seconds() - exhaustive_start) / static_cast<double>(recall_queries);
-  for (const std::size_t candidates : {10, 20, 50}) {
-    const SimilaritySearch search(level, similarity, candidates, store, index);
-    std::vector<double> latencies;
-    double recall_sum = 0;
-    for (std::size_t q = 0; q < query_count; ++q) {
-      const double start = bench::now_seconds();
-      const auto prefiltered = search.search(queries[q], 10, false);
-      latencies.push_back(bench::now_seconds() - start);
-      if (q < recall_queries) {
-        std::size_t hits = 0;
-        for (const auto& m : prefiltered) hits += truth[q].count(m.id);
-        recall_sum += static_cast<double>(hits) / static_cast<double>(truth[q].size());
+  recall /= static_cast<double>(std::max<std::size_t>(recall_queries, 1));
+
+  const double p50 = 1000 * percentile(latencies, 0.5), p99 = 1000 * percentile(latencies, 0.99);
+  if (!options.json) {
+    std::printf(
+        "scale    models=%zu: similar?k=10 over HTTP p50 %.1f ms, p99 %.1f ms (%zu queries); "
+        "recall@10 %.3f (%zu queries, exact answers %.1f s and %zu registrations each); start-up "
+        "%.1f s; server RSS %.0f MiB (peak %.0f MiB); store %.1f GiB\n",
+        n, p50, p99, latencies.size(), recall, recall_queries,
+        truth_seconds / static_cast<double>(std::max<std::size_t>(recall_queries, 1)),
+        registered / std::max<std::size_t>(recall_queries, 1), startup, rss, peak,
+        static_cast<double>(stored_bytes) / (1 << 30));
+  }
+  if (temporary) std::filesystem::remove_all(dir);
+  if (options.json) {
+    std::printf("%s\n", nlohmann::json{{"models", n},
+                                       {"p50_ms", p50},
+                                       {"p99_ms", p99},
+                                       {"recall_at_10", recall},
+                                       {"startup_s", startup},
+                                       {"rss_mib", rss}}
+                            .dump()
+                            .c_str());
+  }
+}
+
+// The synthetic collection's separation (mean D within a class against between classes) next to a
+// real labelled set's, and the deformation that would match it.
+void calibrate(const Options& options) {
+  const ChannelSettings channel;
+  const Comparer comparer(3, SimilaritySettings{});
+  std::optional<bench::Separation> real;
+  std::optional<std::filesystem::path> dir, cache;
+  if (!options.calibration_set.empty()) dir = options.calibration_set[0];
+  if (options.calibration_set.size() > 1) cache = options.calibration_set[1];
+  if (!dir) dir = bench::shared_data("furniture");
+  if (dir) {
+    const bench::LabelledSet set = bench::read_labelled_set(*dir);
+    std::vector<HarmonicSignature> signatures;
+    for (const auto& d : bench::descriptors_of(set, channel, cache)) {
+      signatures.push_back(comparer.signature(d));
+    }
+    const bench::Matrix d = bench::distance_matrix(comparer, signatures);
+    real = bench::separation(d, set.labels);
+    std::printf(
+        "real %s (%zu models): within %.2f, between %.2f, ratio %.3f, nearest %.3f; features' "
+        "bound %.3f of D\n",
+        set.name.c_str(), signatures.size(), real->within, real->between, real->ratio(),
+        real->nearest, bench::feature_bound_share(comparer, signatures, d));
+    for (const std::string& line : bench::band_spectrum(signatures)) {
+      std::printf("  band energy of %s\n", line.c_str());
+    }
+  }
+  // 10 classes of 12, copies off (they are not what a class's spread is about).
+  bench::SyntheticSettings base;
+  if (const char* v = std::getenv("VP_SPREAD")) base.spectrum_spread = std::atof(v);
+  auto measure = [&](double deformation, bool print) {
+    bench::SyntheticSettings s = base;
+    s.deformation = deformation;
+    s.class_size = 12;
+    s.copy_every = 0;
+    const bench::SyntheticCollection collection(s);
+    std::vector<HarmonicSignature> signatures;
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < 120; ++i) {
+      signatures.push_back(comparer.signature(collection.descriptor(i, comparer.compared_kinds())));
+      labels.push_back(collection.label(i));
+    }
+    const bench::Matrix d = bench::distance_matrix(comparer, signatures);
+    const bench::Separation apart = bench::separation(d, labels);
+    std::printf(
+        "synthetic deformation %.3f: within %.2f, between %.2f, ratio %.3f, nearest %.3f; "
+        "features' bound %.3f of D\n",
+        deformation, apart.within, apart.between, apart.ratio(), apart.nearest,
+        bench::feature_bound_share(comparer, signatures, d));
+    if (print) {
+      for (const std::string& line : bench::band_spectrum(signatures)) {
+        std::printf("  band energy of %s\n", line.c_str());
       }
     }
-    std::printf("queries  models=%zu K=%zu: p50=%.1f ms p99=%.1f ms recall@10=%.3f (%zu queries)\n",
-                model_count, candidates, 1000 * percentile(latencies, 0.5),
-                1000 * percentile(latencies, 0.99),
-                recall_sum / static_cast<double>(recall_queries), recall_queries);
+    return apart.ratio();
+  };
+  measure(base.deformation, true);
+  if (!real) return;
+  // The ratio grows with the deformation: bisect for the real one.
+  double low = 0.05, high = 3.0;
+  for (int step = 0; step < 7; ++step) {
+    const double middle = 0.5 * (low + high);
+    (measure(middle, false) < real->ratio() ? low : high) = middle;
   }
-  std::printf(
-      "queries  models=%zu classes=%zu: exhaustive %.0f ms per query; store load %.1f s (%.0f "
-      "models/s)\n",
-      model_count, classes, exhaustive_ms, load_seconds,
-      static_cast<double>(model_count) / load_seconds);
-  std::filesystem::remove_all(dir);
+  std::printf("deformation matching %s: %.3f\n", dir->filename().c_str(), 0.5 * (low + high));
 }
 
 void bench_ingestion(const char* label, const IngestSettings& settings) {
@@ -202,18 +340,69 @@ void bench_ingestion(const char* label, const IngestSettings& settings) {
               files.size(), triangles, seconds, static_cast<double>(files.size()) / seconds);
 }
 
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw Error(ErrorCode::invalid_argument, a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--models") {
+      o.models = std::stoul(next());
+    } else if (a == "--queries") {
+      o.queries = std::stoul(next());
+    } else if (a == "--recall-queries") {
+      o.recall_queries = std::stoul(next());
+    } else if (a == "--db") {
+      o.db = next();
+    } else if (a == "--json") {
+      o.json = true;
+    } else if (a == "--truth") {
+      const std::string truth = next();
+      if (truth != "exhaustive" && truth != "bounded") {
+        throw Error(ErrorCode::invalid_argument, "--truth must be exhaustive or bounded");
+      }
+      o.exhaustive_truth = truth == "exhaustive";
+    } else if (a == "--no-ingest") {
+      o.ingest = false;
+    } else if (a == "--server-arg") {
+      o.server_args.push_back(next());
+    } else if (a == "--calibrate") {
+      o.calibrate = true;
+      while (i + 1 < argc && argv[i + 1][0] != '-') o.calibration_set.push_back(argv[++i]);
+    } else {
+      throw Error(ErrorCode::invalid_argument, "unknown option " + a);
+    }
+  }
+  if (o.models == 0 || o.queries == 0) {
+    throw Error(ErrorCode::invalid_argument, "--models and --queries must be at least 1");
+  }
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
-  bench_queries(1000, quick ? 20 : 50, quick ? 5 : 10);
-  if (!quick) bench_queries(10000, 50, 5);
-  IngestSettings small;
-  small.channel.viewpoints = 162;
-  small.channel.visibility.width = 160;
-  small.channel.visibility.height = 120;
-  bench_ingestion("162 viewpoints 160x120", small);
-  if (!quick) bench_ingestion("642 viewpoints 640x480 (defaults)", IngestSettings{});
+  try {
+    const Options options = parse(argc, argv);
+    if (options.calibrate) {
+      calibrate(options);
+      return 0;
+    }
+    if (options.ingest && !options.json) {
+      IngestSettings small;
+      small.channel.viewpoints = 162;
+      small.channel.visibility.width = 160;
+      small.channel.visibility.height = 120;
+      bench_ingestion("162 viewpoints 160x120", small);
+      bench_ingestion("642 viewpoints 640x480 (defaults)", IngestSettings{});
+    }
+    bench_scale(options);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_server: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

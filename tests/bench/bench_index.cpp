@@ -1,0 +1,323 @@
+// The in-memory index on real labelled shapes (../shared/data/furniture and any other set given):
+// what half-precision coefficients do to retrieval scores (NN, FT, ST, E, DCG, against float32);
+// how tight the prefilter's two lower bounds are (the features' band norms, the low-band bound),
+// what recall@10 against exhaustive registration registering K models in the order of each reaches
+// and how many registrations its exact stopping rule needs; the server's own search at its default
+// budget against exhaustive registration; and how far apart same-class descriptors are (what
+// bench_server's synthetic descriptors are made to match). Usage: bench_index [--weights W]
+// [DIR [CACHE]]... (DIR holds labels.tsv, relpath and class columns; descriptors at the defaults,
+// cached in the descriptor cache file CACHE when given).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <array>
+#include <limits>
+#include "bench_support.h"
+#include "collection_figures.h"
+#include "index/model_index.h"
+#include "query/best_matches.h"
+#include "query/low_band_bound.h"
+#include "query/similarity_search.h"
+#include "similarity/dissimilarity.h"
+#include "similarity/retrieval_metrics.h"
+#include "similarity/sphere_weights.h"
+#include "synthetic_collection.h"
+
+namespace {
+
+using namespace vp;
+using bench::Matrix;
+
+double feature_distance(const std::vector<float>& a, const std::vector<float>& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
+  return std::sqrt(sum);
+}
+
+void print_scores(const char* what, const RetrievalScores& s) {
+  std::printf("  %-22s NN %5.1f  FT %5.1f  ST %5.1f  E %5.1f  DCG %5.1f\n", what,
+              100 * s.nearest_neighbor, 100 * s.first_tier, 100 * s.second_tier, 100 * s.e_measure,
+              100 * s.dcg);
+}
+
+double largest_score_change(const RetrievalScores& a, const RetrievalScores& b) {
+  return 100 *
+         std::max({std::abs(a.nearest_neighbor - b.nearest_neighbor),
+                   std::abs(a.first_tier - b.first_tier), std::abs(a.second_tier - b.second_tier),
+                   std::abs(a.e_measure - b.e_measure), std::abs(a.dcg - b.dcg)});
+}
+
+// Every model queries the whole set (itself included, as a stored model queries the server).
+void prefilter_figures(const Matrix& d, const Matrix& bound, std::size_t k) {
+  const std::size_t m = d.size();
+  std::vector<std::size_t> budgets{10, 20, 30, 50, 100};
+  std::vector<double> recall(budgets.size(), 0.0);
+  std::vector<double> needed;
+  for (std::size_t q = 0; q < m; ++q) {
+    std::vector<std::size_t> truth(m);
+    std::iota(truth.begin(), truth.end(), 0);
+    std::sort(truth.begin(), truth.end(), [&](std::size_t a, std::size_t b) {
+      return d[q][a] != d[q][b] ? d[q][a] < d[q][b] : a < b;
+    });
+    truth.resize(std::min(k, m));
+    std::vector<std::size_t> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return bound[q][a] != bound[q][b] ? bound[q][a] < bound[q][b] : a < b;
+    });
+    for (std::size_t b = 0; b < budgets.size(); ++b) {
+      std::vector<std::size_t> taken(order.begin(),
+                                     order.begin() + std::min(m, std::max(budgets[b], k)));
+      std::sort(taken.begin(), taken.end(), [&](std::size_t x, std::size_t y) {
+        return d[q][x] != d[q][y] ? d[q][x] < d[q][y] : x < y;
+      });
+      taken.resize(std::min(k, taken.size()));
+      std::size_t hits = 0;
+      for (std::size_t t : taken) hits += std::count(truth.begin(), truth.end(), t);
+      recall[b] += double(hits) / double(truth.size());
+    }
+    // The exact rule: register in bound order until the k-th best D is at most the next bound.
+    server::BestMatches<std::size_t> top(k);
+    std::size_t registered = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (top.proves_exact(bound[q][order[i]])) break;
+      top.offer(order[i], d[q][order[i]]);
+      ++registered;
+    }
+    needed.push_back(double(registered));
+  }
+  std::printf("    registering K in its order, recall@%zu at K =", k);
+  for (std::size_t budget : budgets) std::printf(" %zu", budget);
+  std::printf(":");
+  for (double r : recall) std::printf(" %.3f", r / double(m));
+  std::sort(needed.begin(), needed.end());
+  std::printf(
+      "\n    its exact stopping rule registers per query median %.0f, p90 %.0f, max %.0f (of "
+      "%zu)\n",
+      needed[needed.size() / 2], needed[needed.size() * 9 / 10], needed.back(), m);
+}
+
+// A bound's figures over every ordered pair: how often it exceeds D, and its mean share of D.
+void bound_figures(const char* what, const Matrix& d, const Matrix& bound) {
+  std::size_t above = 0, pairs = 0;
+  double share = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      if (i == j) continue;
+      ++pairs;
+      if (bound[i][j] > d[i][j] * (1 + 1e-4) + 1e-6) ++above;
+      share += d[i][j] > 0 ? bound[i][j] / d[i][j] : 1.0;
+    }
+  }
+  std::printf("  %s: %.3f of D on average, above D in %zu of %zu pairs\n", what,
+              share / static_cast<double>(pairs), above, pairs);
+}
+
+// The server's own search (ModelIndex in binary16, SimilaritySearch at its default budget) with
+// every model as a query against exhaustive registration of the same index.
+void server_search_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                           std::size_t k) {
+  server::ModelIndex index(comparer, server::CoefficientPrecision::half);
+  std::vector<server::IndexedModel> models;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    models.push_back({std::to_string(i), std::to_string(i), full[i]});
+  }
+  index.insert(std::move(models));
+  const server::SearchBudget budget;
+  const server::SimilaritySearch search(comparer, budget, index);
+  double recall = 0, registered = 0, bounded = 0, exact = 0;
+  for (std::size_t q = 0; q < full.size(); ++q) {
+    const auto query = search.stored(std::to_string(q));
+    const auto truth = search.search(*query, k, true);
+    server::SearchReport report;
+    const auto found = search.search(*query, k, budget, &report);
+    std::size_t hits = 0;
+    for (const auto& m : found) {
+      for (const auto& t : truth) hits += m.id == t.id;
+    }
+    recall += static_cast<double>(hits) / static_cast<double>(truth.size());
+    registered += static_cast<double>(report.registered);
+    bounded += static_cast<double>(report.bounded);
+    exact += report.exact;
+  }
+  const double n = static_cast<double>(full.size());
+  std::printf(
+      "  server search (K=%zu registrations, M=%zu bounds): recall@%zu %.3f against exhaustive; "
+      "per query %.1f registered, %.1f bounded; proven exact %.0f %%\n",
+      budget.candidates, budget.bounds, k, recall / n, registered / n, bounded / n,
+      100 * exact / n);
+}
+
+// The features' order at scale: for each query, the share of the exact 10 best (the multi-step
+// search without a budget) among the first M models by features (what the search bounds next).
+void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                       std::size_t queries) {
+  server::ModelIndex index(comparer, server::CoefficientPrecision::float32);
+  std::vector<server::IndexedModel> models;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    models.push_back({std::to_string(i), std::to_string(i), full[i]});
+  }
+  index.insert(std::move(models));
+  const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
+  std::vector<std::vector<float>> features;
+  for (const auto& s : full) features.push_back(comparer.features(s));
+  std::vector<std::size_t> tops;
+  for (std::size_t m = 100; m < full.size(); m *= 3) tops.push_back(m);
+  std::vector<double> by_features(tops.size(), 0.0);
+  constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
+  for (std::size_t q = 0; q < queries; ++q) {
+    const std::size_t at = (q * 7919) % full.size();
+    const auto query = search.stored(std::to_string(at));
+    const auto truth = search.search(*query, 10, server::SearchBudget{unlimited, unlimited});
+    std::vector<double> df(full.size());
+    for (std::size_t i = 0; i < full.size(); ++i)
+      df[i] = feature_distance(features[at], features[i]);
+    auto share = [&](const std::vector<double>& order_by, std::vector<double>& out) {
+      for (std::size_t t = 0; t < tops.size(); ++t) {
+        std::vector<double> sorted = order_by;
+        const std::size_t m = std::min(tops[t], sorted.size());
+        std::nth_element(sorted.begin(), sorted.begin() + (m - 1), sorted.end());
+        const double cut = sorted[m - 1];
+        std::size_t hits = 0;
+        for (const auto& match : truth) hits += order_by[std::stoul(match.id)] <= cut;
+        out[t] += static_cast<double>(hits) / static_cast<double>(truth.size());
+      }
+    };
+    share(df, by_features);
+  }
+  std::printf("synthetic, %zu models: the exact 10 best among the first M by features:",
+              full.size());
+  for (std::size_t t = 0; t < tops.size(); ++t) {
+    std::printf(" M=%zu %.3f", tops[t], by_features[t] / double(queries));
+  }
+  std::printf(" (%zu queries)\n", queries);
+}
+
+void bench_set(const std::string& name, const std::vector<Descriptor>& descriptors,
+               const std::vector<std::string>& labels, const Comparer& comparer) {
+  struct {
+    const std::vector<std::string>& labels;
+  } set{labels};
+  std::printf("%s: %zu models; comparer %s\n", name.c_str(), descriptors.size(),
+              comparer.signature_key().c_str());
+  const server::ModelIndex compact(comparer, server::CoefficientPrecision::half);
+  std::vector<HarmonicSignature> full, half;
+  std::vector<std::vector<float>> features;
+  for (const auto& d : descriptors) {
+    full.push_back(comparer.signature(d));
+    half.push_back(compact.as_held(full.back()));
+    features.push_back(comparer.features(full.back()));
+  }
+  for (const std::string& line : bench::band_spectrum(full)) {
+    std::printf("  band energy of %s\n", line.c_str());
+  }
+
+  // Half precision against float32: retrieval scores and distances.
+  double ms = 0;
+  const Matrix d = bench::distance_matrix(comparer, full, &ms);
+  const Matrix d_half = bench::distance_matrix(comparer, half);
+  const RetrievalScores s_full = retrieval_scores(d, set.labels);
+  const RetrievalScores s_half = retrieval_scores(d_half, set.labels);
+  std::printf("  registration %.2f ms CPU per pair\n", ms);
+  print_scores("float32 coefficients", s_full);
+  print_scores("half coefficients", s_half);
+  double worst_relative = 0;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      if (d[i][j] > 0) {
+        worst_relative = std::max(worst_relative, std::abs(d_half[i][j] / d[i][j] - 1));
+      }
+    }
+  }
+  std::printf(
+      "  half against float32: largest score change %.2f points, largest relative D change "
+      "%.2e\n",
+      largest_score_change(s_full, s_half), worst_relative);
+
+  // The two bounds: the features' (band norms) and the low-band bound, over every pair.
+  const server::LowBandBound low_band(comparer);
+  Matrix by_features(d.size(), std::vector<double>(d.size(), 0.0)), by_low_bands = by_features;
+  const double cpu = bench::process_cpu_seconds();
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t j = 0; j < d.size(); ++j) by_low_bands[i][j] = low_band(full[i], full[j]);
+  }
+  const double low_ms =
+      1000 * (bench::process_cpu_seconds() - cpu) / static_cast<double>(d.size() * d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      by_features[i][j] = feature_distance(features[i], features[j]);
+    }
+  }
+  bound_figures("features' bound (band norms)", d, by_features);
+  prefilter_figures(d, by_features, 10);
+  char what[96];
+  std::snprintf(what, sizeof what, "low-band bound (bands 0..%d, %.3f ms per pair)",
+                low_band.low_band(), low_ms);
+  bound_figures(what, d, by_low_bands);
+  prefilter_figures(d, by_low_bands, 10);
+  server_search_figures(comparer, full, 10);
+  const bench::Separation apart = bench::separation(d, set.labels);
+  std::printf(
+      "  separation: mean D within a class %.2f, between classes %.2f (ratio %.3f); nearest "
+      "same-class D / nearest other-class D, median %.3f\n",
+      apart.within, apart.between, apart.ratio(), apart.nearest);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  std::vector<std::pair<std::filesystem::path, std::optional<std::filesystem::path>>> sets;
+  SimilaritySettings similarity;
+  std::size_t synthetic = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--synthetic" && i + 1 < argc) {
+      synthetic = std::stoul(argv[++i]);
+      continue;
+    }
+    if (std::string(argv[i]) == "--weights" && i + 1 < argc) {
+      similarity.weights = parse_sphere_weights(argv[++i]);
+      continue;
+    }
+    std::optional<std::filesystem::path> cache;
+    if (i + 1 < argc && !std::filesystem::is_directory(argv[i + 1])) cache = argv[i + 1];
+    sets.emplace_back(argv[i], cache);
+    if (cache) ++i;
+  }
+  if (sets.empty() && synthetic == 0) {
+    const auto furniture = bench::shared_data("furniture");
+    if (!furniture) {
+      std::printf("bench_index: ../shared/data/furniture absent, skipped\n");
+      return 0;
+    }
+    sets.emplace_back(*furniture, std::nullopt);
+  }
+  const ChannelSettings channel;
+  const Comparer comparer(level_for_viewpoint_count(channel.viewpoints), similarity);
+  if (synthetic > 0) {
+    const bench::SyntheticCollection collection{bench::SyntheticSettings{}};
+    std::vector<Descriptor> descriptors;
+    std::vector<std::string> labels;
+    for (std::size_t i = 0; i < synthetic; ++i) {
+      descriptors.push_back(collection.descriptor(i, comparer.compared_kinds()));
+      labels.push_back(collection.label(i));
+    }
+    if (synthetic > 1000) {
+      std::vector<HarmonicSignature> signatures;
+      for (const auto& d : descriptors) signatures.push_back(comparer.signature(d));
+      candidate_figures(comparer, signatures, 40);
+    } else {
+      bench_set("synthetic", descriptors, labels, comparer);
+    }
+  }
+  for (const auto& [dir, cache] : sets) {
+    const bench::LabelledSet set = bench::read_labelled_set(dir);
+    bench_set(set.name, bench::descriptors_of(set, channel, cache), set.labels, comparer);
+  }
+  return 0;
+}

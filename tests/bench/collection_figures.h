@@ -1,0 +1,51 @@
+#pragma once
+// Figures of a labelled collection of signatures, shared by bench_index (real shapes) and
+// bench_server (synthetic ones made to match them): every pair's D, how far apart same-class
+// models are against other classes, and how much energy each harmonic band holds.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "similarity/dissimilarity.h"
+
+namespace vp::bench {
+
+/// A labelled set as `labels.tsv` lists it (a header, then relpath TAB class TAB ...).
+struct LabelledSet {
+  std::string name;
+  std::vector<std::filesystem::path> paths;
+  std::vector<std::string> labels;
+};
+LabelledSet read_labelled_set(const std::filesystem::path& dir);
+
+/// Every model's descriptor at `settings`, from the descriptor cache file when given (computed
+/// and added to it otherwise).
+std::vector<Descriptor> descriptors_of(const LabelledSet& set, const ChannelSettings& settings,
+                                       const std::optional<std::filesystem::path>& cache);
+
+using Matrix = std::vector<std::vector<double>>;
+
+/// D of every pair (the comparison is symmetric by construction), on all cores; `ms_per_pair`
+/// receives the CPU milliseconds per pair when given.
+Matrix distance_matrix(const Comparer& comparer, const std::vector<HarmonicSignature>& signatures,
+                       double* ms_per_pair = nullptr);
+
+struct Separation {
+  double within = 0;   ///< mean D between models of one class
+  double between = 0;  ///< mean D between models of different classes
+  double nearest = 0;  ///< median over models of (nearest same-class D / nearest other-class D)
+  double ratio() const { return within / between; }
+};
+
+Separation separation(const Matrix& d, const std::vector<std::string>& labels);
+
+/// The mean over pairs of the prefilter features' lower bound of D against D (the features' own
+/// ordering power: how much of D the band norms account for).
+double feature_bound_share(const Comparer& comparer,
+                           const std::vector<HarmonicSignature>& signatures, const Matrix& d);
+
+/// The mean share of each band 0..L in each sphere's energy, "vmi 0.000 0.069 ..." per sphere.
+std::vector<std::string> band_spectrum(const std::vector<HarmonicSignature>& signatures);
+
+}  // namespace vp::bench
