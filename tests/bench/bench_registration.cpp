@@ -110,8 +110,9 @@ void check_exactness(const Comparer& comparer, const std::vector<Descriptor>& d,
     }
   }
   std::printf(
-      "SO(3) search vs brute force (grid %d x %d x %d + Newton from 32 maxima), %s: exact minimum "
-      "in %zu of %zu pairs (%.1f %%), worst excess %.2e\n",
+      "SO(3) search vs brute force (all bands on a %d x %d x %d grid + Newton from its 32 best "
+      "maxima), %s: exact minimum (D within 1e-6) in %zu of %zu pairs (%.1f %%), worst excess "
+      "%.2e\n",
       comparer.bands() * 4 + 4, comparer.bands() * 2 + 2, comparer.bands() * 4 + 4, what, exact,
       pairs, 100.0 * static_cast<double>(exact) / static_cast<double>(pairs), worst);
 }
@@ -132,6 +133,7 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
   std::mt19937 rng(11);
   std::vector<double> errors;
   std::vector<double> worst_ratio(comparer.compared_kinds().size() + 1, 0.0);
+  std::vector<Descriptor> all;  // every original, other and copy: real pairs for exactness
   std::size_t tried = 0;
   for (const auto& k : kinds) {
     const auto path = bench::shared_data(k.mesh), other_path = bench::shared_data(k.same_kind);
@@ -141,12 +143,15 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
     const Descriptor other =
         compute_descriptor(normalize_to_unit_sphere(load(*other_path)), channel);
     const Dissimilarity apart = comparer.compare(original, other);
+    all.push_back(original);
+    all.push_back(other);
     double copy_d = 0;
     for (int t = 0; t < 3; ++t) {
       const Matrix3 r = random_rotation(rng);
       const Descriptor copy =
           compute_descriptor(normalize_to_unit_sphere(rotated(mesh, r)), channel);
       const Dissimilarity same = comparer.compare(original, copy);
+      all.push_back(copy);
       errors.push_back(rotation_angle_between(same.rotation, transpose(r)));
       for (std::size_t s = 0; s < same.spheres.size(); ++s) {
         worst_ratio[s] =
@@ -173,6 +178,7 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
     std::printf(" %s %.3f", sphere_name(comparer.compared_kinds()[s]), worst_ratio[s]);
   }
   std::printf(" combined %.3f\n", worst_ratio.back());
+  check_exactness(comparer, all, "real meshes and their rotated copies");
 }
 
 }  // namespace
@@ -210,9 +216,9 @@ int main() {
   SimilaritySettings mirrored = defaults;
   mirrored.registration.mirror = true;
   cases.push_back({"SO(3) default with --mirror", mirrored});
-  SimilaritySettings each = defaults;
-  each.shared_rotation = false;
-  cases.push_back({"SO(3) default, each sphere its own rotation", each});
+  SimilaritySettings shared = defaults;
+  shared.shared_rotation = true;
+  cases.push_back({"SO(3) default spheres, one shared rotation", shared});
   for (const auto& c : cases) {
     start = bench::now_seconds();
     const Comparer comparer(3, c.settings);

@@ -513,12 +513,17 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
       `turned ${turned_overlap.toFixed(3)} against as stored ${stored_overlap.toFixed(3)}`);
     await page.check('#compare-turn');
     // One panel set per sphere the server compares; the difference's size is that sphere's distance.
-    assert.deepEqual(await page.locator('#compare-sphere option').evaluateAll((o) => o.map((x) => x.value)), Object.keys(comparison.spheres).sort((a, b) => (a === 'vmi' ? -1 : b === 'vmi' ? 1 : a.localeCompare(b))));
+    assert.deepEqual(await page.locator('#compare-sphere option').evaluateAll((o) => o.map((x) => x.value)), Object.keys(comparison.spheres).sort((a, b) => {
+      const w = (n) => comparison.spheres[n].weight;
+      const known = (n) => ['vmi', 'saliency'].indexOf(n) >>> 0;  // others after both
+      return w(b) - w(a) || known(a) - known(b) || a.localeCompare(b);
+    }));
     for (const panel of ['query', 'match', 'difference']) {
       assert.equal(await page.locator(`#sphere-plots [data-panel="${panel}"] .sphere-dot`).count(), comparison.viewpoints.length);
     }
     // The page gives the difference's size and the registration's D_VMI (the same number when
     // the registration compares these samples by this rotation, as the thesis grid does).
+    await page.selectOption('#compare-sphere', 'vmi');
     const difference = comparison.spheres.vmi.difference;
     const size = Math.sqrt(difference.reduce((s, v) => s + v * v, 0));
     const sentence = await page.locator('#difference-size').innerText();

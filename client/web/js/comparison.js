@@ -1,11 +1,14 @@
 // Reading a "why similar" answer (GET /api/models/{id}/compare/{other}): which spheres it holds,
 // where the aligned spheres differ most, and the size of a difference. Pure functions.
 
-/// The spheres of a comparison in a stable order: the known ones first, then any others by name.
+/// The spheres of a comparison in a stable order: those the distance weighs, heaviest first, then
+/// the thesis's two (VMI, saliency), then any others by name.
 export function sphere_names(comparison) {
-  const names = Object.keys(comparison.spheres || {});
+  const spheres = comparison.spheres || {};
   const known = ['vmi', 'saliency'];
-  return [...known.filter((n) => names.includes(n)), ...names.filter((n) => !known.includes(n)).sort()];
+  const rank = (n) => (known.includes(n) ? known.indexOf(n) : known.length);
+  return Object.keys(spheres).sort((a, b) =>
+    (spheres[b].weight || 0) - (spheres[a].weight || 0) || rank(a) - rank(b) || a.localeCompare(b));
 }
 
 /// The viewpoints where two aligned spheres differ most: [{index, difference}], largest first.

@@ -87,7 +87,8 @@ export const MEASURES = {
     better: LOWER_IS_BETTER,
     better_words: 'lower is more similar',
     explain: 'How different two models’ viewpoint spheres are after turning one onto the other as well as possible: ' +
-      'a weighted sum of D_VMI and D_saliency. 0 means the same shape. (Thesis eq. 7.3.)',
+      'a weighted sum of the distances of the descriptor’s spheres, each turned on its own (by default VKL, ' +
+      'projected area, VE and unstability; the thesis used VMI and saliency). 0 means the same shape. (Thesis eq. 7.3.)',
   },
   d_vmi: {
     name: 'VMI sphere distance',

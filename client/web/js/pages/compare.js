@@ -109,8 +109,10 @@ export function show_compare(query_id, match_id) {
         distance_key(name), { map: diverging, title: `Query − turned match, ${MEASURES[name] ? MEASURES[name].symbol : name}`,
           sense: 'white: the same · red: the query’s is higher · blue: the match’s is higher' }));
     const total = norm(s.difference);
-    const reported = comparison[distance_key(name)];
-    const symbol = MEASURES[distance_key(name)] ? MEASURES[distance_key(name)].symbol : distance_key(name);
+    // The sphere's own registered distance (older servers gave only d_vmi and d_saliency).
+    const reported = Number.isFinite(s.d) ? s.d : comparison[distance_key(name)];
+    const symbol = MEASURES[distance_key(name)] ? MEASURES[distance_key(name)].symbol
+      : `D_${MEASURES[name] ? MEASURES[name].symbol : name}`;
     // The distance is this difference's size when the sphere was registered by the rotation shown.
     let relation = '';
     if (Number.isFinite(reported) && Math.abs(total - reported) <= 1e-3 * Math.max(reported, 1e-9)) {
