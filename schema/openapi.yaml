@@ -7,8 +7,9 @@ info:
     url: https://opensource.org/licenses/MIT
   description: >-
     Shape retrieval by the viewpoint channel. Uploads are analyzed by a worker pool; stored models are
-    compared by spherical registration of their VMI and saliency spheres, with a FLANN prefilter over
-    rotation-invariant features. Errors are {"error":{"code","message"}}. With an API key configured,
+    compared by spherical registration over all of SO(3) of named spheres of their viewpoint channel
+    (by default VKL, projected area, VE and unstability, each on its own rotation; VMI and saliency
+    reported), with an in-memory index and a prefilter over rotation-invariant features. Errors are {"error":{"code","message"}}. With an API key configured,
     writes (upload, change, delete) need "Authorization: Bearer KEY" (reads too with --protect-reads, which
     is why reads declare the key as optional); the scheme is case-insensitive, a repeated
     Authorization header is a 400. The key and an announced Content-Length are checked on the
@@ -78,7 +79,7 @@ components:
       description: >-
         row-major 3x3 matrix R that turns the match onto the query: the match's sphere rotated by R has
         the value g(R^T x) at direction x, and R applied to the match's normalized mesh aligns it with
-        the query's (the registration of the VMI spheres)
+        the query's (the rotation of the heaviest weighted sphere; each sphere has its own)
       minItems: 9
       maxItems: 9
       items:
@@ -212,10 +213,12 @@ components:
             all of SO(3); D(a, b) = D(b, a)
         d_vmi:
           type: number
-          description: L2 distance of the VMI spheres at the registration's rotation, eq. (7.1)
+          description: >-
+            L2 distance of the VMI spheres (7.1), at their own rotation when weighted, else at the
+            rotation reported
         d_saliency:
           type: number
-          description: L2 distance of the saliency spheres at the registration's rotation, eq. (7.2)
+          description: L2 distance of the saliency spheres (7.2), the same way
         rotation:
           $ref: "#/components/schemas/Rotation"
     Matches:
@@ -759,12 +762,13 @@ paths:
         - bearer: []
       summary: why two models are (dis)similar - the registration of the match {other} onto the query {id}
       description: >-
-        The distances and rotation of /similar for this pair, the viewpoint directions, and for each sphere
-        of the stored descriptor (vmi, saliency; more named spheres may come) the query's values, the
-        match's values turned by the rotation onto the query's viewpoints (match_aligned[i] = the match's
-        value at R^T v_i, by the server's interpolation) and their difference, all on the scale
-        registration compares them (the server's normalization). The L2 norm of a difference is that
-        sphere's registered distance when the sphere was registered by this rotation.
+        The distances and rotation of /similar for this pair, the viewpoint directions, and for each
+        weighted sphere and VMI and saliency (vmi, saliency, area, ve, hm, vkl, unstability) the query's
+        values, the match's values turned by that sphere's rotation onto the query's viewpoints
+        (match_aligned[i] = the match's value at R^T v_i, by barycentric interpolation) and their
+        difference, all on the scale registration compares them (the server's normalization), with the
+        sphere's registered distance d and its weight in D. The L2 norm of a difference approximates d
+        (registration compares the spheres' harmonic expansions).
       responses:
         "200":
           description: the comparison
@@ -823,6 +827,12 @@ paths:
                           type: array
                           items:
                             type: number
+                        d:
+                          type: number
+                          description: the sphere's registered distance
+                        weight:
+                          type: number
+                          description: its weight in the combined D (0 for a sphere only reported)
         "404":
           $ref: "#/components/responses/Error"
         "409":

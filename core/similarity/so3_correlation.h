@@ -53,8 +53,8 @@ class CrossPower {
 
 struct So3SearchSettings {
   int coarse_band = 8;          ///< bands of the coarse grid
-  int coarse_angle_steps = 28;  ///< alpha and gamma steps of the coarse grid over [0, 2 pi)
-  int coarse_beta_steps = 14;   ///< beta steps over (0, pi)
+  int coarse_angle_steps = 40;  ///< alpha and gamma steps of the coarse grid over [0, 2 pi)
+  int coarse_beta_steps = 20;   ///< beta steps over (0, pi)
   std::size_t peaks = 8;        ///< local maxima of the coarse grid screened (one evaluation each)
   std::size_t finished = 3;     ///< of those, the most promising refined by Newton's method
 };

@@ -4,6 +4,7 @@
 // its brute-force reference; a naive grid search against the planned one; real meshes turned by
 // random rotations and rendered again (rotation error, and the copy's distance against another
 // shape of the same kind, per sphere); and `viewpoint map` of 16 models end to end.
+// `bench_registration real` runs the real meshes alone.
 #include <unistd.h>
 
 #include <algorithm>
@@ -126,8 +127,8 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
   } kinds[] = {{"classic/cow.obj", "classic/horse_from_zip.ply"},
                {"classic/pig.stl", "classic/cow.obj"},
                {"classic/horse_from_zip.ply", "classic/pig.stl"},
-               {"classic/bunny.ply", "classic/stanford-bunny.obj"},
-               {"classic/teapot.obj", "classic/teapot_npm.obj"},
+               {"classic/igea.ply", "classic/nefertiti.obj"},
+               {"classic/Laurana50k.ply", "classic/igea.ply"},
                {"classic/armadillo.off", "classic/buddha.obj"}};
   auto load = [](const std::filesystem::path& p) { return load_mesh_file(p, LoadOptions{}).mesh; };
   std::mt19937 rng(11);
@@ -146,6 +147,7 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
     all.push_back(original);
     all.push_back(other);
     double copy_d = 0;
+    std::vector<double> ratio(apart.spheres.size(), 0.0);
     for (int t = 0; t < 3; ++t) {
       const Matrix3 r = random_rotation(rng);
       const Descriptor copy =
@@ -154,15 +156,19 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
       all.push_back(copy);
       errors.push_back(rotation_angle_between(same.rotation, transpose(r)));
       for (std::size_t s = 0; s < same.spheres.size(); ++s) {
-        worst_ratio[s] =
-            std::max(worst_ratio[s], same.spheres[s].distance / apart.spheres[s].distance);
+        ratio[s] = std::max(ratio[s], same.spheres[s].distance / apart.spheres[s].distance);
+        worst_ratio[s] = std::max(worst_ratio[s], ratio[s]);
       }
       worst_ratio.back() = std::max(worst_ratio.back(), same.d / apart.d);
       copy_d = std::max(copy_d, same.d);
       ++tried;
     }
-    std::printf("  %-28s vs %-28s D %.3f; its rotated copies D <= %.3f\n", k.mesh, k.same_kind,
-                apart.d, copy_d);
+    std::printf("  %-26s vs %-26s D %.3f; its rotated copies D <= %.3f; per sphere", k.mesh,
+                k.same_kind, apart.d, copy_d);
+    for (std::size_t s = 0; s < ratio.size(); ++s) {
+      std::printf(" %s %.3f", sphere_name(apart.spheres[s].kind), ratio[s]);
+    }
+    std::printf("\n");
   }
   if (errors.empty()) {
     std::printf("real meshes: ../shared/data absent, skipped\n");
@@ -183,8 +189,12 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
+  if (argc > 1 && std::string(argv[1]) == "real") {  // the real meshes' rotations alone
+    real_rotations(Comparer(3, SimilaritySettings{}), ChannelSettings{});
+    return 0;
+  }
   // Descriptors of the 16 family models at the thesis's settings.
   const ChannelSettings channel;  // 642 viewpoints, 640x480
   const auto models = make_shape_families(4, 1);
