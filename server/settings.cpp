@@ -7,8 +7,7 @@
 #include <string_view>
 
 #include "common/error.h"
-#include "similarity/sphere_weights.h"
-#include "sphere/viewpoint_sphere.h"
+#include "pipeline/settings_vocabulary.h"
 
 #ifndef VP_DEFAULT_WEB_ROOT
 #define VP_DEFAULT_WEB_ROOT "client/web"
@@ -28,14 +27,6 @@ long long integer(const std::string& flag, const std::string& value, long long m
   if (result < min || result > max) {
     bad(flag, value, "out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   }
-  return result;
-}
-
-double number(const std::string& flag, const std::string& value, double min, double max) {
-  char* end = nullptr;
-  const double result = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') bad(flag, value, "not a number");
-  if (!(result >= min && result <= max)) bad(flag, value, "out of range");
   return result;
 }
 
@@ -132,31 +123,6 @@ std::vector<Option> options() {
        [](S& s, V v) {
          s.http.idle_timeout = std::chrono::seconds(integer("--idle-timeout", v, 1, 86400));
        }},
-      {"--max-triangles", "VIEWPOINT_MAX_TRIANGLES", true,
-       "largest mesh accepted (default 5000000)",
-       [](S& s, V v) {
-         s.service.ingest.load.max_triangles =
-             static_cast<std::size_t>(integer("--max-triangles", v, 1, 1ll << 32));
-       }},
-      {"--viewpoints", nullptr, true, "viewpoints per model: 12, 42, 162, 642 (default) or 2562",
-       [](S& s, V v) {
-         const auto count = integer("--viewpoints", v, 12, 2562);
-         try {
-           level_for_viewpoint_count(static_cast<std::size_t>(count));
-           s.service.ingest.channel.viewpoints = static_cast<std::size_t>(count);
-         } catch (const Error&) {
-           bad("--viewpoints", v, "not 12, 42, 162, 642 or 2562");
-         }
-       }},
-      {"--resolution", nullptr, true, "WxH of the visibility images (default 640x480)",
-       [](S& s, V v) {
-         const auto x = v.find('x');
-         if (x == std::string::npos) bad("--resolution", v, "expected WxH");
-         s.service.ingest.channel.visibility.width =
-             static_cast<int>(integer("--resolution", v.substr(0, x), 8, 8192));
-         s.service.ingest.channel.visibility.height =
-             static_cast<int>(integer("--resolution", v.substr(x + 1), 8, 8192));
-       }},
       {"--up-axis", "VIEWPOINT_UP_AXIS", true,
        "up in the pictures of models uploaded without ?up=: +X, -X, +Y, -Y, +Z or -Z (default: "
        "the format's convention, STL +Z, the others +Y)",
@@ -193,19 +159,6 @@ std::vector<Option> options() {
            bad("--index-precision", v, "not half or float32");
          }
        }},
-      {"--weights", "VIEWPOINT_WEIGHTS", true,
-       "the descriptor's spheres and weights, e.g. vmi:0.5,vkl:0.5 (default: the cross-validated "
-       "fusion, README)",
-       [](S& s, V v) { s.service.similarity.weights = parse_sphere_weights(v); }},
-      {"--alpha", nullptr, true,
-       "the thesis's combination instead: alpha D_VMI + (1 - alpha) D_saliency",
-       [](S& s, V v) {
-         s.service.similarity.weights = thesis_weights(number("--alpha", v, 0, 1));
-       }},
-      {"--bands", nullptr, true, "spherical-harmonic bands of the SO(3) registration (default 8)",
-       [](S& s, V v) {
-         s.service.similarity.bands = static_cast<int>(integer("--bands", v, 1, 32));
-       }},
       {"--log-level", "VIEWPOINT_LOG_LEVEL", true, "trace, debug, info (default), warn, error, off",
        [](S& s, V v) {
          static const char* levels[] = {"trace", "debug", "info", "warn", "error", "off"};
@@ -220,11 +173,30 @@ std::vector<Option> options() {
   };
 }
 
+// The settings shared with the command line (pipeline/settings_vocabulary.h) that the server
+// takes, and the environment variables of two of them.
+const SettingSpec* shared_setting(const std::string& flag) {
+  if (!flag.starts_with("--")) return nullptr;
+  const SettingSpec* spec = find_setting(std::string_view(flag).substr(2));
+  return spec && spec->server ? spec : nullptr;
+}
+
+const char* shared_environment(const SettingSpec& spec) {
+  const std::string_view name = spec.name;
+  if (name == "max-triangles") return "VIEWPOINT_MAX_TRIANGLES";
+  if (name == "weights") return "VIEWPOINT_WEIGHTS";
+  return nullptr;
+}
+
 }  // namespace
 
 ServerSettings parse_settings(const std::vector<std::string>& args) {
   ServerSettings settings;
   settings.service.web_root = VP_DEFAULT_WEB_ROOT;
+  AnalysisSettings shared;
+  shared.load = settings.service.ingest.load;
+  shared.channel = settings.service.ingest.channel;
+  shared.similarity = settings.service.similarity;
   const auto table = options();
   for (const Option& option : table) {
     if (!option.env) continue;
@@ -232,6 +204,12 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
     // Unset or empty means "not given", except for the key: VIEWPOINT_API_KEY='' is refused.
     if (value && (*value || std::string_view(option.env) == "VIEWPOINT_API_KEY")) {
       option.apply(settings, value);
+    }
+  }
+  for (const SettingSpec& spec : shared_settings()) {
+    const char* env = spec.server ? shared_environment(spec) : nullptr;
+    if (const char* value = env ? std::getenv(env) : nullptr; value && *value) {
+      apply_setting(shared, spec.name, value);
     }
   }
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -245,6 +223,18 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
     for (const Option& option : table) {
       if (flag == option.flag) match = &option;
     }
+    if (const SettingSpec* spec = match ? nullptr : shared_setting(flag)) {
+      if (!spec->value) {
+        if (inline_value) throw Error(ErrorCode::invalid_argument, flag + " takes no value");
+        apply_setting(shared, spec->name, "");
+        continue;
+      }
+      if (!inline_value && i + 1 >= args.size()) {
+        throw Error(ErrorCode::invalid_argument, flag + " needs a value");
+      }
+      apply_setting(shared, spec->name, inline_value ? *inline_value : args[++i]);
+      continue;
+    }
     if (!match) throw Error(ErrorCode::invalid_argument, "unknown option '" + args[i] + "'");
     if (!match->takes_value) {
       if (inline_value) throw Error(ErrorCode::invalid_argument, flag + " takes no value");
@@ -257,6 +247,10 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
     }
     match->apply(settings, *inline_value);
   }
+  finish_settings(shared);
+  settings.service.ingest.load = shared.load;
+  settings.service.ingest.channel = shared.channel;
+  settings.service.similarity = shared.similarity;
   return settings;
 }
 
@@ -268,6 +262,16 @@ std::string settings_usage() {
     out << "  " << option.flag << (option.takes_value ? " VALUE" : "");
     if (option.env) out << " [" << option.env << "]";
     out << "\n      " << option.help << "\n";
+  }
+  // The analysis settings, with the ranges the command line prints too.
+  out << "\nanalysis settings (shared with the viewpoint command):\n";
+  for (const SettingSpec& spec : shared_settings()) {
+    if (!spec.server) continue;
+    const std::string help = setting_help(spec);
+    const auto colon = help.find(": ");
+    out << "  " << help.substr(0, colon);
+    if (const char* env = shared_environment(spec)) out << " [" << env << "]";
+    out << "\n      " << help.substr(colon + 2) << "\n";
   }
   return out.str();
 }

@@ -1,7 +1,7 @@
 file(GLOB vp_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_library(vp_cli_support STATIC arguments.cpp channel_options.cpp json_output.cpp)
 target_include_directories(vp_cli_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vp_cli_support PUBLIC vp_channel nlohmann_json::nlohmann_json PRIVATE vp_warnings)
+target_link_libraries(vp_cli_support PUBLIC vp_channel vp_pipeline nlohmann_json::nlohmann_json PRIVATE vp_warnings)
 
 add_executable(viewpoint main.cpp commands.cpp similarity_cli.cpp ${vp_cli_commands})
 target_compile_definitions(viewpoint PRIVATE VP_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,13 @@ namespace vp::cli {
 Arguments::Arguments(const std::vector<std::string>& args,
                      const std::set<std::string>& value_options,
                      const std::set<std::string>& switches) {
+  for (const std::string& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::set<std::string> options = value_options;
+      options.insert(switches.begin(), switches.end());
+      throw HelpRequested(std::move(options));
+    }
+  }
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a.size() < 3 || a.rfind("--", 0) != 0) {

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vp::cli {
@@ -16,10 +17,21 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `--help` or `-h` among a command's arguments: main prints the command's usage and the ranges of
+/// the shared settings among `options` (everything the command takes).
+class HelpRequested : public std::exception {
+ public:
+  explicit HelpRequested(std::set<std::string> command_options)
+      : options(std::move(command_options)) {}
+  const char* what() const noexcept override { return "help requested"; }
+  std::set<std::string> options;
+};
+
 class Arguments {
  public:
   /// Parses `args` (without the program and subcommand names). `--name=value` and `--name value`
-  /// both work for value options; switches take no value.
+  /// both work for value options; switches take no value. Throws HelpRequested when `--help` or
+  /// `-h` is anywhere among them.
   Arguments(const std::vector<std::string>& args, const std::set<std::string>& value_options,
             const std::set<std::string>& switches);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "arguments.h"
+#include "channel_options.h"
 #include "command.h"
 #include "common/error.h"
 #include "common/thread_sanitizer.h"
@@ -21,9 +22,20 @@ void print_help(std::ostream& out) {
   out << "\nviewpoint COMMAND --help prints a command's usage; viewpoint --version the version.\n";
 }
 
+// The command's usage, and the ranges of the shared settings it takes, from the settings
+// vocabulary the server prints too: every command parses its arguments first, and the parse
+// answers `--help` with the command's options (HelpRequested) before any work.
 void print_command_help(const vp::cli::Command& command) {
-  std::cout << "usage: viewpoint " << command.usage << "\n\n"
-            << command.summary << "\n\nExit status: 0 success, 2 bad usage, 1 bad input.\n";
+  std::string settings;
+  try {
+    command.run({"--help"});
+  } catch (const vp::cli::HelpRequested& help) {
+    settings = vp::cli::settings_help(help.options);
+  } catch (const std::exception&) {  // the usage alone
+  }
+  std::cout << "usage: viewpoint " << command.usage << "\n\n" << command.summary << "\n";
+  if (!settings.empty()) std::cout << "\nsettings:\n" << settings;
+  std::cout << "\nExit status: 0 success, 2 bad usage, 1 bad input.\n";
 }
 
 void print_version() {

@@ -1,68 +1,23 @@
 #include "similarity_cli.h"
 
 #include "similarity/sphere_weights.h"
-#include "similarity/spherical_harmonic_fit.h"
 
 namespace vp::cli {
 
 std::set<std::string> similarity_value_options() {
-  return with_channel_options({"search", "step", "interpolation", "alpha", "weights",
-                               "normalization", "cache", "bands", "rotation"});
+  std::set<std::string> options = with_channel_options({"cache"});
+  for (const auto& name : setting_value_names({SettingGroup::similarity})) options.insert(name);
+  return options;
 }
 
 std::set<std::string> similarity_switches() {
-  return {"mirror", "shared-rotation", "json"};
+  std::set<std::string> switches = setting_switch_names({SettingGroup::similarity});
+  switches.insert("json");
+  return switches;
 }
 
 SimilaritySettings similarity_settings_from(const Arguments& args) {
-  SimilaritySettings s;
-  const std::string search = args.value_or("search", "so3");
-  if (search == "thesis") {
-    s.registration.search = RotationSearch::thesis_grid;
-  } else if (search != "so3") {
-    throw UsageError("--search must be so3 or thesis, got '" + search + "'");
-  }
-  s.registration.step_degrees = args.number_or("step", 5, 0.5, 90);
-  const std::string interpolation = args.value_or("interpolation", "nearest");
-  if (interpolation == "nearest") {
-    s.registration.interpolation = Interpolation::nearest;
-  } else if (interpolation == "barycentric") {
-    s.registration.interpolation = Interpolation::barycentric;
-  } else {
-    throw UsageError("--interpolation must be nearest or barycentric, got '" + interpolation + "'");
-  }
-  if (s.registration.search == RotationSearch::so3 &&
-      (args.has("step") || args.has("interpolation"))) {
-    throw UsageError("--step and --interpolation belong to --search thesis");
-  }
-  s.registration.mirror = args.has("mirror");
-  if (const auto rotation = args.value("rotation")) {
-    if (*rotation != "shared" && *rotation != "each") {
-      throw UsageError("--rotation must be shared or each, got '" + *rotation + "'");
-    }
-    s.shared_rotation = *rotation == "shared";
-  }
-  if (args.has("shared-rotation")) s.shared_rotation = true;
-  if (args.has("alpha") && args.has("weights")) {
-    throw UsageError("--alpha and --weights exclude each other");
-  }
-  if (args.has("alpha")) s.weights = thesis_weights(args.number_or("alpha", 0.5, 0, 1));
-  if (const auto weights = args.value("weights")) s.weights = parse_sphere_weights(*weights);
-  const std::string normalization = args.value_or("normalization", to_string(s.normalization));
-  const auto known = scale_normalization_from_name(normalization);
-  if (!known) {
-    throw UsageError(
-        "--normalization must be none, sphere_mean, sphere_zscore or collection_mean, got '" +
-        normalization + "'");
-  }
-  s.normalization = *known;
-  const std::size_t viewpoints = channel_settings_from(args).viewpoints;
-  s.bands = static_cast<int>(
-      args.integer_or("bands", 0, 1, max_fitted_band(viewpoints)));  // 0: the default
-  if (args.has("bands") && s.registration.search != RotationSearch::so3) {
-    throw UsageError("--bands belongs to --search so3");
-  }
-  return s;
+  return analysis_settings_from(args).similarity;
 }
 
 nlohmann::json similarity_settings_json(const SimilaritySettings& s) {
