@@ -21,6 +21,10 @@ add_dependencies(test_server_http viewpoint-server viewpoint)
 vp_test(test_server_heavy SOURCES test_heavy_requests.cpp LIBS vp_server_test_support
         LABELS integration TIMEOUT 600)
 add_dependencies(test_server_heavy viewpoint-server)
+# Recall of /similar against exhaustive=true on the real meshes of ../shared/data (skips without).
+vp_test(test_server_real_recall SOURCES test_real_recall.cpp LIBS vp_server_test_support
+        LABELS integration TIMEOUT 300)
+add_dependencies(test_server_real_recall viewpoint-server)
 vp_test(test_help_and_version SOURCES test_help_and_version.cpp LIBS vp_server_test_support
         LABELS unit)
 add_dependencies(test_help_and_version viewpoint-server viewpoint)
