@@ -6,11 +6,10 @@
 #include <iosfwd>
 #include <span>
 
+#include "common/rgb8.h"
 #include "mesh/mesh.h"
 
 namespace vp {
-
-using Rgb8 = std::array<std::uint8_t, 3>;
 
 void write_obj(const Mesh& mesh, const std::filesystem::path& path);
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mesh/write_mesh.h"  // Rgb8
+#include "common/rgb8.h"
 
 namespace vp {
 

@@ -7,7 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "common/error.h"
-#include "occlusion/embree_ray_caster.h"
+#include "visibility/closest_hit.h"
 
 namespace vp {
 
