@@ -16,6 +16,7 @@ FROM debian:bookworm-slim AS runtime
 RUN apt-get update -qq \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       libembree3-3 libtbb12 libassimp5 libsqlite3-0 libpng16-16 liblz4-1 libspdlog1.10 libfmt9 \
+      libpqxx-6.4 libpq5 \
       curl ca-certificates \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /build/bin/viewpoint-server /build/bin/viewpoint /build/bin/viewpoint-samples /usr/local/bin/

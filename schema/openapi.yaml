@@ -265,11 +265,11 @@ paths:
                     type: integer
                   store_errors:
                     type: integer
-                    description: SQLite failures since start (by kind in /metrics)
+                    description: store failures since start, SQLite or PostgreSQL (by kind in /metrics; a lost PostgreSQL connection counts as io)
         "400":
           $ref: "#/components/responses/Error"
         "503":
-          description: the store is failing (a corrupt page, an I/O error, or the probe query fails); the reason is in the message
+          description: the store is failing (a corrupt page, an I/O error, the probe query fails, or PostgreSQL cannot be reached); the reason is in the message, with Retry-After
           content:
             application/json:
               schema:

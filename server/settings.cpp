@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "similarity/sphere_weights.h"
 #include "sphere/viewpoint_sphere.h"
+#include "store/open_store.h"
 
 #ifndef VP_DEFAULT_WEB_ROOT
 #define VP_DEFAULT_WEB_ROOT "client/web"
@@ -60,11 +61,33 @@ std::vector<Option> options() {
          s.http.port =
              static_cast<unsigned short>(integer("--listen", v.substr(colon + 1), 0, 65535));
        }},
-      {"--db", "VIEWPOINT_DB", true, "SQLite database file (default ./var/viewpoint.db)",
+      {"--db", "VIEWPOINT_DB", true,
+       "SQLite database file (default ./var/viewpoint.db), or a shared PostgreSQL database as "
+       "postgresql://USER@HOST:PORT/DBNAME",
        [](S& s, V v) {
          if (v.empty()) bad("--db", v, "empty path");
+         if (is_postgres_url(v) && v.find("://") + 3 >= v.size()) {
+           bad("--db", v, "expected postgresql://USER@HOST:PORT/DBNAME");
+         }
          s.service.database = v;
        }},
+      {"--role", "VIEWPOINT_ROLE", true,
+       "api (HTTP and the index), worker (ingestion; /healthz and /metrics only) or all "
+       "(default); api and worker need a PostgreSQL --db",
+       [](S& s, V v) {
+         if (v == "all") {
+           s.role = ServerRole::all;
+         } else if (v == "api") {
+           s.role = ServerRole::api;
+         } else if (v == "worker") {
+           s.role = ServerRole::worker;
+         } else {
+           bad("--role", v, "not api, worker or all");
+         }
+       }},
+      {"--lease-seconds", nullptr, true,
+       "PostgreSQL: seconds a worker holds a job without renewing it (default 30)",
+       [](S& s, V v) { s.lease = std::chrono::seconds(integer("--lease-seconds", v, 2, 3600)); }},
       {"--web-root", "VIEWPOINT_WEB_ROOT", true, "folder of the web client",
        [](S& s, V v) { s.service.web_root = v; }},
       {"--api-key", "VIEWPOINT_API_KEY", true,
@@ -222,6 +245,18 @@ std::vector<Option> options() {
 
 }  // namespace
 
+const char* to_string(ServerRole role) {
+  switch (role) {
+    case ServerRole::api:
+      return "api";
+    case ServerRole::worker:
+      return "worker";
+    case ServerRole::all:
+      return "all";
+  }
+  return "all";
+}
+
 ServerSettings parse_settings(const std::vector<std::string>& args) {
   ServerSettings settings;
   settings.service.web_root = VP_DEFAULT_WEB_ROOT;
@@ -256,6 +291,11 @@ ServerSettings parse_settings(const std::vector<std::string>& args) {
       inline_value = args[++i];
     }
     match->apply(settings, *inline_value);
+  }
+  if (settings.role != ServerRole::all && !is_postgres_url(settings.service.database)) {
+    throw Error(ErrorCode::invalid_argument,
+                std::string("--role ") + to_string(settings.role) +
+                    " needs a shared store: --db postgresql://USER@HOST:PORT/DBNAME");
   }
   return settings;
 }

@@ -40,7 +40,8 @@ void reanalyze(const JobRecord& job, Services& services, const std::function<boo
   if (stopping()) throw Abandoned{};
   services.store.complete_reanalysis(job.id, job.model_id, analysis,
                                      services.search.comparer().signature_key());
-  services.index.insert({job.model_id, job.name, analysis.signature});
+  // A shared store's models reach every node's index through its change log.
+  if (!services.store.shared()) services.index.insert({job.model_id, job.name, analysis.signature});
   spdlog::info("job {} done: model {} reanalysed", job.id, job.model_id);
 }
 
@@ -73,14 +74,17 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
                                           static_cast<std::int64_t>(upload->size()), analysis);
   // Indexed before the commit that shows the job done, so a client that sees "done" finds the
   // model in queries; until the commit lands, queries skip the id (it has no stored descriptor).
-  services.index.insert({record.id, record.name, analysis.signature});
+  // A shared store's models reach every node's index (this one's too) through its change log,
+  // milliseconds after the commit; a worker keeps no index.
+  const bool local = !services.store.shared();
+  if (local) services.index.insert({record.id, record.name, analysis.signature});
   const auto storing = std::chrono::steady_clock::now();
   try {
     services.store.complete_job(
         job.id, record, *upload, analysis, services.search.comparer().signature_key(),
         geometry ? std::span<const std::byte>(*geometry) : std::span<const std::byte>());
   } catch (...) {
-    services.index.remove(record.id);
+    if (local) services.index.remove(record.id);
     throw;
   }
   services.metrics.observe_ingestion_stage("store", seconds_since(storing));
@@ -107,8 +111,11 @@ void run_ingestion_job(std::int64_t job_id, std::chrono::duration<double> waited
       ingest(*job, services, stopping, started);
     }
   } catch (const Abandoned&) {
-    spdlog::info("job {} abandoned at shutdown; it resumes at the next start", job_id);
+    spdlog::info("job {} abandoned; it resumes at the next start or with another worker", job_id);
   } catch (const Error& e) {
+    // A shared store that cannot be reached is a pause: the job is not the cause and is claimed
+    // again once its lease runs out.
+    if (e.code() == ErrorCode::unavailable && services.store.shared()) throw;
     services.store.fail_job(job_id, e.what());
     services.metrics.count_ingestion(false, 0);
     if (e.code() == ErrorCode::internal) {

@@ -11,7 +11,8 @@
 
 namespace vp::server {
 
-/// `waited`: the job's time in the queue (a stage of /metrics).
+/// `waited`: the job's time in the queue (a stage of /metrics). With a shared store, an
+/// unreachable database leaves the job as it is and throws its vp::Error(unavailable).
 void run_ingestion_job(std::int64_t job_id, std::chrono::duration<double> waited,
                        Services& services, const std::function<bool()>& stopping);
 

@@ -158,15 +158,19 @@ Response upload_model(const RouteCall& call, Services& services) {
   if (const auto job = services.store.active_job_for_hash(hash)) {
     return json_response(202, {{"id", id}, {"job", job->id}, {"existing", true}});
   }
-  if (!services.workers) throw Error(ErrorCode::unavailable, "ingestion is not running");
-  if (services.workers->queued() >= services.workers->capacity()) {
+  // A shared store is the queue itself: workers of any node claim the job from it.
+  const bool local_queue = !services.store.shared();
+  if (local_queue && !services.workers) {
+    throw Error(ErrorCode::unavailable, "ingestion is not running");
+  }
+  if (local_queue && services.workers->queued() >= services.workers->capacity()) {
     throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }
   // The geometry the viewer will ask for, from this parse: stored with the model at ingestion.
   const JobRecord job = services.store.create_job(id, name, hash, format, bytes,
                                                   up_axis_name(up.value_or(format_up_axis(format))),
                                                   geometry_ply(loaded.mesh));
-  if (!services.workers->submit(job.id)) {
+  if (local_queue && !services.workers->submit(job.id)) {
     services.store.fail_job(job.id, "ingestion queue is full");
     throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }
@@ -218,9 +222,9 @@ Response update_model(const RouteCall& call, Services& services) {
   if (up && up_axis_name(*up) != model.up_axis) {
     services.store.set_up_axis(model.id, up_axis_name(*up));
     // The thumbnail follows in the worker pool; one pending job per model bounds the queue.
-    if (services.workers) {
+    if (services.workers || services.store.shared()) {
       const JobRecord job = services.store.thumbnail_job(model);
-      services.workers->submit_unbounded(job.id);
+      if (!services.store.shared()) services.workers->submit_unbounded(job.id);
       thumbnail_job = job.id;
     }
   }

@@ -33,3 +33,8 @@ if(TARGET bench_server AND TARGET vp_server)  # (tests/server defines vp_server_
   target_link_libraries(bench_server PRIVATE vp_server_test_support)
   add_dependencies(bench_server viewpoint-server)
 endif()
+if(TARGET bench_multi_node AND TARGET vp_server)  # several nodes on a throwaway PostgreSQL cluster
+  target_link_libraries(bench_multi_node PRIVATE vp_server vp_server_test_support
+                        vp_postgres_cluster)
+  add_dependencies(bench_multi_node viewpoint-server)
+endif()

@@ -9,7 +9,8 @@
 // Usage: bench_server [--models N] [--queries Q] [--recall-queries R] [--db PATH] [--json]
 //                     [--truth bounded|exhaustive] [--no-ingest] [--server-arg ARG]...
 //        bench_server --calibrate [DIR [CACHE]]   (synthetic separation against a real set's)
-// --db keeps the store (made again only when it does not hold N models); with --json the last
+// --db keeps the store (made again only when it does not hold N models; a postgresql:// URL
+// measures the PostgreSQL store); with --json the last
 // line is {"models","p50_ms","p99_ms","recall_at_10","startup_s","rss_mib"}.
 #include <tbb/parallel_for.h>
 #include <unistd.h>
@@ -35,7 +36,7 @@
 #include "pipeline/ingest.h"
 #include "query/similarity_search.h"
 #include "server_process.h"
-#include "store/store.h"
+#include "store/open_store.h"
 #include "synthetic_collection.h"
 
 namespace {
@@ -130,10 +131,12 @@ void bench_scale(const Options& options) {
   const bench::SyntheticCollection collection{bench::SyntheticSettings{}};
   const std::size_t n = options.models;
   const bool temporary = options.db.empty();
+  const bool postgres = is_postgres_url(options.db);  // --db postgresql://...: a shared store
   const std::filesystem::path dir =
-      temporary ? std::filesystem::temp_directory_path() /
-                      ("viewpoint-bench-" + std::to_string(n) + "-" + std::to_string(getpid()))
-                : std::filesystem::path(options.db).parent_path();
+      temporary || postgres
+          ? std::filesystem::temp_directory_path() /
+                ("viewpoint-bench-" + std::to_string(n) + "-" + std::to_string(getpid()))
+          : std::filesystem::path(options.db).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir);
   const std::string db = temporary ? (dir / "bench.db").string() : options.db;
   const auto precision = std::find(options.server_args.begin(), options.server_args.end(),
@@ -145,7 +148,8 @@ void bench_scale(const Options& options) {
   // exact answers recall is measured against.
   ModelIndex truth_index(comparer, precision);
   {
-    Store store(db);
+    const std::unique_ptr<Store> opened = open_store(db);
+    Store& store = *opened;
     const std::size_t held = store.model_count();
     if (held != n) {
       if (held != 0) {
@@ -156,8 +160,10 @@ void bench_scale(const Options& options) {
     }
     prepare_index(store, truth_index, comparer);
   }
-  std::uintmax_t stored_bytes = std::filesystem::file_size(db);
-  if (std::filesystem::exists(db + "-wal")) stored_bytes += std::filesystem::file_size(db + "-wal");
+  std::uintmax_t stored_bytes = postgres ? 0 : std::filesystem::file_size(db);
+  if (!postgres && std::filesystem::exists(db + "-wal")) {
+    stored_bytes += std::filesystem::file_size(db + "-wal");
+  }
 
   // The real server on that store.
   std::vector<std::string> args{"--db", db, "--log-level", "warn"};

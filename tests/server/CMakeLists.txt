@@ -31,3 +31,12 @@ if(VP_NODE)
   add_test(NAME openapi_lint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/openapi_lint.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(openapi_lint PROPERTIES LABELS unit TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+# The PostgreSQL store and several nodes on one database, against a throwaway cluster
+# (postgres_cluster.h; skipped with the reason when PostgreSQL cannot be started).
+add_library(vp_postgres_cluster STATIC postgres_cluster.cpp)
+target_link_libraries(vp_postgres_cluster PUBLIC vp_server PRIVATE vp_warnings)
+vp_test(test_postgres_store SOURCES test_postgres_store.cpp
+        LIBS vp_server_test_support vp_postgres_cluster LABELS postgres TIMEOUT 300)
+vp_test(test_multi_node SOURCES test_multi_node.cpp
+        LIBS vp_server_test_support vp_postgres_cluster LABELS postgres integration TIMEOUT 400)
+add_dependencies(test_multi_node viewpoint-server)

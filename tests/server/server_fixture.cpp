@@ -9,6 +9,7 @@
 #include "jobs/ingestion_job.h"
 #include "routes/router.h"
 #include "sphere/viewpoint_sphere.h"
+#include "store/sqlite_store.h"
 
 namespace vp::server::test {
 
@@ -24,7 +25,7 @@ ServiceSettings small_settings() {
 
 ServerFixture::ServerFixture(ServiceSettings settings, const std::string& database)
     : settings_(std::move(settings)) {
-  store_ = std::make_unique<Store>(database);
+  store_ = std::make_unique<SqliteStore>(database);
   const Comparer comparer(level_for_viewpoint_count(settings_.ingest.channel.viewpoints),
                           settings_.similarity);
   index_ = std::make_unique<ModelIndex>(comparer, settings_.index_precision);

@@ -87,7 +87,8 @@ TEST(Dockerfile, RuntimeLibrariesComeFromCiDevPackages) {
       {"libembree3-3", "libembree-dev"},  {"libtbb12", "libtbb-dev"},
       {"libassimp5", "libassimp-dev"},    {"libsqlite3-0", "libsqlite3-dev"},
       {"libpng16-16", "libpng-dev"},      {"liblz4-1", "liblz4-dev"},
-      {"libspdlog1.10", "libspdlog-dev"}, {"libfmt9", "libfmt-dev"}};
+      {"libspdlog1.10", "libspdlog-dev"}, {"libfmt9", "libfmt-dev"},
+      {"libpqxx-6.4", "libpqxx-dev"},     {"libpq5", "libpq-dev"}};
   const auto packages = ci_packages();
   std::string runtime_install;
   for (const std::string& instruction : all.back().second) {

@@ -5,7 +5,7 @@
 #include "store/content_hash.h"
 #include "store/database.h"
 #include "store/migrations.h"
-#include "store/store.h"
+#include "store/sqlite_store.h"
 #include "support/test_paths.h"
 
 namespace vp::server {
@@ -98,7 +98,7 @@ TEST(Migrations, Version2KeepsTheVertexValuesOfEarlierModels) {
         .bind_blob(2, doubles_to_blob(std::vector<double>(8, 0.25)))
         .run();
   }
-  Store store(path);  // applies 002, which rebuilds vertex_values
+  SqliteStore store(path);  // applies 002, which rebuilds vertex_values
   EXPECT_EQ(*store.vertex_values("0123456789abcdef", "ao"), std::vector<double>(8, 0.25));
   EXPECT_FALSE(store.vertex_values("0123456789abcdef", "pmi"));
   EXPECT_FALSE(store.viewpoint_values("0123456789abcdef", "unstability"));
@@ -123,7 +123,7 @@ TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
         .bind_blob(3, doubles_to_blob(std::vector<double>(4, 1.0)))
         .run();
   }
-  Store store(path);  // applies 003 and on
+  SqliteStore store(path);  // applies 003 and on
   EXPECT_TRUE(store.find_model("0123456789abcdef"));
   EXPECT_FALSE(store.descriptor("0123456789abcdef"));
   EXPECT_TRUE(signatures(store).empty());
@@ -144,7 +144,7 @@ TEST(Migrations, Version3QueuesModelsWithoutADescriptorRecord) {
 }
 
 TEST(Store, SignaturesAreReplacedInPlace) {
-  Store store(":memory:");
+  SqliteStore store(":memory:");
   const std::vector<std::byte> file(10);
   const ModelAnalysis analysis = small_analysis(12);
   const JobRecord job = store.create_job("0123456789abcdef", "a", "hash", "obj", file);
@@ -169,7 +169,7 @@ TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
         "INSERT INTO jobs (model_id, name, content_hash, format_hint, state) "
         "VALUES ('fedcba9876543210', 'waiting', 'h2', 'stl', 'pending')");
   }
-  Store store(path);
+  SqliteStore store(path);
   // Thumbnails were drawn with +Z up before the axis existed.
   EXPECT_EQ(store.find_model("0123456789abcdef")->up_axis, "+Z");
   const auto pending = store.find_job(1);
@@ -187,7 +187,7 @@ TEST(Migrations, Version5GivesEarlierModelsTheAxisTheirPicturesWereDrawnWith) {
 }
 
 TEST(Store, UpAxisIsStoredChangedAndGuardsTheThumbnail) {
-  Store store(":memory:");
+  SqliteStore store(":memory:");
   const std::vector<std::byte> file(10, std::byte{1});
   const JobRecord job = store.create_job("0123456789abcdef", "cube", "hash", "obj", file, "-X");
   EXPECT_EQ(store.find_job(job.id)->up_axis, "-X");
@@ -262,7 +262,7 @@ TEST(ContentHash, KnownDigestAndIds) {
 }
 
 TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
-  Store store(":memory:");
+  SqliteStore store(":memory:");
   const std::vector<std::byte> file(100, std::byte{7});
   const JobRecord job = store.create_job("0123456789abcdef", "cube", "hash", "obj", file);
   EXPECT_EQ(store.find_job(job.id)->state, JobState::pending);
@@ -300,7 +300,7 @@ TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {
 
 TEST(Store, AFailedWriteLeavesNoPartialModel) {
   const auto path = (vp::test::temporary_directory("store") / "partial.db").string();
-  Store store(path);
+  SqliteStore store(path);
   {
     // A second connection plants a failure in the last insert of complete_job.
     Database other(path);
@@ -327,7 +327,7 @@ TEST(Store, AFailedWriteLeavesNoPartialModel) {
 }
 
 TEST(Store, DeleteRemovesEveryRow) {
-  Store store(":memory:");
+  SqliteStore store(":memory:");
   const std::vector<std::byte> file(10);
   const ModelAnalysis analysis = small_analysis(12);
   const JobRecord job = store.create_job("0123456789abcdef", "a", "hash", "obj", file);
@@ -350,7 +350,7 @@ TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {
   const auto path = (vp::test::temporary_directory("store") / "jobs.db").string();
   std::int64_t running = 0, pending = 0, failed = 0;
   {
-    Store store(path);
+    SqliteStore store(path);
     const std::vector<std::byte> file(10);
     running = store.create_job("0000000000000001", "r", "h1", "obj", file).id;
     pending = store.create_job("0000000000000002", "p", "h2", "obj", file).id;
@@ -358,7 +358,7 @@ TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {
     store.mark_job_running(running);
     store.fail_job(failed, "bad mesh");
   }
-  Store reopened(path);
+  SqliteStore reopened(path);
   const auto ids = reopened.requeue_unfinished_jobs();
   EXPECT_EQ(ids, (std::vector<std::int64_t>{running, pending}));
   EXPECT_EQ(reopened.find_job(running)->state, JobState::pending);
@@ -373,7 +373,7 @@ TEST(Store, UnfinishedJobsAreRequeuedOnReopen) {
 }
 
 TEST(Store, ActiveJobForHashFindsOnlyUnfinishedOnes) {
-  Store store(":memory:");
+  SqliteStore store(":memory:");
   const std::vector<std::byte> file(10);
   const auto job = store.create_job("0000000000000001", "r", "h1", "obj", file);
   EXPECT_EQ(store.active_job_for_hash("h1")->id, job.id);
