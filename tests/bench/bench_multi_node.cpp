@@ -1,9 +1,9 @@
 // Several nodes on PostgreSQL (a throwaway cluster, tests/server/postgres_cluster.h): ingestion
 // throughput with 1 and 2 workers (each its own viewpoint-server --role worker --workers 1) and the
 // per-worker cost, and the time from a job done through API node A to the model answering on node
-// B's /similar. Small settings (162 viewpoints, 160x120), meshes of 1-3 k triangles.
+// B's /similar. Small settings (162 viewpoints, 160x120) unless --full; tori of 1.6-2 k triangles.
 //
-// Usage: bench_multi_node [--models N] (default 12)
+// Usage: bench_multi_node [--models N] (default 12) [--full] (the default analysis settings)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,8 +25,11 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+bool full_settings = false;  // --full: the server's default analysis (642 viewpoints, 640x480)
+
 std::vector<std::string> node_args(const std::string& url, const std::string& role) {
-  auto args = small_server_args(url);
+  auto args = full_settings ? std::vector<std::string>{"--db", url, "--log-level", "warn"}
+                            : small_server_args(url);
   args.insert(args.end(), {"--role", role});
   return args;
 }
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--models") == 0) models = std::stoul(argv[++i]);
   }
+  for (int i = 1; i < argc; ++i) full_settings |= std::strcmp(argv[i], "--full") == 0;
   PostgresCluster cluster;
   if (!cluster.unavailable().empty()) {
     std::printf("skipped: PostgreSQL cannot be started: %s\n", cluster.unavailable().c_str());
