@@ -13,17 +13,13 @@
 #include "index/feature_index.h"
 #include "index/half_float.h"
 #include "index/model_index.h"
+#include "model_names.h"
 #include "similarity/synthetic_spheres.h"
 
 namespace vp::server {
 namespace {
 
-// prefix + n (not "m" + std::to_string(n): GCC 12 misreports -Wrestrict there).
-std::string named(const char* prefix, unsigned n) {
-  std::string out = prefix;
-  out += std::to_string(n);
-  return out;
-}
+using vp::test::named;
 
 std::vector<float> random_rows(std::size_t count, std::size_t dimension, unsigned seed) {
   std::mt19937 random(seed);

@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "model_names.h"
 #include "query/best_matches.h"
 #include "query/low_band_bound.h"
 #include "query/similarity_search.h"
@@ -15,12 +16,7 @@
 namespace vp::server {
 namespace {
 
-// prefix + n (not "m" + std::to_string(n): GCC 12 misreports -Wrestrict there).
-std::string named(const char* prefix, unsigned n) {
-  std::string out = prefix;
-  out += std::to_string(n);
-  return out;
-}
+using vp::test::named;
 
 TEST(BestMatches, KeepsTheKBestWithTiesInOrder) {
   BestMatches<int> best(3);
