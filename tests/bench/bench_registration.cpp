@@ -190,7 +190,7 @@ void real_rotations(const Comparer& comparer, const ChannelSettings& channel) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);          // figures appear as they are measured
   if (argc > 1 && std::string(argv[1]) == "real") {  // the real meshes' rotations alone
     real_rotations(Comparer(3, SimilaritySettings{}), ChannelSettings{});
     return 0;
