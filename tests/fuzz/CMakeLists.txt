@@ -29,10 +29,11 @@ target_link_libraries(write_fuzz_seeds PRIVATE vp_mesh vp_warnings)
 set_target_properties(write_fuzz_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(vp_fuzz_targets write_fuzz_seeds)
 
-# The server's request parsing (request target, multipart uploads, JSON error answers), built from
+# The server's request parsing (framing, request target, multipart uploads, JSON error answers), built from
 # its plain-function sources so the target needs neither sockets nor the rest of the server.
 set(vp_server_parsing ${PROJECT_SOURCE_DIR}/server/routes/target.cpp
-    ${PROJECT_SOURCE_DIR}/server/routes/multipart.cpp ${PROJECT_SOURCE_DIR}/server/routes/responses.cpp)
+    ${PROJECT_SOURCE_DIR}/server/routes/multipart.cpp ${PROJECT_SOURCE_DIR}/server/routes/responses.cpp
+    ${PROJECT_SOURCE_DIR}/server/http/request_framing.cpp)
 if(EXISTS ${PROJECT_SOURCE_DIR}/server/routes/target.cpp)
   add_executable(fuzz_request_parsing fuzz_request_parsing.cpp ${vp_server_parsing})
   target_include_directories(fuzz_request_parsing PRIVATE ${PROJECT_SOURCE_DIR}/server)
