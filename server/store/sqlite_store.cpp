@@ -53,6 +53,16 @@ JobRecord read_job(const Statement& s) {
   return j;
 }
 
+// The first job a query over one key finds (its WHERE, ORDER BY and LIMIT after the columns).
+template <class Key>
+std::optional<JobRecord> first_job(Database& db, std::string_view condition, const Key& key) {
+  auto s =
+      db.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs " + std::string(condition));
+  s.bind(1, key);
+  if (!s.step()) return std::nullopt;
+  return read_job(s);
+}
+
 std::vector<std::byte> to_blob(const std::vector<std::uint8_t>& bytes) {
   const auto b = std::as_bytes(std::span(bytes));
   return {b.begin(), b.end()};
@@ -448,40 +458,30 @@ std::vector<JobRecord> SqliteStore::recent_jobs(std::size_t limit) {
 
 std::optional<JobRecord> SqliteStore::active_reanalysis(const std::string& model_id) {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE model_id = ? AND kind = 'reanalyze' AND state IN "
-                       "('pending', 'running') ORDER BY id LIMIT 1");
-  s.bind(1, model_id);
-  if (!s.step()) return std::nullopt;
-  return read_job(s);
+  return first_job(db_,
+                   "WHERE model_id = ? AND kind = 'reanalyze' AND state IN ('pending', 'running') "
+                   "ORDER BY id LIMIT 1",
+                   model_id);
 }
 
 std::optional<JobRecord> SqliteStore::find_job(std::int64_t id) {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns + " FROM jobs WHERE id = ?");
-  s.bind(1, id);
-  if (!s.step()) return std::nullopt;
-  return read_job(s);
+  return first_job(db_, "WHERE id = ?", id);
 }
 
 std::optional<JobRecord> SqliteStore::active_job_for_hash(const std::string& hash) {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE content_hash = ? AND kind = 'ingest' AND state IN "
-                       "('pending', 'running') ORDER BY id LIMIT 1");
-  s.bind(1, hash);
-  if (!s.step()) return std::nullopt;
-  return read_job(s);
+  return first_job(db_,
+                   "WHERE content_hash = ? AND kind = 'ingest' AND state IN ('pending', 'running') "
+                   "ORDER BY id LIMIT 1",
+                   hash);
 }
 
 std::optional<JobRecord> SqliteStore::last_done_job_for_model(const std::string& model_id) {
   std::lock_guard lock(mutex_);
-  auto s = db_.prepare(std::string("SELECT ") + kJobColumns +
-                       " FROM jobs WHERE model_id = ? AND kind = 'ingest' AND state = 'done' "
-                       "ORDER BY id DESC LIMIT 1");
-  s.bind(1, model_id);
-  if (!s.step()) return std::nullopt;
-  return read_job(s);
+  return first_job(
+      db_, "WHERE model_id = ? AND kind = 'ingest' AND state = 'done' ORDER BY id DESC LIMIT 1",
+      model_id);
 }
 
 std::vector<std::int64_t> SqliteStore::requeue_unfinished_jobs() {
