@@ -4,12 +4,14 @@
 #include <atomic>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <thread>
 #include <tuple>
 
 #include "common/error.h"
+#include "similarity/band_invariants.h"
 #include "similarity/so3_correlation.h"
 
 namespace vp {
@@ -204,6 +206,20 @@ Dissimilarity Comparer::compare(const Descriptor& fixed, const Descriptor& float
 
 Dissimilarity Comparer::compare(const HarmonicSignature& a, const HarmonicSignature& b,
                                 bool exhaustive) const {
+  return *compare_signatures(a, b, exhaustive, std::numeric_limits<double>::infinity(), nullptr);
+}
+
+std::optional<Dissimilarity> Comparer::compare_unless(const HarmonicSignature& fixed,
+                                                      const HarmonicSignature& floating,
+                                                      double enough,
+                                                      const SphereFloors& floors) const {
+  return compare_signatures(fixed, floating, false, enough, &floors);
+}
+
+std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignature& a,
+                                                          const HarmonicSignature& b,
+                                                          bool exhaustive, double enough,
+                                                          const SphereFloors* floors) const {
   check_signature(a);
   check_signature(b);
   // The canonical order makes D(a, b) and D(b, a) one computation: symmetric to the last bit.
@@ -277,11 +293,28 @@ Dissimilarity Comparer::compare(const HarmonicSignature& a, const HarmonicSignat
     double heaviest = -1;
     EulerZyz main_angles;
     bool main_mirrored = false;
+    // Heaviest first, so that a comparison asked to stop at `enough` stops as early as it can.
+    std::vector<std::size_t> order;
     for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      result.spheres[i].kind = kinds_[i];
+      if (weight_of(settings_.weights, kinds_[i]) > 0) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return weight_of(settings_.weights, kinds_[x]) > weight_of(settings_.weights, kinds_[y]);
+    });
+    for (std::size_t at = 0; at < order.size(); ++at) {
+      const std::size_t i = order[at];
       SphereDistance& sd = result.spheres[i];
-      sd.kind = kinds_[i];
       const double w = weight_of(settings_.weights, sd.kind);
-      if (w <= 0) continue;
+      if (floors != nullptr) {
+        double reach = result.d;  // what D is at least: the spheres registered and the floors
+        for (std::size_t rest = at; rest < order.size(); ++rest) {
+          const SphereKind kind = kinds_[order[rest]];
+          reach += weight_of(settings_.weights, kind) * (*floors)[static_cast<std::size_t>(kind)] /
+                   scale_of(settings_.weights, kind);
+        }
+        if (reach > enough) return std::nullopt;
+      }
       const auto [best, mirrored] = best_of(powers[i]);
       sd.distance = registered_distance(energy_f[i], energy_g[i], best.value, viewpoints_);
       const Matrix3 rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
@@ -380,9 +413,10 @@ std::vector<float> Comparer::features(const HarmonicSignature& signature) const 
     // Each its own: D = sum w_s D_s >= sqrt(sum (w_s D_s)^2), the same with w_s^2.
     const double factor = (settings_.shared_rotation ? std::sqrt(w) : w) * root_scale /
                           scale_of(settings_.weights, kind);
-    for (double norm : signature.band_norms(signature.position(kind))) {
-      out.push_back(static_cast<float>(factor * norm));
-    }
+    // The band norms, band 2 by its eigenvalues (band_invariants.h): still a lower bound, tighter.
+    std::vector<double> invariants;
+    band_invariants(signature.sphere(signature.position(kind)), bands_, invariants);
+    for (double v : invariants) out.push_back(static_cast<float>(factor * v));
   }
   return out;
 }

@@ -9,8 +9,10 @@
 // sphere on its own rotation (as the thesis) they add up, D = sum_s w_s D_s (7.3; with the weights
 // alpha and 1 - alpha on VMI and saliency it is the thesis's form). The thesis's grid
 // (`RotationSearch::thesis_grid`) registers the samples by nearest or barycentric lookups.
+#include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -67,6 +69,10 @@ struct Dissimilarity {
   const SphereDistance* find(SphereKind kind) const;
 };
 
+/// Lower bounds of each sphere's registered distance D_s (by SphereKind; 0 where none is known),
+/// e.g. from a prefilter, for a comparison allowed to stop once D is out of reach.
+using SphereFloors = std::array<double, all_sphere_kinds.size()>;
+
 /// Compares descriptors with plans built once; immutable, cheap to copy, safe from many threads.
 class Comparer {
  public:
@@ -94,13 +100,25 @@ class Comparer {
   Dissimilarity compare(const HarmonicSignature& fixed, const HarmonicSignature& floating,
                         bool exhaustive = false) const;
 
-  /// Rotation-invariant features (weighted band norms) with ||features(a) - features(b)|| <=
+  /// compare(fixed, floating) unless D is at least `enough`: with each sphere on its own rotation
+  /// the weighted spheres are registered heaviest first, and once those registered plus the
+  /// `floors` of the others exceed `enough` it stops (nullopt). A search that only keeps what is
+  /// below its k-th best uses it to leave most of a loser's registration undone.
+  std::optional<Dissimilarity> compare_unless(const HarmonicSignature& fixed,
+                                              const HarmonicSignature& floating, double enough,
+                                              const SphereFloors& floors) const;
+
+  /// Rotation-invariant features (weighted band norms, band 2 by its tensor's eigenvalues:
+  /// band_invariants.h) with ||features(a) - features(b)|| <=
   /// D(a, b) for the SO(3) search: a lower bound, so a prefilter can prune candidates exactly.
   std::vector<float> features(const HarmonicSignature& signature) const;
 
  private:
   Dissimilarity compare_on_grid(const Descriptor& fixed, const Descriptor& floating) const;
   void check_signature(const HarmonicSignature& signature) const;
+  std::optional<Dissimilarity> compare_signatures(const HarmonicSignature& a,
+                                                  const HarmonicSignature& b, bool exhaustive,
+                                                  double enough, const SphereFloors* floors) const;
 
   SimilaritySettings settings_;
   int level_ = 0;

@@ -152,6 +152,11 @@ void CrossPower::add(std::span<const Complex> fixed, std::span<const Complex> fl
   }
 }
 
+void CrossPower::clear() {
+  std::fill(real_.begin(), real_.end(), 0.0);
+  std::fill(imaginary_.begin(), imaginary_.end(), 0.0);
+}
+
 void CrossPower::add(const CrossPower& other, double weight) {
   VP_CHECK(other.max_band() == max_band());
   for (std::size_t i = 0; i < real_.size(); ++i) {
@@ -274,6 +279,48 @@ std::vector<float> So3Correlation::grid_values(const CrossPower& k, const Wigner
   return values;
 }
 
+namespace {
+
+// out[j][a][c] = the largest value of the 3 x 3 x 3 block around (beta j, alpha a, gamma c) of a
+// beta-major grid, alpha and gamma periodic, beta clamped at the poles.
+void neighbourhood_maximum(const std::vector<float>& values, std::size_t betas, std::size_t steps,
+                           std::vector<float>& out, std::vector<float>& pass) {
+  out.resize(values.size());
+  pass.resize(values.size());
+  for (std::size_t row = 0; row < betas * steps; ++row) {  // along gamma
+    const float* v = values.data() + row * steps;
+    float* p = pass.data() + row * steps;
+    for (std::size_t c = 1; c + 1 < steps; ++c) p[c] = std::max({v[c - 1], v[c], v[c + 1]});
+    p[0] = std::max({v[steps - 1], v[0], v[1]});
+    p[steps - 1] = std::max({v[steps - 2], v[steps - 1], v[0]});
+  }
+  for (std::size_t j = 0; j < betas; ++j) {  // along alpha
+    for (std::size_t a = 0; a < steps; ++a) {
+      const float* below = pass.data() + (j * steps + (a == 0 ? steps - 1 : a - 1)) * steps;
+      const float* here = pass.data() + (j * steps + a) * steps;
+      const float* above = pass.data() + (j * steps + (a + 1 == steps ? 0 : a + 1)) * steps;
+      float* o = out.data() + (j * steps + a) * steps;
+      for (std::size_t c = 0; c < steps; ++c) o[c] = std::max({below[c], here[c], above[c]});
+    }
+  }
+  const std::size_t slice = steps * steps;  // along beta
+  pass.assign(out.begin(), out.end());
+  for (std::size_t j = 0; j < betas; ++j) {
+    const float* here = pass.data() + j * slice;
+    float* o = out.data() + j * slice;
+    if (j > 0) {
+      const float* below = here - slice;
+      for (std::size_t i = 0; i < slice; ++i) o[i] = std::max(o[i], below[i]);
+    }
+    if (j + 1 < betas) {
+      const float* above = here + slice;
+      for (std::size_t i = 0; i < slice; ++i) o[i] = std::max(o[i], above[i]);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>& values,
                                                         const Grid& grid, std::size_t count) const {
   const std::size_t steps = static_cast<std::size_t>(grid.angle_steps);
@@ -284,22 +331,11 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
     next[a] = a + 1 == steps ? 0 : a + 1;
     previous[a] = a == 0 ? steps - 1 : a - 1;
   }
-  auto is_maximum = [&](std::size_t j, std::size_t a, std::size_t c) {
-    const float v = values[(j * steps + a) * steps + c];
-    // Most points fail against a neighbour along gamma or alpha: those four first.
-    const float* row = values.data() + (j * steps + a) * steps;
-    if (row[next[c]] > v || row[previous[c]] > v || values[(j * steps + next[a]) * steps + c] > v ||
-        values[(j * steps + previous[a]) * steps + c] > v) {
-      return false;
-    }
-    for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(betas - 1, j + 1); ++jj) {
-      for (const std::size_t aa : {previous[a], a, next[a]}) {
-        const float* r = values.data() + (jj * steps + aa) * steps;
-        if (r[previous[c]] > v || r[c] > v || r[next[c]] > v) return false;
-      }
-    }
-    return true;
-  };
+  // A point is a local maximum when no neighbour of its 3 x 3 x 3 block is larger: the block's
+  // maximum by three passes of a 3-point maximum (gamma, alpha periodic; beta clamped),
+  // branch-free.
+  thread_local std::vector<float> block, pass;
+  neighbourhood_maximum(values, betas, steps, block, pass);
   // Each local maximum's peak estimated by a parabola through it and its two neighbours along each
   // axis: the grid value alone ranks a peak that falls between grid points too low.
   struct Peak {
@@ -321,7 +357,8 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   for (std::size_t j = 0; j < betas; ++j) {
     for (std::size_t a = 0; a < steps; ++a) {
       for (std::size_t c = 0; c < steps; ++c) {
-        if (!is_maximum(j, a, c)) continue;
+        const std::size_t i = (j * steps + a) * steps + c;
+        if (values[i] < block[i]) continue;
         const double v = at(j, a, c);
         double da = 0, dc = 0, dj = 0;
         double height = v + parabola(at(j, previous[a], c), v, at(j, next[a], c), da) +

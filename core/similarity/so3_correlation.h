@@ -39,6 +39,8 @@ class CrossPower {
   /// Adds weight * conj(f_lm) g_ln; f and g hold bands 0..max_band (at least).
   void add(std::span<const std::complex<double>> fixed,
            std::span<const std::complex<double>> floating, double weight);
+  /// Back to zero (buffers kept).
+  void clear();
   /// Adds weight * other (same band).
   void add(const CrossPower& other, double weight);
   /// The cross power of g mirrored by z -> -z (the coefficient (l, n) times (-1)^(l+n)).

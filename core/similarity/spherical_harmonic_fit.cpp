@@ -102,11 +102,10 @@ std::vector<double> SphericalHarmonicFit::real_coefficients(std::span<const floa
   return out;
 }
 
-std::vector<std::complex<double>> complex_coefficients(std::span<const double> real) {
+void complex_coefficients(std::span<const double> real, std::span<std::complex<double>> out) {
   const int max_band =
       static_cast<int>(std::lround(std::sqrt(static_cast<double>(real.size())))) - 1;
-  VP_CHECK(harmonic_count(max_band) == real.size());
-  std::vector<std::complex<double>> out(real.size());
+  VP_CHECK(harmonic_count(max_band) == real.size() && out.size() == real.size());
   const double root_half = std::numbers::sqrt2 / 2;
   for (int l = 0; l <= max_band; ++l) {
     out[harmonic_index(l, 0)] = real[harmonic_index(l, 0)];
@@ -119,6 +118,11 @@ std::vector<std::complex<double>> complex_coefficients(std::span<const double> r
       out[harmonic_index(l, -m)] = sign * std::conj(c);
     }
   }
+}
+
+std::vector<std::complex<double>> complex_coefficients(std::span<const double> real) {
+  std::vector<std::complex<double>> out(real.size());
+  complex_coefficients(real, out);
   return out;
 }
 

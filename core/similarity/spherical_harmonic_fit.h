@@ -46,6 +46,8 @@ class SphericalHarmonicFit {
 
 /// Complex coefficients (Condon-Shortley) of a real function from its real coefficients.
 std::vector<std::complex<double>> complex_coefficients(std::span<const double> real);
+/// The same into `out` (of real.size()).
+void complex_coefficients(std::span<const double> real, std::span<std::complex<double>> out);
 
 /// The values of a band-limited function (real coefficients) at unit directions.
 double evaluate_real_harmonics(std::span<const double> real, int max_band, const Vec3& unit);

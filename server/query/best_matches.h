@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,10 @@ class BestMatches {
   }
 
   std::size_t size() const { return kept_.size(); }
+  /// The k-th best d once k are held (a candidate at or above it cannot enter), else infinity.
+  double worst() const {
+    return k_ > 0 && kept_.size() == k_ ? kept_.back().d : std::numeric_limits<double>::infinity();
+  }
   /// The kept items, best first.
   std::vector<T> take() && {
     std::vector<T> out;

@@ -6,45 +6,45 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "similarity/band_invariants.h"
 #include "similarity/spherical_harmonic_fit.h"
 
 namespace vp::server {
 
 namespace {
 
-// One sphere of a signature: the complex coefficients of its low bands, their energy, and the
-// norms of the bands above.
-struct Split {
-  std::vector<std::complex<double>> low;
-  double low_energy = 0;
-  std::vector<double> high_norms;  // bands low + 1 .. L
-};
+using Split = LowBandBound::Split;
 
-Split split(const HarmonicSignature& s, SphereKind kind, int low_band) {
+// Fills `out` (its buffers reused) with one sphere of a signature.
+void split_into(const HarmonicSignature& s, SphereKind kind, int low_band, Split& out) {
   const std::size_t at = s.position(kind);
   if (at == s.kinds.size()) {
     throw Error(ErrorCode::invalid_argument,
                 std::string("signature has no ") + sphere_name(kind) + " sphere");
   }
   const std::span<const float> c = s.sphere(at);
-  Split out;
-  const std::vector<double> real(c.begin(), c.begin() + harmonic_count(low_band));
-  for (double r : real) out.low_energy += r * r;
-  out.low = complex_coefficients(real);
-  for (int l = low_band + 1; l <= s.bands; ++l) {
-    double sum = 0;
-    for (int m = -l; m <= l; ++m) sum += double{c[harmonic_index(l, m)]} * c[harmonic_index(l, m)];
-    out.high_norms.push_back(std::sqrt(sum));
-  }
-  return out;
+  thread_local std::vector<double> real;
+  real.assign(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(harmonic_count(low_band)));
+  out.low_energy = 0;
+  for (const double r : real) out.low_energy += r * r;
+  out.low.resize(real.size());
+  complex_coefficients(real, out.low);
+  band_invariants(c, s.bands, out.invariants);
+  out.high_from = first_band_invariant(low_band + 1);
 }
 
-double squared_norm_gap(const Split& f, const Split& g) {
+// Sum of (a_i - b_i)^2 over entries [from, to) of two splits' invariants.
+double squared_gap(const Split& f, const Split& g, std::size_t from, std::size_t to) {
   double sum = 0;
-  for (std::size_t i = 0; i < f.high_norms.size(); ++i) {
-    sum += (f.high_norms[i] - g.high_norms[i]) * (f.high_norms[i] - g.high_norms[i]);
+  for (std::size_t i = from; i < to; ++i) {
+    sum += (f.invariants[i] - g.invariants[i]) * (f.invariants[i] - g.invariants[i]);
   }
   return sum;
+}
+
+// The bands above the low ones, by their invariants.
+double squared_norm_gap(const Split& f, const Split& g) {
+  return squared_gap(f, g, f.high_from, f.invariants.size());
 }
 
 }  // namespace
@@ -64,40 +64,84 @@ LowBandBound::LowBandBound(const Comparer& comparer, int low_band, int angle_ste
     spheres_.push_back(
         {w.kind, shared_rotation_ ? w.weight / (w.scale * w.scale) : w.weight / w.scale});
   }
+  for (std::size_t i = 0; i < spheres_.size(); ++i) heaviest_first_.push_back(i);
+  std::stable_sort(
+      heaviest_first_.begin(), heaviest_first_.end(),
+      [&](std::size_t a, std::size_t b) { return spheres_[a].weight > spheres_[b].weight; });
   So3SearchSettings search;
   search.coarse_band = low_band_;
   search.coarse_angle_steps = std::max(angle_steps, 2 * low_band_ + 1);
   search.coarse_beta_steps = std::max(beta_steps, 2);
   search.peaks = 2;
+  search.finished = 1;
   search_ = std::make_shared<const So3Correlation>(low_band_, search);
 }
 
-double LowBandBound::operator()(const HarmonicSignature& a, const HarmonicSignature& b) const {
-  // The largest correlation over the rotations and, with --mirror, the mirrored ones.
-  auto best = [&](const CrossPower& k) {
-    double value = search_->maximize(k).value;
-    if (mirror_) value = std::max(value, search_->maximize(k.mirrored()).value);
-    return value;
-  };
+LowBandBound::Query LowBandBound::prepare(const HarmonicSignature& query) const {
+  Query out;
+  out.spheres.resize(spheres_.size());
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    split_into(query, spheres_[i].kind, low_band_, out.spheres[i]);
+  }
+  return out;
+}
+
+// The largest correlation over the rotations and, with --mirror, the mirrored ones.
+double LowBandBound::best_correlation(const CrossPower& k) const {
+  double value = search_->maximize(k).value;
+  if (mirror_) value = std::max(value, search_->maximize(k.mirrored()).value);
+  return value;
+}
+
+double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, double enough,
+                                Detail* detail) const {
+  VP_CHECK(query.spheres.size() == spheres_.size());
+  thread_local std::vector<Split> splits;
+  thread_local std::unique_ptr<CrossPower> power;
+  if (!power || power->max_band() != low_band_) power = std::make_unique<CrossPower>(low_band_);
+  splits.resize(spheres_.size());
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    split_into(b, spheres_[i].kind, low_band_, splits[i]);
+  }
   if (shared_rotation_) {
-    CrossPower combined(low_band_);
+    power->clear();
     double energies = 0, high = 0;
-    for (const Sphere& s : spheres_) {
-      const Split f = split(a, s.kind, low_band_), g = split(b, s.kind, low_band_);
-      combined.add(f.low, g.low, s.weight);
-      energies += s.weight * (f.low_energy + g.low_energy);
-      high += s.weight * squared_norm_gap(f, g);
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      const Split &f = query.spheres[i], &g = splits[i];
+      power->add(f.low, g.low, spheres_[i].weight);
+      energies += spheres_[i].weight * (f.low_energy + g.low_energy);
+      high += spheres_[i].weight * squared_norm_gap(f, g);
     }
-    const double low = std::max(0.0, energies - 2 * best(combined));
+    const double low = std::max(0.0, energies - 2 * best_correlation(*power));
+    if (detail != nullptr) ++detail->searches;
     return std::sqrt(scale_ * (low + high));
   }
+  // Each sphere's norm bound first (no search), then the searches, heaviest sphere first, each
+  // raising the sum by its gain over its norm bound (the registered low bands are at least their
+  // norms' gap).
+  thread_local std::vector<double> by_norms;
+  by_norms.resize(spheres_.size());
   double sum = 0;
-  for (const Sphere& s : spheres_) {
-    const Split f = split(a, s.kind, low_band_), g = split(b, s.kind, low_band_);
-    CrossPower k(low_band_);
-    k.add(f.low, g.low, 1.0);
-    const double low = std::max(0.0, f.low_energy + g.low_energy - 2 * best(k));
-    sum += s.weight * std::sqrt(scale_ * (low + squared_norm_gap(f, g)));
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    const Split &f = query.spheres[i], &g = splits[i];
+    by_norms[i] = std::sqrt(scale_ * (squared_gap(f, g, 0, f.high_from) + squared_norm_gap(f, g)));
+    sum += spheres_[i].weight * by_norms[i];
+  }
+  for (const std::size_t i : heaviest_first_) {
+    if (sum >= enough) break;
+    const Split &f = query.spheres[i], &g = splits[i];
+    power->clear();
+    power->add(f.low, g.low, 1.0);
+    const double low = std::max(0.0, f.low_energy + g.low_energy - 2 * best_correlation(*power));
+    const double registered = std::sqrt(scale_ * (low + squared_norm_gap(f, g)));
+    sum += spheres_[i].weight * std::max(0.0, registered - by_norms[i]);
+    by_norms[i] = std::max(registered, by_norms[i]);
+    if (detail != nullptr) ++detail->searches;
+  }
+  if (detail != nullptr) {
+    for (std::size_t i = 0; i < spheres_.size(); ++i) {
+      detail->floors[static_cast<std::size_t>(spheres_[i].kind)] = by_norms[i];
+    }
   }
   return sum;
 }

@@ -10,6 +10,11 @@
 // its own rotation, the same per sphere: D = sum_s w_s D_s.) The small search may miss the low
 // bands' global maximum, which would make the bound too high for that pair: the search it feeds is
 // near exact, not exact (bench_index counts the pairs where the bound exceeds D).
+//
+// The query's side (its low-band coefficients and high-band norms) is prepared once per query;
+// each candidate then costs one small search per sphere and no allocation after the first.
+#include <complex>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,6 +25,20 @@ namespace vp::server {
 
 class LowBandBound {
  public:
+  /// One sphere of a signature: the complex coefficients of its low bands, their energy, and the
+  /// rotation invariants of every band (similarity/band_invariants.h), those of the bands above
+  /// the low ones from `high_from` on.
+  struct Split {
+    std::vector<std::complex<double>> low;
+    double low_energy = 0;
+    std::vector<double> invariants;
+    std::size_t high_from = 0;
+  };
+  /// The query's side of the bound: one split per weighted sphere.
+  struct Query {
+    std::vector<Split> spheres;
+  };
+
   /// The bound for the SO(3) search of `comparer`, registering bands 0..low_band (capped by the
   /// comparer's bands) on a grid of `angle_steps` x `beta_steps` x `angle_steps`.
   LowBandBound(const Comparer& comparer, int low_band = 4, int angle_steps = 12,
@@ -27,16 +46,33 @@ class LowBandBound {
 
   int low_band() const { return low_band_; }
 
-  /// A lower bound of comparer.compare(a, b).d (signatures of the comparer).
-  double operator()(const HarmonicSignature& a, const HarmonicSignature& b) const;
+  /// The query's side, for every candidate of one query.
+  Query prepare(const HarmonicSignature& query) const;
+  /// What a bound did, for a registration after it and for figures.
+  struct Detail {
+    std::size_t searches = 0;  ///< small SO(3) searches made
+    SphereFloors floors{};     ///< each sphere's own bound of D_s (each on its own rotation)
+  };
+  /// A lower bound of comparer.compare(query, b).d (signatures of the comparer). With each sphere
+  /// on its own rotation the spheres' searches are made heaviest first and stop once the bound
+  /// reaches `enough` (what is returned then is still a lower bound, at least `enough`): a
+  /// candidate bounded that far can no longer matter to the search asking.
+  double operator()(const Query& query, const HarmonicSignature& b,
+                    double enough = std::numeric_limits<double>::infinity(),
+                    Detail* detail = nullptr) const;
+  double operator()(const HarmonicSignature& a, const HarmonicSignature& b) const {
+    return (*this)(prepare(a), b);
+  }
 
  private:
   struct Sphere {
     SphereKind kind;
     double weight;  // w_s / scale_s^2 (shared rotation) or w_s / scale_s (each its own)
   };
+  double best_correlation(const CrossPower& k) const;
 
   std::vector<Sphere> spheres_;
+  std::vector<std::size_t> heaviest_first_;  // indices of spheres_ by decreasing weight
   bool shared_rotation_ = true;
   bool mirror_ = false;
   double scale_ = 1;  // N / 4 pi

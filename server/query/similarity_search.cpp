@@ -80,11 +80,17 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   const bool fetched_all = ranked.size() < fetch || fetch >= index_.size();
   const std::size_t bounded_limit = std::min(ranked.size(), bounds);
   std::vector<double> tight(ranked.size(), 0.0);
+  std::vector<LowBandBound::Detail> detail(bounded_limit);  // each sphere's bound, for step 3
+  const LowBandBound::Query bound_query = low_band_bound_.prepare(query.signature);
 
   // Candidates bounded but not registered, smallest low-band bound first.
   auto later = [&](std::size_t a, std::size_t b) { return tight[a] > tight[b]; };
   std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> waiting(later);
   BestMatches<Match, ById> best(k);
+  // The `candidates` smallest low-band bounds so far (a max-heap): a candidate bounded above the
+  // largest of them can never be registered (those below come first and use up the budget), nor
+  // can one above the k-th best D enter the k best, so its bound stops there (LowBandBound).
+  std::priority_queue<double> smallest;
   std::size_t next = 0;  // the next ranked candidate to bound
   for (;;) {
     // What every model not yet bounded is at least: the next one's feature distance.
@@ -107,12 +113,16 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
         batch.push_back(waiting.top());
         waiting.pop();
       }
-      std::vector<Dissimilarity> results(batch.size());
+      // A registration stops once the candidate cannot enter the k best (its spheres not yet
+      // registered counted at their low-band bounds): the same k best, less work.
+      const double worst = best.worst();
+      std::vector<std::optional<Dissimilarity>> results(batch.size());
       tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t i) {
-        results[i] = comparer_.compare(query.signature, ranked[batch[i]].signature);
+        results[i] = comparer_.compare_unless(query.signature, ranked[batch[i]].signature, worst,
+                                              detail[batch[i]].floors);
       });
       for (std::size_t i = 0; i < batch.size(); ++i) {
-        best.offer(match_of(ranked[batch[i]], results[i]), results[i].d);
+        if (results[i]) best.offer(match_of(ranked[batch[i]], *results[i]), results[i]->d);
       }
       done.registered += batch.size();
       continue;
@@ -123,10 +133,19 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     }
     // 2. Bound the next candidates by their low bands.
     const std::size_t end = std::min(bounded_limit, next + kBoundBatch);
+    const double enough =
+        std::min(best.worst(), smallest.size() == candidates ? smallest.top() : infinity);
     tbb::parallel_for(next, end, [&](std::size_t i) {
-      tight[i] = std::max(ranked[i].bound, low_band_bound_(query.signature, ranked[i].signature));
+      tight[i] = std::max(ranked[i].bound,
+                          low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i]));
     });
-    for (std::size_t i = next; i < end; ++i) waiting.push(i);
+    for (std::size_t i = next; i < end; ++i) done.bound_searches += detail[i].searches;
+    for (std::size_t i = next; i < end; ++i) {
+      waiting.push(i);
+      if (candidates >= bounded_limit) continue;  // the budget prunes nothing
+      smallest.push(tight[i]);
+      if (smallest.size() > candidates) smallest.pop();
+    }
     done.bounded += end - next;
     next = end;
   }

@@ -42,9 +42,10 @@ struct SearchBudget {
 
 /// What a query did (for figures and tests).
 struct SearchReport {
-  std::size_t bounded = 0;     ///< low-band bounds computed
-  std::size_t registered = 0;  ///< full registrations
-  bool exact = false;          ///< the k best are provably the k best (given the bounds)
+  std::size_t bounded = 0;         ///< low-band bounds computed
+  std::size_t bound_searches = 0;  ///< their small SO(3) searches (per sphere, some cut short)
+  std::size_t registered = 0;      ///< full registrations
+  bool exact = false;              ///< the k best are provably the k best (given the bounds)
 };
 
 class SimilaritySearch {

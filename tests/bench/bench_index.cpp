@@ -130,7 +130,7 @@ void server_search_figures(const Comparer& comparer, const std::vector<HarmonicS
   index.insert(std::move(models));
   const server::SearchBudget budget;
   const server::SimilaritySearch search(comparer, budget, index);
-  double recall = 0, registered = 0, bounded = 0, exact = 0;
+  double recall = 0, registered = 0, bounded = 0, searches = 0, exact = 0;
   for (std::size_t q = 0; q < full.size(); ++q) {
     const auto query = search.stored(std::to_string(q));
     const auto truth = search.search(*query, k, true);
@@ -143,14 +143,16 @@ void server_search_figures(const Comparer& comparer, const std::vector<HarmonicS
     recall += static_cast<double>(hits) / static_cast<double>(truth.size());
     registered += static_cast<double>(report.registered);
     bounded += static_cast<double>(report.bounded);
+    searches += static_cast<double>(report.bound_searches);
     exact += report.exact;
   }
   const double n = static_cast<double>(full.size());
   std::printf(
       "  server search (K=%zu registrations, M=%zu bounds): recall@%zu %.3f against exhaustive; "
-      "per query %.1f registered, %.1f bounded; proven exact %.0f %%\n",
+      "per query %.1f registered, %.1f bounded (%.2f sphere searches per bound); proven exact "
+      "%.0f %%\n",
       budget.candidates, budget.bounds, k, recall / n, registered / n, bounded / n,
-      100 * exact / n);
+      searches / std::max(bounded, 1.0), 100 * exact / n);
 }
 
 // The features' order at scale: for each query, the share of the exact 10 best (the multi-step
@@ -239,15 +241,8 @@ void bench_set(const std::string& name, const std::vector<Descriptor>& descripto
       "%.2e\n",
       largest_score_change(s_full, s_half), worst_relative);
 
-  // The two bounds: the features' (band norms) and the low-band bound, over every pair.
-  const server::LowBandBound low_band(comparer);
-  Matrix by_features(d.size(), std::vector<double>(d.size(), 0.0)), by_low_bands = by_features;
-  const double cpu = bench::process_cpu_seconds();
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    for (std::size_t j = 0; j < d.size(); ++j) by_low_bands[i][j] = low_band(full[i], full[j]);
-  }
-  const double low_ms =
-      1000 * (bench::process_cpu_seconds() - cpu) / static_cast<double>(d.size() * d.size());
+  // The bounds: the features' (band norms) and the low-band bounds of each tier.
+  Matrix by_features(d.size(), std::vector<double>(d.size(), 0.0));
   for (std::size_t i = 0; i < d.size(); ++i) {
     for (std::size_t j = 0; j < d.size(); ++j) {
       by_features[i][j] = feature_distance(features[i], features[j]);
@@ -255,11 +250,22 @@ void bench_set(const std::string& name, const std::vector<Descriptor>& descripto
   }
   bound_figures("features' bound (band norms)", d, by_features);
   prefilter_figures(d, by_features, 10);
-  char what[96];
-  std::snprintf(what, sizeof what, "low-band bound (bands 0..%d, %.3f ms per pair)",
-                low_band.low_band(), low_ms);
-  bound_figures(what, d, by_low_bands);
-  prefilter_figures(d, by_low_bands, 10);
+  for (const int band : {2, 4}) {
+    const server::LowBandBound low_band(comparer, band);
+    Matrix by_low_bands = by_features;
+    const double cpu = bench::process_cpu_seconds();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      const auto query = low_band.prepare(full[i]);
+      for (std::size_t j = 0; j < d.size(); ++j) by_low_bands[i][j] = low_band(query, full[j]);
+    }
+    const double low_ms =
+        1000 * (bench::process_cpu_seconds() - cpu) / static_cast<double>(d.size() * d.size());
+    char what[96];
+    std::snprintf(what, sizeof what, "low-band bound (bands 0..%d, %.4f ms per pair)",
+                  low_band.low_band(), low_ms);
+    bound_figures(what, d, by_low_bands);
+    prefilter_figures(d, by_low_bands, 10);
+  }
   server_search_figures(comparer, full, 10);
   const bench::Separation apart = bench::separation(d, set.labels);
   std::printf(

@@ -3,6 +3,7 @@
 // from the in-memory index alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 #include <string>
@@ -78,6 +79,84 @@ TEST(LowBandBound, LiesBetweenTheFeatureBoundAndD) {
       EXPECT_NEAR(bound(a, a), 0, 1e-5 * d);  // float sums
     }
     EXPECT_GE(tighter, 10u) << "the low bands should bound D much better than band norms";
+  }
+}
+
+// Stopped at `enough`, a bound is still below D and at least `enough`; below it, it is the
+// whole bound; its floors are each sphere's own bound of D_s and add up to it (each on its own
+// rotation).
+TEST(LowBandBound, StopsOnlyOnceItReachesWhatIsEnough) {
+  SimilaritySettings settings;
+  settings.weights = {
+      {SphereKind::vmi, 0.5, 1}, {SphereKind::kullback, 0.3, 1}, {SphereKind::area, 0.2, 2}};
+  const Collection c(settings);
+  const LowBandBound bound(c.comparer, 3);
+  std::size_t cut_short = 0;
+  for (unsigned i = 0; i < 10; ++i) {
+    const HarmonicSignature a = c.member(i % 3, i), b = c.member((i + 1) % 4, 200 + i);
+    const Dissimilarity d = c.comparer.compare(a, b);
+    const LowBandBound::Query query = bound.prepare(a);
+    LowBandBound::Detail whole;
+    const double full = bound(query, b, std::numeric_limits<double>::infinity(), &whole);
+    EXPECT_EQ(whole.searches, 3u);
+    double sum = 0;
+    for (const SphereWeight& w : settings.weights) {
+      const double floor = whole.floors[static_cast<std::size_t>(w.kind)];
+      EXPECT_LE(floor, d.find(w.kind)->distance * (1 + 1e-6)) << sphere_name(w.kind);
+      sum += w.weight * floor / w.scale;
+    }
+    EXPECT_NEAR(sum, full, 1e-9 * full);
+    for (const double share : {0.3, 0.7, 0.95, 1.5}) {
+      LowBandBound::Detail part;
+      const double lazy = bound(query, b, share * full, &part);
+      EXPECT_LE(lazy, d.d * (1 + 1e-6));
+      if (share > 1) {
+        EXPECT_NEAR(lazy, full, 1e-9 * full);
+      } else {
+        EXPECT_GE(lazy, share * full * (1 - 1e-12));
+      }
+      if (part.searches < whole.searches) ++cut_short;
+    }
+  }
+  EXPECT_GE(cut_short, 10u) << "a low enough threshold should spare searches";
+}
+
+// Within a budget the search registers the `candidates` best-bounded of the `bounds` nearest by
+// features and keeps the k best of them (or proves it has the k best): cutting the bounds and the
+// registrations of hopeless candidates short must not change that answer.
+TEST(SimilaritySearch, CuttingLosersShortKeepsTheBudgetedAnswer) {
+  const Collection c;
+  ModelIndex index(c.comparer);
+  for (unsigned i = 0; i < 80; ++i) {
+    index.insert({named("m", i), "n", c.member(i % 8, 3 * i)});
+  }
+  const SearchBudget budget{8, 30};
+  const SimilaritySearch search(c.comparer, budget, index);
+  const LowBandBound bound(c.comparer);
+  for (unsigned q = 0; q < 5; ++q) {
+    const QueryDescriptor query = search.from_signature(c.member(q, 900 + q));
+    SearchReport report;
+    const auto found = search.search(query, 5, budget, &report);
+    // The reference: every one of the 30 bounded whole, the 8 smallest registered whole.
+    const auto ranked = index.nearest(query.features, budget.bounds);
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < ranked.size(); ++i) {
+      order.emplace_back(std::max(ranked[i].bound, bound(query.signature, ranked[i].signature)), i);
+    }
+    std::sort(order.begin(), order.end());
+    std::vector<double> reference;
+    for (std::size_t i = 0; i < budget.candidates; ++i) {
+      reference.push_back(c.comparer.compare(query.signature, ranked[order[i].second].signature).d);
+    }
+    std::sort(reference.begin(), reference.end());
+    ASSERT_EQ(found.size(), 5u);
+    for (std::size_t r = 0; r < found.size(); ++r) {
+      if (report.exact) {
+        EXPECT_LE(found[r].d, reference[r] * (1 + 1e-12)) << "query " << q << " rank " << r;
+      } else {
+        EXPECT_DOUBLE_EQ(found[r].d, reference[r]) << "query " << q << " rank " << r;
+      }
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 vp_test(test_similarity_registration
   SOURCES test_registration.cpp test_sphere_interpolation.cpp test_spherical_harmonics.cpp
           test_dissimilarity.cpp test_so3_correlation.cpp test_aligned_sphere.cpp
+          test_band_invariants.cpp
   LIBS vp_similarity LABELS unit)
 # The same tests through the scalar kernels (the twins of the AVX2 ones the CPU would pick).
 add_test(NAME test_similarity_registration_scalar COMMAND test_similarity_registration)

@@ -239,6 +239,38 @@ TEST(So3Dissimilarity, FeaturesBoundTheDissimilarityFromBelow) {
   EXPECT_LT(feature_distance(f, g), 0.05 * feature_distance(f, h));
 }
 
+// compare_unless: the whole comparison while D is within reach, and a stop only when D is
+// provably beyond it (the spheres registered plus the floors of the others exceed it).
+TEST(So3Dissimilarity, CompareUnlessStopsOnlyBeyondReach) {
+  const ViewpointSphere sphere = make_viewpoint_sphere(2);
+  SimilaritySettings settings;
+  settings.weights = three_spheres();
+  const Comparer comparer(2, settings);
+  for (unsigned seed = 0; seed < 6; ++seed) {
+    const auto a = comparer.signature(test::synthetic_descriptor(sphere, seed));
+    const auto b = comparer.signature(
+        test::synthetic_descriptor(sphere, seed + 40, test::random_rotation(seed)));
+    const Dissimilarity full = comparer.compare(a, b);
+    SphereFloors none{}, tight{};
+    for (const SphereDistance& s : full.spheres) {
+      tight[static_cast<std::size_t>(s.kind)] = 0.95 * s.distance;
+    }
+    // Within reach: exactly compare's answer, whatever the floors.
+    for (const SphereFloors* floors : {&none, &tight}) {
+      const auto within = comparer.compare_unless(a, b, 1.01 * full.d, *floors);
+      ASSERT_TRUE(within.has_value()) << seed;
+      EXPECT_DOUBLE_EQ(within->d, full.d);
+      EXPECT_TRUE(within->rotation.m == full.rotation.m);
+    }
+    // Beyond reach: floors that say so before any registration, and none (the registered heaviest
+    // sphere alone exceeds a tiny threshold).
+    EXPECT_FALSE(comparer.compare_unless(a, b, 0.9 * full.d, tight).has_value());
+    EXPECT_FALSE(comparer.compare_unless(a, b, 1e-6 * full.d, none).has_value());
+    // Below the floors' sum but above the heaviest sphere's share: registers on and answers.
+    EXPECT_TRUE(comparer.compare_unless(a, b, full.d * (1 - 1e-9), none).has_value());
+  }
+}
+
 TEST(So3Dissimilarity, RefusesSignaturesOfOtherSettings) {
   const ViewpointSphere sphere = make_viewpoint_sphere(2);
   SimilaritySettings settings;
