@@ -58,7 +58,7 @@ struct So3SearchSettings {
   int coarse_angle_steps = 40;  ///< alpha and gamma steps of the coarse grid over [0, 2 pi)
   int coarse_beta_steps = 20;   ///< beta steps over (0, pi)
   std::size_t peaks = 8;        ///< local maxima of the coarse grid screened (one evaluation each)
-  std::size_t finished = 3;     ///< of those, the most promising refined by Newton's method
+  std::size_t finished = 4;     ///< of those, the most promising refined by Newton's method
 };
 
 /// C and its derivatives in (alpha, beta, gamma) at one point.
