@@ -43,6 +43,12 @@ std::array<double, 3> quadrupole_eigenvalues(std::span<const float, 5> c) {
                                s * c[1]);
 }
 
+double band_norm(std::span<const float> c, int l) {
+  double sum = 0;
+  for (int m = -l; m <= l; ++m) sum += double{c[harmonic_index(l, m)]} * c[harmonic_index(l, m)];
+  return std::sqrt(sum);
+}
+
 std::size_t band_invariant_count(int max_band) {
   return first_band_invariant(max_band + 1);
 }
@@ -60,9 +66,7 @@ void band_invariants(std::span<const float> c, int max_band, std::vector<double>
       out.insert(out.end(), eigenvalues.begin(), eigenvalues.end());
       continue;
     }
-    double sum = 0;
-    for (int m = -l; m <= l; ++m) sum += double{c[harmonic_index(l, m)]} * c[harmonic_index(l, m)];
-    out.push_back(std::sqrt(sum));
+    out.push_back(band_norm(c, l));
   }
 }
 

@@ -21,6 +21,9 @@ namespace vp {
 /// (index order m = -2..2, as harmonic_index), scaled so that their norm is the band's norm.
 std::array<double, 3> quadrupole_eigenvalues(std::span<const float, 5> band2);
 
+/// ||f_l|| of real coefficients (harmonic_index order).
+double band_norm(std::span<const float> coefficients, int l);
+
 /// Number of entries for bands 0..max_band.
 std::size_t band_invariant_count(int max_band);
 /// Index of band l's first entry.

@@ -137,6 +137,13 @@ Comparer::Comparer(int sphere_level, const SimilaritySettings& settings)
       viewpoints_(viewpoint_count_for_level(sphere_level)) {
   check_weights(settings_.weights);
   kinds_ = compared_kinds_of(settings_.weights);
+  for (std::size_t i = 0; i < kinds_.size(); ++i) {
+    if (weight_of(settings_.weights, kinds_[i]) > 0) heaviest_first_.push_back(i);
+  }
+  std::stable_sort(
+      heaviest_first_.begin(), heaviest_first_.end(), [&](std::size_t x, std::size_t y) {
+        return weight_of(settings_.weights, kinds_[x]) > weight_of(settings_.weights, kinds_[y]);
+      });
   if (settings_.registration.search == RotationSearch::so3) {
     if (settings_.normalization == ScaleNormalization::collection_mean) {
       throw Error(ErrorCode::invalid_argument,
@@ -294,14 +301,8 @@ std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignatur
     EulerZyz main_angles;
     bool main_mirrored = false;
     // Heaviest first, so that a comparison asked to stop at `enough` stops as early as it can.
-    std::vector<std::size_t> order;
-    for (std::size_t i = 0; i < kinds_.size(); ++i) {
-      result.spheres[i].kind = kinds_[i];
-      if (weight_of(settings_.weights, kinds_[i]) > 0) order.push_back(i);
-    }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-      return weight_of(settings_.weights, kinds_[x]) > weight_of(settings_.weights, kinds_[y]);
-    });
+    const std::vector<std::size_t>& order = heaviest_first_;
+    for (std::size_t i = 0; i < kinds_.size(); ++i) result.spheres[i].kind = kinds_[i];
     for (std::size_t at = 0; at < order.size(); ++at) {
       const std::size_t i = order[at];
       SphereDistance& sd = result.spheres[i];

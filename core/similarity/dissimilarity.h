@@ -125,7 +125,8 @@ class Comparer {
   std::size_t viewpoints_ = 0;
   int bands_ = 0;
   std::vector<SphereKind> kinds_;
-  std::shared_ptr<const RegistrationPlan> plan_;       // thesis grid
+  std::vector<std::size_t> heaviest_first_;       // indices of the weighted kinds_, heaviest first
+  std::shared_ptr<const RegistrationPlan> plan_;  // thesis grid
   std::shared_ptr<const SphericalHarmonicFit> fit_;    // SO(3)
   std::shared_ptr<const So3Correlation> correlation_;  // SO(3)
 };

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "similarity/band_invariants.h"
 
 namespace vp {
 
@@ -24,11 +25,7 @@ std::size_t HarmonicSignature::position(SphereKind kind) const {
 std::vector<double> HarmonicSignature::band_norms(std::size_t at) const {
   const std::span<const float> c = sphere(at);
   std::vector<double> norms;
-  for (int l = 0; l <= bands; ++l) {
-    double sum = 0;
-    for (int m = -l; m <= l; ++m) sum += double{c[harmonic_index(l, m)]} * c[harmonic_index(l, m)];
-    norms.push_back(std::sqrt(sum));
-  }
+  for (int l = 0; l <= bands; ++l) norms.push_back(band_norm(c, l));
   return norms;
 }
 

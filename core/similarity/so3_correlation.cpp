@@ -287,27 +287,27 @@ void neighbourhood_maximum(const std::vector<float>& values, std::size_t betas, 
                            std::vector<float>& out, std::vector<float>& pass) {
   out.resize(values.size());
   pass.resize(values.size());
-  for (std::size_t row = 0; row < betas * steps; ++row) {  // along gamma
+  for (std::size_t row = 0; row < betas * steps; ++row) {  // along gamma: values -> out
     const float* v = values.data() + row * steps;
-    float* p = pass.data() + row * steps;
+    float* p = out.data() + row * steps;
     for (std::size_t c = 1; c + 1 < steps; ++c) p[c] = std::max({v[c - 1], v[c], v[c + 1]});
     p[0] = std::max({v[steps - 1], v[0], v[1]});
     p[steps - 1] = std::max({v[steps - 2], v[steps - 1], v[0]});
   }
-  for (std::size_t j = 0; j < betas; ++j) {  // along alpha
+  for (std::size_t j = 0; j < betas; ++j) {  // along alpha: out -> pass
     for (std::size_t a = 0; a < steps; ++a) {
-      const float* below = pass.data() + (j * steps + (a == 0 ? steps - 1 : a - 1)) * steps;
-      const float* here = pass.data() + (j * steps + a) * steps;
-      const float* above = pass.data() + (j * steps + (a + 1 == steps ? 0 : a + 1)) * steps;
-      float* o = out.data() + (j * steps + a) * steps;
+      const float* below = out.data() + (j * steps + (a == 0 ? steps - 1 : a - 1)) * steps;
+      const float* here = out.data() + (j * steps + a) * steps;
+      const float* above = out.data() + (j * steps + (a + 1 == steps ? 0 : a + 1)) * steps;
+      float* o = pass.data() + (j * steps + a) * steps;
       for (std::size_t c = 0; c < steps; ++c) o[c] = std::max({below[c], here[c], above[c]});
     }
   }
-  const std::size_t slice = steps * steps;  // along beta
-  pass.assign(out.begin(), out.end());
+  const std::size_t slice = steps * steps;  // along beta: pass -> out
   for (std::size_t j = 0; j < betas; ++j) {
     const float* here = pass.data() + j * slice;
     float* o = out.data() + j * slice;
+    std::copy(here, here + slice, o);
     if (j > 0) {
       const float* below = here - slice;
       for (std::size_t i = 0; i < slice; ++i) o[i] = std::max(o[i], below[i]);

@@ -64,10 +64,8 @@ LowBandBound::LowBandBound(const Comparer& comparer, int low_band, int angle_ste
     spheres_.push_back(
         {w.kind, shared_rotation_ ? w.weight / (w.scale * w.scale) : w.weight / w.scale});
   }
-  for (std::size_t i = 0; i < spheres_.size(); ++i) heaviest_first_.push_back(i);
-  std::stable_sort(
-      heaviest_first_.begin(), heaviest_first_.end(),
-      [&](std::size_t a, std::size_t b) { return spheres_[a].weight > spheres_[b].weight; });
+  std::stable_sort(spheres_.begin(), spheres_.end(),
+                   [](const Sphere& a, const Sphere& b) { return a.weight > b.weight; });
   So3SearchSettings search;
   search.coarse_band = low_band_;
   search.coarse_angle_steps = std::max(angle_steps, 2 * low_band_ + 1);
@@ -116,9 +114,9 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
     if (detail != nullptr) ++detail->searches;
     return std::sqrt(scale_ * (low + high));
   }
-  // Each sphere's norm bound first (no search), then the searches, heaviest sphere first, each
-  // raising the sum by its gain over its norm bound (the registered low bands are at least their
-  // norms' gap).
+  // Each sphere's bound by invariants first (no search), then the searches, heaviest sphere first,
+  // each raising the sum by its gain over that bound (the registered low bands are at least their
+  // invariants' gap).
   thread_local std::vector<double> by_norms;
   by_norms.resize(spheres_.size());
   double sum = 0;
@@ -127,8 +125,7 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
     by_norms[i] = std::sqrt(scale_ * (squared_gap(f, g, 0, f.high_from) + squared_norm_gap(f, g)));
     sum += spheres_[i].weight * by_norms[i];
   }
-  for (const std::size_t i : heaviest_first_) {
-    if (sum >= enough) break;
+  for (std::size_t i = 0; i < spheres_.size() && sum < enough; ++i) {
     const Split &f = query.spheres[i], &g = splits[i];
     power->clear();
     power->add(f.low, g.low, 1.0);

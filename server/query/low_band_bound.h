@@ -11,8 +11,10 @@
 // bands' global maximum, which would make the bound too high for that pair: the search it feeds is
 // near exact, not exact (bench_index counts the pairs where the bound exceeds D).
 //
-// The query's side (its low-band coefficients and high-band norms) is prepared once per query;
-// each candidate then costs one small search per sphere and no allocation after the first.
+// The bands above L' enter by their rotation invariants (similarity/band_invariants.h: norms,
+// band 2 by its tensor's eigenvalues). The query's side (low-band coefficients, invariants) is
+// prepared once per query; each candidate then costs at most one small search per sphere and no
+// allocation after the first.
 #include <complex>
 #include <limits>
 #include <memory>
@@ -71,8 +73,7 @@ class LowBandBound {
   };
   double best_correlation(const CrossPower& k) const;
 
-  std::vector<Sphere> spheres_;
-  std::vector<std::size_t> heaviest_first_;  // indices of spheres_ by decreasing weight
+  std::vector<Sphere> spheres_;  // the weighted spheres, heaviest first
   bool shared_rotation_ = true;
   bool mirror_ = false;
   double scale_ = 1;  // N / 4 pi
