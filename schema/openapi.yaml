@@ -509,7 +509,9 @@ paths:
                       type: number
                   unstability:
                     type: array
-                    description: viewpoint unstability U(v) (3.10), one per viewpoint
+                    description: >-
+                      viewpoint unstability U(v) (3.10), one per viewpoint, on ~500 equal-area patches
+                      per squared neighbour angle (README, Definitions)
                     items:
                       type: number
         "404":

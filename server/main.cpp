@@ -71,9 +71,9 @@ int serve(const ServerSettings& settings) {
   const IndexLoad load = serves_api ? prepare_index(store, index, comparer) : IndexLoad{};
   const std::size_t reanalyses = load.jobs.size();
   spdlog::info(
-      "index: {} models ({} signatures made again, {} left out) in {:.1f} s, {} MiB of {} "
-      "signatures and features",
-      load.indexed, load.remade, load.left_out,
+      "index: {} models ({} signatures made again, {} left out, {} outdated records queued for "
+      "reanalysis) in {:.1f} s, {} MiB of {} signatures and features",
+      load.indexed, load.remade, load.left_out, load.outdated,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - opening).count(),
       index.memory_bytes() >> 20, to_string(index.precision()));
   Services services{settings.service, store, index, search, metrics, nullptr};

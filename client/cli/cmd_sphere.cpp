@@ -3,9 +3,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include "channel/patch_unstability.h"
 #include "channel/viewpoint_measures.h"
 #include "command.h"
 #include "json_output.h"
+#include "mesh/adjacency.h"
 #include "render/png.h"
 #include "render/sphere_map.h"
 #include "saliency/mesh_saliency.h"
@@ -31,6 +33,10 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
   }
   if (name == "vmi")
     return {all_viewpoint_mutual_information(channel), MeasureSense::lower_is_better};
+  if (name == "unstability") {  // as `analyze` and the descriptor give it (on patches)
+    return {patch_unstability(mesh, analysis, edge_adjacent_triangles(mesh)),
+            MeasureSense::lower_is_better};
+  }
   std::vector<double> values(count);
   const std::vector<double> areas = triangle_areas(mesh);
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t v) {
@@ -38,10 +44,8 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
       values[v] = viewpoint_entropy(channel, v);
     } else if (name == "vkl") {
       values[v] = viewpoint_kullback_leibler(channel, v, areas);
-    } else if (name == "hm") {
-      values[v] = heuristic_measure(channel, v, analysis.view_solid_angle);
     } else {
-      values[v] = viewpoint_unstability(channel, analysis.sphere, v);
+      values[v] = heuristic_measure(channel, v, analysis.view_solid_angle);
     }
   });
   // VE and HM are best when high (2.7, 2.8); VKL and unstability when low (2.9, 3.10).

@@ -145,14 +145,62 @@ double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSph
   return sum / static_cast<double>(neighbours.size());  // eq. (3.10)
 }
 
+namespace {
+
+double neighbour_angle(const ViewpointSphere& sphere, std::size_t a, std::size_t b) {
+  const Vec3& p = sphere.positions[a];
+  const Vec3& q = sphere.positions[b];
+  return std::atan2(norm(cross(p, q)), dot(p, q));
+}
+
+}  // namespace
+
+double mean_squared_neighbour_angle(const ViewpointSphere& sphere) {
+  double sum = 0;
+  std::size_t pairs = 0;
+  for (std::size_t v = 0; v < sphere.size(); ++v) {
+    for (const auto j : sphere.neighbours[v]) {
+      const double theta = neighbour_angle(sphere, v, j);
+      sum += theta * theta;
+      ++pairs;
+    }
+  }
+  return pairs > 0 ? sum / static_cast<double>(pairs) : 0.0;
+}
+
+double spacing_normalized_unstability(const ViewpointChannel& channel,
+                                      const ViewpointSphere& sphere, std::size_t v,
+                                      double mean_squared_angle) {
+  check_viewpoint(channel, v);
+  VP_CHECK(sphere.size() == channel.viewpoint_count());
+  const auto& neighbours = sphere.neighbours[v];
+  if (neighbours.empty()) return 0.0;
+  double sum = 0;
+  for (const auto j : neighbours) {
+    const double theta = neighbour_angle(sphere, v, j);
+    VP_CHECK(theta > 0);
+    sum += viewpoint_dissimilarity(channel, v, j) * (mean_squared_angle / (theta * theta));
+  }
+  return sum / static_cast<double>(neighbours.size());  // eq. (3.10), per squared angle
+}
+
+std::vector<double> unstability_sphere(const ViewpointChannel& channel,
+                                       const ViewpointSphere& sphere) {
+  VP_CHECK(sphere.size() == channel.viewpoint_count());
+  const double mean_squared_angle = mean_squared_neighbour_angle(sphere);
+  std::vector<double> u(channel.viewpoint_count());
+  tbb::parallel_for(std::size_t{0}, u.size(), [&](std::size_t v) {
+    u[v] = spacing_normalized_unstability(channel, sphere, v, mean_squared_angle);
+  });
+  return u;
+}
+
 ViewpointMeasureSpheres measure_every_viewpoint(const ViewpointChannel& channel,
-                                                const ViewpointSphere& sphere,
                                                 std::span<const double> triangle_areas,
                                                 double view_solid_angle) {
   const std::size_t n = channel.viewpoint_count();
-  VP_CHECK(sphere.size() == n);
   ViewpointMeasureSpheres out;
-  for (auto* s : {&out.vmi, &out.entropy, &out.kullback, &out.heuristic, &out.unstability}) {
+  for (auto* s : {&out.vmi, &out.entropy, &out.kullback, &out.heuristic}) {
     s->resize(n);
   }
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
@@ -160,7 +208,6 @@ ViewpointMeasureSpheres measure_every_viewpoint(const ViewpointChannel& channel,
     out.entropy[v] = viewpoint_entropy(channel, v);
     out.kullback[v] = viewpoint_kullback_leibler(channel, v, triangle_areas);
     out.heuristic[v] = heuristic_measure(channel, v, view_solid_angle);
-    out.unstability[v] = viewpoint_unstability(channel, sphere, v);
   });
   return out;
 }

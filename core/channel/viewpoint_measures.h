@@ -35,19 +35,18 @@ double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double 
 /// I(v,O) of every viewpoint (#N), computed in parallel.
 std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& channel);
 
-/// Every viewpoint's measures, one #N sphere each (the viewpoint side of ch. 2-3).
+/// Every viewpoint's measures, one #N sphere each (the viewpoint side of ch. 2-3; unstability,
+/// which needs the sphere's layout, is unstability_sphere).
 struct ViewpointMeasureSpheres {
-  std::vector<double> vmi;          ///< I(v,O), eq. (3.4)
-  std::vector<double> entropy;      ///< VE H(O|v), eq. (2.8)
-  std::vector<double> kullback;     ///< VKL, eq. (2.9)
-  std::vector<double> heuristic;    ///< HM, eq. (2.7)
-  std::vector<double> unstability;  ///< U(v), eq. (3.10)
+  std::vector<double> vmi;        ///< I(v,O), eq. (3.4)
+  std::vector<double> entropy;    ///< VE H(O|v), eq. (2.8)
+  std::vector<double> kullback;   ///< VKL, eq. (2.9)
+  std::vector<double> heuristic;  ///< HM, eq. (2.7)
 };
 
 /// All the measures of every viewpoint, in parallel. `triangle_areas` #F (for VKL),
 /// `view_solid_angle` the camera's (for HM).
 ViewpointMeasureSpheres measure_every_viewpoint(const ViewpointChannel& channel,
-                                                const ViewpointSphere& sphere,
                                                 std::span<const double> triangle_areas,
                                                 double view_solid_angle);
 
@@ -60,6 +59,22 @@ double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t v
 /// Viewpoint unstability U(v), eq. (3.10): mean dissimilarity to the icosphere neighbours.
 double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSphere& sphere,
                              std::size_t v);
+
+/// The mean of theta^2 (rad^2) over every pair of neighbouring viewpoints of the sphere.
+double mean_squared_neighbour_angle(const ViewpointSphere& sphere);
+
+/// U(v) of (3.10) with each neighbour's D(v, v_j) (3.8) scaled by mean(theta^2) / theta_ij^2.
+/// Between near viewpoints D grows as theta^2 (a JS divergence of nearby distributions), and the
+/// icosphere's neighbour angles are not equal (theta^2 varies 1.37x at 642 viewpoints): the plain
+/// mean of (3.10) carries that pattern of the layout, this one measures the change per angle on
+/// the scale of (3.10). Equals (3.10) on a layout of equal neighbour angles.
+double spacing_normalized_unstability(const ViewpointChannel& channel,
+                                      const ViewpointSphere& sphere, std::size_t v,
+                                      double mean_squared_angle);
+
+/// spacing_normalized_unstability of every viewpoint (#N), in parallel.
+std::vector<double> unstability_sphere(const ViewpointChannel& channel,
+                                       const ViewpointSphere& sphere);
 
 /// A merged ("virtual") viewpoint v^ = v_i (+) v_j (+) ... (3.5, 3.6) as a dense #F distribution.
 struct MergedViewpoint {

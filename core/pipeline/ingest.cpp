@@ -3,11 +3,9 @@
 #include "channel/channel_analysis.h"
 #include "channel/reversed_channel.h"
 #include "common/error.h"
-#include "mesh/adjacency.h"
 #include "occlusion/information_ambient_occlusion.h"
 #include "render/png.h"
 #include "render/render_view.h"
-#include "saliency/mesh_saliency.h"
 #include "selection/best_views.h"
 #include "selection/tours.h"
 #include "similarity/compute_descriptor.h"
@@ -100,9 +98,8 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
 
   // Polygon side: mesh saliency over edge-adjacent triangles (5.6); the descriptor's spheres,
   // viewpoint saliency (5.7) among them, and what queries compare.
-  const std::vector<double> polygon_saliency =
-      mesh_saliency(analysis.channel, edge_adjacent_triangles(mesh));
-  result.descriptor = descriptor_from_channel(mesh, analysis, settings.channel, polygon_saliency);
+  std::vector<double> polygon_saliency;
+  result.descriptor = descriptor_from_channel(mesh, analysis, settings.channel, &polygon_saliency);
   result.signature = comparer.signature(result.descriptor);
   result.features = comparer.features(result.signature);
   report(progress, 0.75);

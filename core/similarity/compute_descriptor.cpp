@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "channel/patch_unstability.h"
 #include "channel/viewpoint_measures.h"
 #include "common/error.h"
 #include "mesh/adjacency.h"
@@ -19,16 +20,14 @@ std::vector<float> to_floats(std::span<const double> values) {
 
 Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAnalysis& analysis,
                                    const ChannelSettings& settings,
-                                   std::span<const double> polygon_saliency) {
+                                   std::vector<double>* polygon_saliency) {
   const ViewpointChannel& channel = analysis.channel;
   VP_CHECK(channel.viewpoint_count() == settings.viewpoints);
-  std::vector<double> computed_saliency;
-  if (polygon_saliency.empty()) {
-    computed_saliency = mesh_saliency(channel, edge_adjacent_triangles(normalized_mesh));  // (5.6)
-    polygon_saliency = computed_saliency;
-  }
-  const ViewpointMeasureSpheres measures = measure_every_viewpoint(
-      channel, analysis.sphere, triangle_areas(normalized_mesh), analysis.view_solid_angle);
+  const auto adjacency = edge_adjacent_triangles(normalized_mesh);
+  std::vector<double> saliency = mesh_saliency(channel, adjacency);  // (5.6)
+  const std::vector<double> areas = triangle_areas(normalized_mesh);
+  const ViewpointMeasureSpheres measures =
+      measure_every_viewpoint(channel, areas, analysis.view_solid_angle);
   // The projected area a_t(v) as a distribution over viewpoints: independent of --input.
   std::vector<double> area = channel.view_area;
   const double total = std::accumulate(area.begin(), area.end(), 0.0);
@@ -36,13 +35,15 @@ Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAna
 
   Descriptor d;
   d.settings = settings;
-  d.set(SphereKind::vmi, to_floats(measures.vmi));  // eq. (3.4)
-  d.set(SphereKind::saliency, to_floats(viewpoint_saliency(channel, polygon_saliency)));  // (5.7)
+  d.set(SphereKind::vmi, to_floats(measures.vmi));                                // eq. (3.4)
+  d.set(SphereKind::saliency, to_floats(viewpoint_saliency(channel, saliency)));  // (5.7)
   d.set(SphereKind::area, to_floats(area));
-  d.set(SphereKind::entropy, to_floats(measures.entropy));          // eq. (2.8)
-  d.set(SphereKind::heuristic, to_floats(measures.heuristic));      // eq. (2.7)
-  d.set(SphereKind::kullback, to_floats(measures.kullback));        // eq. (2.9)
-  d.set(SphereKind::unstability, to_floats(measures.unstability));  // eq. (3.10)
+  d.set(SphereKind::entropy, to_floats(measures.entropy));      // eq. (2.8)
+  d.set(SphereKind::heuristic, to_floats(measures.heuristic));  // eq. (2.7)
+  d.set(SphereKind::kullback, to_floats(measures.kullback));    // eq. (2.9)
+  d.set(SphereKind::unstability,
+        to_floats(patch_unstability(normalized_mesh, analysis, adjacency)));  // (3.10)
+  if (polygon_saliency != nullptr) *polygon_saliency = std::move(saliency);
   return d;
 }
 

@@ -12,10 +12,10 @@ namespace vp {
 Descriptor compute_descriptor(const Mesh& normalized_mesh, const ChannelSettings& settings,
                               const ProgressCallback& progress = {});
 
-/// The same from a channel already computed with `settings`. `polygon_saliency` (#F mesh saliency
-/// S(o), eq. 5.6) when the caller has it already; computed otherwise.
+/// The same from a channel already computed with `settings`. When `polygon_saliency` is given it
+/// receives the #F mesh saliency S(o) (5.6) the saliency sphere was made from.
 Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAnalysis& analysis,
                                    const ChannelSettings& settings,
-                                   std::span<const double> polygon_saliency = {});
+                                   std::vector<double>* polygon_saliency = nullptr);
 
 }  // namespace vp

@@ -13,7 +13,10 @@ namespace vp {
 namespace {
 
 constexpr std::uint8_t magic[4] = {'V', 'P', 'S', 'D'};
-constexpr std::uint16_t format_version = 2;
+// Version 3 has the layout of version 2; its unstability sphere is U(v) on equal-area patches per
+// squared neighbour angle (compute_descriptor.cpp). A version-2 record's unstability (on the
+// triangles) is a different measure: it is not read, so that record lacks the sphere.
+constexpr std::uint16_t format_version = descriptor_format_version;
 constexpr std::size_t checksum_size = 4;
 
 void write_settings(ByteWriter& w, const ChannelSettings& s, std::size_t viewpoints) {
@@ -130,9 +133,9 @@ Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
   const bool intact = tail.little<std::uint32_t>() == record_checksum(body);
   ByteReader r(body.subspan(sizeof magic), "descriptor");
   const auto version = r.little<std::uint16_t>();
-  if (version != 1 && version != format_version) {
+  if (version < 1 || version > format_version) {
     throw Error(ErrorCode::bad_input, "descriptor: unsupported version " + std::to_string(version) +
-                                          " (this build reads 1 and 2)");
+                                          " (this build reads 1 to 3)");
   }
   if (!intact) throw Error(ErrorCode::bad_input, "descriptor: checksum mismatch (corrupt)");
   Descriptor d;
@@ -154,10 +157,14 @@ Descriptor decode_descriptor(std::span<const std::uint8_t> bytes) {
       if (d.has(static_cast<SphereKind>(kind))) {
         throw Error(ErrorCode::bad_input, "descriptor: a sphere appears twice");
       }
-      d.set(static_cast<SphereKind>(kind), read_values(r, count));
+      std::vector<float> values = read_values(r, count);
+      if (version == 2 && kind == static_cast<std::uint8_t>(SphereKind::unstability)) continue;
+      d.set(static_cast<SphereKind>(kind), std::move(values));
     }
   }
   if (r.remaining() != 0) throw Error(ErrorCode::bad_input, "descriptor: trailing bytes");
+  if (d.spheres.empty())
+    throw Error(ErrorCode::bad_input, "descriptor: no sphere this build reads");
   return d;
 }
 

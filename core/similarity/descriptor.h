@@ -37,12 +37,16 @@ struct Descriptor {
   void set(SphereKind kind, std::vector<float> values);
 };
 
-/// Bytes of the binary form (version 2): magic "VPSD", version, settings, #N, the number of
+/// The version encode_descriptor writes (a sphere whose measure changes gets a new version).
+inline constexpr std::uint16_t descriptor_format_version = 3;
+
+/// Bytes of the binary form (version 3): magic "VPSD", version, settings, #N, the number of
 /// spheres, each as its kind byte and #N float32 values (little-endian), then a 32-bit FNV-1a
 /// checksum of everything before it.
 std::vector<std::uint8_t> encode_descriptor(const Descriptor& descriptor);
 
-/// Reads the binary form (versions 1 and 2; version 1 held the VMI and saliency spheres only).
+/// Reads the binary form (versions 1 to 3; version 1 held the VMI and saliency spheres only, and
+/// version 2's unstability sphere, on the triangles, is left out: such a record lacks it).
 /// Throws bad_input on truncated, corrupt or inconsistent bytes and on an unknown version or
 /// sphere kind.
 Descriptor decode_descriptor(std::span<const std::uint8_t> bytes);

@@ -11,7 +11,10 @@ namespace vp {
 namespace {
 
 constexpr std::uint8_t cache_magic[4] = {'V', 'P', 'D', 'C'};
-constexpr std::uint8_t cache_version = 1;
+// Version 2 holds descriptors of version 3 (descriptor.h). A file of version 1, whose records
+// have an unstability sphere of another measure, is read as an empty cache: its models are
+// computed again and the file rewritten on save.
+constexpr std::uint8_t cache_version = 2;
 
 std::vector<std::uint8_t> read_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -50,9 +53,10 @@ DescriptorCache::DescriptorCache(std::filesystem::path path) : path_(std::move(p
     return Error(ErrorCode::bad_input, "descriptor cache " + path_.string() + " is corrupt");
   };
   if (bytes.size() < 5 || !std::equal(cache_magic, cache_magic + 4, bytes.begin()) ||
-      bytes[4] != cache_version) {
+      bytes[4] == 0 || bytes[4] > cache_version) {
     throw corrupt();
   }
+  if (bytes[4] < cache_version) return;
   // Records: content hash (8), length (8), descriptor bytes.
   for (std::size_t at = 5; at < bytes.size();) {
     if (bytes.size() - at < 16) throw corrupt();

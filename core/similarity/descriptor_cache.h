@@ -14,7 +14,8 @@ namespace vp {
 
 class DescriptorCache {
  public:
-  /// Reads the cache file; a missing file is an empty cache. Throws bad_input when it is corrupt.
+  /// Reads the cache file; a missing file, or one of an older version (descriptor_cache.cpp), is an
+  /// empty cache. Throws bad_input when it is corrupt or of a newer version.
   explicit DescriptorCache(std::filesystem::path path);
 
   std::optional<Descriptor> find(std::uint64_t content_hash, const ChannelSettings& settings) const;

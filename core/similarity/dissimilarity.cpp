@@ -177,7 +177,9 @@ HarmonicSignature Comparer::signature(const Descriptor& descriptor) const {
 }
 
 std::string Comparer::signature_key() const {
-  std::string key = "so3 bands=" + std::to_string(bands_) +
+  // The descriptor version first: signatures made from an older record's spheres are remade.
+  std::string key = "descriptor=" + std::to_string(descriptor_format_version) +
+                    " so3 bands=" + std::to_string(bands_) +
                     " normalization=" + to_string(settings_.normalization) + " spheres=";
   for (std::size_t i = 0; i < kinds_.size(); ++i) {
     if (i > 0) key += ',';

@@ -8,6 +8,17 @@
 
 namespace vp::server {
 
+namespace {
+
+bool has_compared_spheres(const Descriptor& record, const Comparer& comparer) {
+  for (const SphereKind kind : comparer.compared_kinds()) {
+    if (!record.has(kind)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 IndexLoad prepare_index(Store& store, ModelIndex& index, const Comparer& comparer) {
   const std::string key = comparer.signature_key();
   IndexLoad load;
@@ -40,6 +51,7 @@ IndexLoad prepare_index(Store& store, ModelIndex& index, const Comparer& compare
     }
     index.insert(std::move(batch));
   });
+  std::vector<std::string> outdated;  // records that lack a sphere the comparer needs
   for (const auto& [id, name] : to_remake) {
     std::optional<Descriptor> record;
     try {
@@ -50,6 +62,10 @@ IndexLoad prepare_index(Store& store, ModelIndex& index, const Comparer& compare
       ++load.left_out;
       continue;
     }
+    if (!has_compared_spheres(*record, comparer)) {  // an older record (descriptor.h): recomputed
+      outdated.push_back(id);
+      continue;
+    }
     HarmonicSignature signature = comparer.signature(*record);
     store.replace_signature(id, signature, key);
     index.insert(IndexedModel{id, name, std::move(signature)});
@@ -57,10 +73,15 @@ IndexLoad prepare_index(Store& store, ModelIndex& index, const Comparer& compare
   }
   index.rebalance();
   load.indexed = index.size();
-  for (const ModelRecord& model : store.models_without_descriptor()) {
+  std::vector<ModelRecord> to_reanalyse = store.models_without_descriptor();
+  for (const std::string& id : outdated) {
+    if (auto model = store.find_model(id)) to_reanalyse.push_back(std::move(*model));
+  }
+  for (const ModelRecord& model : to_reanalyse) {
     if (store.active_reanalysis(model.id)) continue;  // requeued with the unfinished jobs
     load.jobs.push_back(store.create_reanalysis_job(model).id);
   }
+  load.outdated = outdated.size();
   return load;
 }
 

@@ -3,7 +3,9 @@
 // decoded in parallel (the descriptor records are not read). Signatures made under other comparer
 // settings, or unreadable, are made again from their descriptor records; models of another sphere
 // size are left out (not comparable); models without a record (stored before the schema's version
-// 3) get a reanalysis job each unless one is pending.
+// 3) or whose record lacks a compared sphere (an older descriptor version, whose sphere of that
+// kind was another measure) get a reanalysis job each unless one is pending, and join the index
+// when it is done.
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +19,7 @@ struct IndexLoad {
   std::size_t indexed = 0;         ///< models in the index
   std::size_t remade = 0;          ///< signatures made again from their records
   std::size_t left_out = 0;        ///< of another sphere size, or without a readable record
+  std::size_t outdated = 0;        ///< records lacking a compared sphere (reanalysed)
   std::vector<std::int64_t> jobs;  ///< reanalysis jobs created
 };
 

@@ -7,6 +7,7 @@ vp_test(test_visibility SOURCES test_visibility.cpp test_row_compaction.cpp LIBS
 add_test(NAME test_visibility_scalar COMMAND test_visibility)
 set_tests_properties(test_visibility_scalar PROPERTIES ENVIRONMENT VP_SCALAR_KERNELS=1 LABELS unit)
 vp_test(test_channel SOURCES test_channel_identities.cpp test_channel_analytic.cpp test_subdivision.cpp
+        test_polygon_clustering.cpp
         LIBS vp_channel LABELS unit)
 vp_test(test_real_meshes SOURCES test_real_meshes.cpp LIBS vp_channel LABELS unit)
 vp_test(test_cli_analyze SOURCES test_cli_analyze.cpp LIBS vp_mesh nlohmann_json::nlohmann_json LABELS unit)

@@ -14,6 +14,8 @@
 namespace vp {
 namespace {
 
+using test::relative_l2;
+
 struct Spheres {
   std::vector<double> vmi, ve, hm;
 };
@@ -27,15 +29,6 @@ Spheres measure(const Mesh& mesh, const ChannelSettings& s) {
     out.hm.push_back(heuristic_measure(a.channel, v, a.view_solid_angle));
   }
   return out;
-}
-
-double relative_l2(const std::vector<double>& a, const std::vector<double>& b) {
-  double diff = 0, base = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    diff += (a[i] - b[i]) * (a[i] - b[i]);
-    base += a[i] * a[i];
-  }
-  return std::sqrt(diff / base);
 }
 
 double mean_difference(const std::vector<double>& fine, const std::vector<double>& coarse) {

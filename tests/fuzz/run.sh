@@ -21,9 +21,10 @@ for target in "$bin"/fuzz_*; do
   extra=()
   [ -d "$root/tests/data/bad" ] && extra+=("$root/tests/data/bad")
   [ -d "$root/tests/fuzz/corpus/$name" ] && extra+=("$root/tests/fuzz/corpus/$name")
-  # assimp's own glTF leak is suppressed for the targets that can reach its glTF reader only.
+  # assimp's own glTF 2.0 leaks are suppressed for the targets that can reach its glTF 2.0 reader
+  # only (.gltf and .glb share it).
   suppressions=/dev/null
-  case "$name" in fuzz_load_gltf | fuzz_load_sniff) suppressions=$root/tests/fuzz/lsan.supp ;; esac
+  case "$name" in fuzz_load_gltf | fuzz_load_glb | fuzz_load_sniff) suppressions=$root/tests/fuzz/lsan.supp ;; esac
   echo "fuzz: $name for ${seconds}s" >&2
   # -malloc_limit_mb: one allocation over 512 MiB is a bug (a header believed before checking).
   if ! ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 UBSAN_OPTIONS=print_stacktrace=1 \

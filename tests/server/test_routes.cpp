@@ -1,6 +1,7 @@
 // Handlers through the router, without sockets, on :memory: databases with real (small) ingestion.
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -423,26 +424,29 @@ TEST(Routes, ModelsStoredWithoutToursUnstabilityOrPmiStillAnswer) {
   EXPECT_FALSE(ao.contains("pmi"));
 }
 
-// Models stored before the descriptor record (schema version 3) have none: the server queues a
-// reanalysis of each from its stored file at start-up, shows them on /api/jobs, and they answer
-// queries again when done; nothing else of theirs changes.
-TEST(Routes, ModelsWithoutADescriptorRecordAreReanalysedFromTheirFiles) {
-  const auto path = (vp::test::temporary_directory("routes") / "reanalysis.db").string();
+struct StoredPair {
   std::string torus, cube;
-  json before;
-  {
-    ServerFixture server(small_settings(), path);
-    torus = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
-    cube = server.ingest(obj_text(make_cube()), "cube.obj");
-    before = body(server.request("GET", "/api/models/" + torus + "/descriptor"));
-  }
-  // What the migrations leave older models: neither a record nor a signature.
-  Database(path).execute("DELETE FROM descriptors; DELETE FROM signatures;");
+  json before;  ///< the torus's /descriptor
+};
+
+StoredPair store_torus_and_cube(const std::string& path) {
+  ServerFixture server(small_settings(), path);
+  StoredPair stored;
+  stored.torus = server.ingest(obj_text(make_torus(1.0, 0.35, 16, 8)), "torus.obj");
+  stored.cube = server.ingest(obj_text(make_cube()), "cube.obj");
+  stored.before = body(server.request("GET", "/api/models/" + stored.torus + "/descriptor"));
+  return stored;
+}
+
+// A server started on `path` reanalyses the torus and the cube stored there from their files (both
+// jobs done, on /api/jobs), gives the torus every sphere again, the same as before (the same
+// analysis of the same file), and both answer queries.
+void expect_reanalysed(const std::string& path, const StoredPair& stored) {
+  const std::string& torus = stored.torus;
   ServerFixture server(small_settings(), path);
   server.workers().wait_idle();
-  const json jobs = body(server.request("GET", "/api/jobs"));
   std::size_t reanalyses = 0;
-  for (const auto& job : jobs) {
+  for (const auto& job : body(server.request("GET", "/api/jobs"))) {
     if (job["kind"] == "reanalyze") {
       EXPECT_EQ(job["state"], "done") << job;
       ++reanalyses;
@@ -451,12 +455,57 @@ TEST(Routes, ModelsWithoutADescriptorRecordAreReanalysedFromTheirFiles) {
   EXPECT_EQ(reanalyses, 2u);
   const json after = body(server.request("GET", "/api/models/" + torus + "/descriptor"));
   EXPECT_EQ(after["spheres"].size(), all_sphere_kinds.size());
-  EXPECT_EQ(after["vmi"], before["vmi"]);  // the same analysis of the same file
+  EXPECT_EQ(after["spheres"], stored.before["spheres"]);
   const json similar = body(server.request("GET", "/api/models/" + torus + "/similar?k=5"));
   ASSERT_EQ(similar.size(), 2u);
   EXPECT_EQ(similar[0]["id"], torus);
-  EXPECT_EQ(similar[1]["id"], cube);
+  EXPECT_EQ(similar[1]["id"], stored.cube);
   EXPECT_EQ(body(server.request("GET", "/api/models")).size(), 2u);
+}
+
+// Models stored before the descriptor record (schema version 3) have none: the server queues a
+// reanalysis of each from its stored file at start-up, shows them on /api/jobs, and they answer
+// queries again when done; nothing else of theirs changes.
+TEST(Routes, ModelsWithoutADescriptorRecordAreReanalysedFromTheirFiles) {
+  const auto path = (vp::test::temporary_directory("routes") / "reanalysis.db").string();
+  const StoredPair stored = store_torus_and_cube(path);
+  // What the migrations leave older models: neither a record nor a signature.
+  Database(path).execute("DELETE FROM descriptors; DELETE FROM signatures;");
+  expect_reanalysed(path, stored);
+}
+
+// A record of descriptor version 2 holds an unstability sphere of another measure (on the
+// triangles): it is not read, the start-up remakes the signatures (their key names the descriptor
+// version) and queues a reanalysis of each such model from its stored file; queries find them
+// again when the jobs are done.
+TEST(Routes, ModelsWithAnOlderDescriptorVersionAreReanalysed) {
+  const auto path = (vp::test::temporary_directory("routes") / "older_version.db").string();
+  const StoredPair stored = store_torus_and_cube(path);
+  {
+    // Each record rewritten as version 2 (the same bytes, the version and checksum changed) and
+    // each signature given the key an older server wrote.
+    Database db(path);
+    std::vector<std::pair<std::string, std::vector<std::byte>>> records;
+    auto rows = db.prepare("SELECT model_id, record FROM descriptors");
+    while (rows.step()) records.emplace_back(rows.column_text(0), rows.column_blob(1));
+    ASSERT_EQ(records.size(), 2u);
+    for (auto& [id, bytes] : records) {
+      std::vector<std::uint8_t> raw(bytes.size());
+      std::memcpy(raw.data(), bytes.data(), bytes.size());
+      ASSERT_EQ(raw[4], 3);
+      raw[4] = 2;
+      const std::size_t body = raw.size() - 4;
+      const std::uint32_t crc = record_checksum(std::span(raw).first(body));
+      for (std::size_t i = 0; i < 4; ++i) raw[body + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+      EXPECT_FALSE(decode_descriptor(raw).has(SphereKind::unstability));
+      db.prepare("UPDATE descriptors SET record = ? WHERE model_id = ?")
+          .bind_blob(1, std::as_bytes(std::span(raw)))
+          .bind(2, id)
+          .run();
+    }
+    db.execute("UPDATE signatures SET signature_key = 'so3 bands=8 (older)'");
+  }
+  expect_reanalysed(path, stored);
 }
 
 TEST(Routes, SameContentTwiceReturnsTheExistingModel) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "common/error.h"
 #include "similarity/descriptor.h"
@@ -37,6 +38,15 @@ ErrorCode decode_error(std::span<const std::uint8_t> bytes) {
     return e.code();
   }
   return ErrorCode::internal;
+}
+
+// The same bytes as another version: version and checksum rewritten.
+std::vector<std::uint8_t> as_version(std::vector<std::uint8_t> bytes, std::uint8_t version) {
+  bytes[4] = version;
+  const std::size_t body = bytes.size() - 4;
+  const std::uint32_t crc = record_checksum(std::span(bytes).first(body));
+  for (std::size_t i = 0; i < 4; ++i) bytes[body + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  return bytes;
 }
 
 TEST(DescriptorBinary, RoundTripsExactly) {
@@ -116,20 +126,15 @@ TEST(DescriptorBinary, ReadsVersionOneAndRefusesUnknownVersions) {
   w.little(std::uint32_t{12});
   for (float v : d.sphere(SphereKind::vmi)) w.real32(v);
   for (float v : d.sphere(SphereKind::saliency)) w.real32(v);
-  auto v1 = w.out;
-  w.little(record_checksum(v1));
+  w.little(record_checksum(w.out));
   const Descriptor back = decode_descriptor(w.out);
   ASSERT_EQ(back.spheres.size(), 2u);
   EXPECT_TRUE(
       std::ranges::equal(back.sphere(SphereKind::saliency), d.sphere(SphereKind::saliency)));
   EXPECT_EQ(back.settings.input, InputDistribution::uniform);
 
-  v1[4] = 9;  // version 9
-  v1.resize(v1.size());
-  const auto crc = record_checksum(v1);
-  for (int i = 0; i < 4; ++i) v1.push_back(static_cast<std::uint8_t>(crc >> (8 * i)));
   try {
-    decode_descriptor(v1);
+    decode_descriptor(as_version(w.out, 9));
     FAIL() << "version 9 was read";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::bad_input);
@@ -137,14 +142,58 @@ TEST(DescriptorBinary, ReadsVersionOneAndRefusesUnknownVersions) {
   }
 }
 
-TEST(DescriptorCache, RejectsACorruptFile) {
-  const auto dir = test::temporary_directory("descriptor_cache_corrupt");
-  const auto file = dir / "cache.bin";
+// Version 2's unstability sphere was U(v) on the triangles, another measure than version 3's: it
+// is left out, so the record lacks it (and is recomputed); its other spheres read as they were.
+TEST(DescriptorBinary, VersionTwoUnstabilityIsNotRead) {
+  Descriptor d = sample_descriptor();
+  d.set(SphereKind::unstability, std::vector<float>(162, 0.5f));
+  const auto bytes = encode_descriptor(d);
+  ASSERT_EQ(bytes[4], descriptor_format_version);
+  EXPECT_TRUE(decode_descriptor(bytes).has(SphereKind::unstability));
+  const Descriptor older = decode_descriptor(as_version(bytes, 2));
+  EXPECT_FALSE(older.has(SphereKind::unstability));
+  ASSERT_EQ(older.spheres.size(), 3u);
+  EXPECT_TRUE(std::ranges::equal(older.sphere(SphereKind::area), d.sphere(SphereKind::area)));
+  // A version-2 record of the unstability sphere alone has nothing this build reads.
+  Descriptor alone;
+  alone.settings = d.settings;
+  alone.set(SphereKind::unstability, std::vector<float>(162, 0.5f));
+  EXPECT_EQ(decode_error(as_version(encode_descriptor(alone), 2)), ErrorCode::bad_input);
+}
+
+// A cache file in a new directory holding sample_descriptor() under `hash`.
+std::filesystem::path cache_of_one(const char* directory, std::uint64_t hash) {
+  const auto file = test::temporary_directory(directory) / "cache.bin";
+  DescriptorCache cache(file);
+  cache.insert(hash, sample_descriptor());
+  cache.save();
+  return file;
+}
+
+// A cache file of version 1 held version-2 descriptors: read as empty (computed again), and the
+// next save writes the current version.
+TEST(DescriptorCache, AnOlderCacheVersionIsEmpty) {
+  const auto file = cache_of_one("descriptor_cache_older", 7);
+  std::vector<char> bytes;
   {
-    DescriptorCache cache(file);
-    cache.insert(1, sample_descriptor());
-    cache.save();
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  ASSERT_EQ(bytes[4], 2);
+  bytes[4] = 1;
+  std::ofstream(file, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  DescriptorCache older(file);
+  EXPECT_EQ(older.size(), 0u);
+  EXPECT_FALSE(older.find(7, sample_descriptor().settings).has_value());
+  bytes[4] = 3;  // newer than this build: refused
+  std::ofstream(file, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  EXPECT_THROW(DescriptorCache{file}, Error);
+}
+
+TEST(DescriptorCache, RejectsACorruptFile) {
+  const auto file = cache_of_one("descriptor_cache_corrupt", 1);
   std::filesystem::resize_file(file, std::filesystem::file_size(file) - 10);
   EXPECT_THROW(DescriptorCache{file}, Error);
 }
