@@ -1,6 +1,7 @@
 #include "channel/clustered_channel.h"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -22,12 +23,15 @@ ViewpointChannel cluster_polygons(const ViewpointChannel& channel,
       cluster_of.empty() ? 0
                          : std::size_t{*std::max_element(cluster_of.begin(), cluster_of.end())} + 1;
   const std::size_t n = channel.viewpoint_count();
-  // Each row summed into a dense scratch of the clusters it touches (one scratch per block of
-  // rows: a mesh of many small components can have almost as many clusters as polygons).
+  // Each row summed into a dense scratch over the clusters, one per thread, of which only the
+  // entries a row touched are read and cleared (a mesh of many small components can have almost
+  // as many clusters as polygons).
   std::vector<std::vector<std::uint32_t>> ids(n);
   std::vector<std::vector<float>> values(n);
+  tbb::enumerable_thread_specific<std::vector<double>> scratch(
+      [clusters] { return std::vector<double>(clusters, 0.0); });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& range) {
-    std::vector<double> sum(clusters, 0.0);
+    std::vector<double>& sum = scratch.local();
     for (std::size_t v = range.begin(); v < range.end(); ++v) {
       const auto triangles = channel.conditional.row_triangles(v);
       const auto p = channel.conditional.row_areas(v);
