@@ -23,20 +23,23 @@ double mutual_information_of(double p, double log_sum) {
 MergedViewpoint empty_merge(std::size_t triangle_count) {
   MergedViewpoint merged;
   merged.weighted.assign(triangle_count, 0.0);
+  merged.terms.assign(triangle_count, 0.0);
   return merged;
 }
 
 void merge_into(MergedViewpoint& merged, const ViewpointChannel& channel, std::size_t v) {
-  VP_CHECK(merged.weighted.size() == channel.triangle_count() && v < channel.viewpoint_count());
+  VP_CHECK(merged.weighted.size() == channel.triangle_count() &&
+           merged.terms.size() == channel.triangle_count() && v < channel.viewpoint_count());
   const double pv = channel.p_v[v];
   const auto tris = channel.conditional.row_triangles(v);
   const auto probs = channel.conditional.row_areas(v);
   for (std::size_t k = 0; k < tris.size(); ++k) {
     double& w = merged.weighted[tris[k]];
-    const double p_o = channel.p_o[tris[k]];
-    merged.weighted_log_sum -= weighted_log(w, p_o);
+    double& term = merged.terms[tris[k]];
+    merged.weighted_log_sum -= term;
     w += pv * probs[k];  // eq. (3.6), before dividing by p(v^)
-    merged.weighted_log_sum += weighted_log(w, p_o);
+    term = weighted_log(w, channel.p_o[tris[k]]);
+    merged.weighted_log_sum += term;
   }
   merged.p += pv;  // eq. (3.5)
 }
@@ -48,15 +51,16 @@ double merged_mutual_information(const MergedViewpoint& merged, const ViewpointC
 
 double merged_mutual_information_with(const MergedViewpoint& merged,
                                       const ViewpointChannel& channel, std::size_t v) {
-  VP_CHECK(merged.weighted.size() == channel.triangle_count() && v < channel.viewpoint_count());
+  VP_CHECK(merged.weighted.size() == channel.triangle_count() &&
+           merged.terms.size() == channel.triangle_count() && v < channel.viewpoint_count());
   const double pv = channel.p_v[v];
   const auto tris = channel.conditional.row_triangles(v);
   const auto probs = channel.conditional.row_areas(v);
   double log_sum = merged.weighted_log_sum;
+  // One logarithm per triangle seen: the merge keeps each triangle's term as it stands.
   for (std::size_t k = 0; k < tris.size(); ++k) {
-    const double w = merged.weighted[tris[k]];
-    const double p_o = channel.p_o[tris[k]];
-    log_sum += weighted_log(w + pv * probs[k], p_o) - weighted_log(w, p_o);
+    const std::uint32_t o = tris[k];
+    log_sum += weighted_log(merged.weighted[o] + pv * probs[k], channel.p_o[o]) - merged.terms[o];
   }
   return std::max(0.0, mutual_information_of(merged.p + pv, log_sum));
 }

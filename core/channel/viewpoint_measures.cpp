@@ -96,10 +96,17 @@ std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& cha
 ChannelTotals channel_totals(const ViewpointChannel& channel) {
   ChannelTotals totals;
   totals.H_O = entropy(channel.p_o);
-  for (std::size_t v = 0; v < channel.viewpoint_count(); ++v) {
-    if (channel.p_v[v] == 0) continue;
-    totals.H_O_given_V += channel.p_v[v] * viewpoint_entropy(channel, v);      // eq. (3.2)
-    totals.I_VO += channel.p_v[v] * viewpoint_mutual_information(channel, v);  // eq. (3.3)
+  // Each viewpoint's terms in parallel, summed in viewpoint order (the same sums on any cores).
+  const std::size_t n = channel.viewpoint_count();
+  std::vector<double> h(n, 0.0), i(n, 0.0);
+  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
+    if (channel.p_v[v] == 0) return;
+    h[v] = channel.p_v[v] * viewpoint_entropy(channel, v);             // eq. (3.2)
+    i[v] = channel.p_v[v] * viewpoint_mutual_information(channel, v);  // eq. (3.3)
+  });
+  for (std::size_t v = 0; v < n; ++v) {
+    totals.H_O_given_V += h[v];
+    totals.I_VO += i[v];
   }
   return totals;
 }

@@ -80,7 +80,8 @@ std::vector<double> unstability_sphere(const ViewpointChannel& channel,
 struct MergedViewpoint {
   double p = 0;                  ///< p(v^) = sum of the merged p(v), eq. (3.5)
   std::vector<double> weighted;  ///< #F w(o) = sum of p(v) p(o|v) over merged viewpoints
-  double weighted_log_sum = 0;   ///< sum_o w(o) log2(w(o)/p(o)); I(v^,O) = this / p - log2 p
+  std::vector<double> terms;     ///< #F w(o) log2(w(o)/p(o)), kept with `weighted`
+  double weighted_log_sum = 0;   ///< sum_o of `terms`; I(v^,O) = this / p - log2 p
 };
 
 /// An empty merge over #F triangles.
