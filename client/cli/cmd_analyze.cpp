@@ -21,14 +21,15 @@ int run(const std::vector<std::string>& raw) {
   const PreparedMesh mesh = prepare_mesh(args.positional()[0], args);
   const ChannelAnalysis analysis = analyze_from_options(mesh, args);
   const ChannelTotals totals = channel_totals(analysis.channel);
-  const ViewpointMeasureSpheres rows = measure_every_viewpoint(
-      analysis.channel, triangle_areas(mesh.normalized), analysis.view_solid_angle);
+  const std::vector<double> areas = triangle_areas(mesh.normalized);
+  const ViewpointMeasureSpheres rows =
+      measure_every_viewpoint(analysis.channel, areas, analysis.view_solid_angle);
   // Viewpoint saliency S(v,O) (5.7) from the mesh saliency over edge-adjacent triangles (5.6);
   // unstability (3.10) as the descriptor has it.
   const auto adjacency = edge_adjacent_triangles(mesh.normalized);
   const std::vector<double> saliency =
       viewpoint_saliency(analysis.channel, mesh_saliency(analysis.channel, adjacency));
-  const std::vector<double> unstability = patch_unstability(mesh.normalized, analysis, adjacency);
+  const std::vector<double> unstability = patch_unstability(analysis, areas, adjacency);
 
   if (args.has("json")) {
     nlohmann::json viewpoints = nlohmann::json::array();

@@ -33,12 +33,12 @@ Measure measure_values(const std::string& name, const ChannelAnalysis& analysis,
   }
   if (name == "vmi")
     return {all_viewpoint_mutual_information(channel), MeasureSense::lower_is_better};
+  const std::vector<double> areas = triangle_areas(mesh);
   if (name == "unstability") {  // as `analyze` and the descriptor give it (on patches)
-    return {patch_unstability(mesh, analysis, edge_adjacent_triangles(mesh)),
+    return {patch_unstability(analysis, areas, edge_adjacent_triangles(mesh)),
             MeasureSense::lower_is_better};
   }
   std::vector<double> values(count);
-  const std::vector<double> areas = triangle_areas(mesh);
   tbb::parallel_for(std::size_t{0}, count, [&](std::size_t v) {
     if (name == "ve") {
       values[v] = viewpoint_entropy(channel, v);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "mesh/triangle_patches.h"
 
 namespace vp {
 
@@ -19,9 +20,7 @@ ViewpointChannel cluster_polygons(const ViewpointChannel& channel,
                 "clustering: " + std::to_string(cluster_of.size()) + " cluster ids for " +
                     std::to_string(channel.triangle_count()) + " polygons");
   }
-  const std::size_t clusters =
-      cluster_of.empty() ? 0
-                         : std::size_t{*std::max_element(cluster_of.begin(), cluster_of.end())} + 1;
+  const std::size_t clusters = patch_count(cluster_of);
   const std::size_t n = channel.viewpoint_count();
   // Each row summed into a dense scratch over the clusters, one per thread, of which only the
   // entries a row touched are read and cleared (a mesh of many small components can have almost

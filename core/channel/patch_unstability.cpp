@@ -7,12 +7,13 @@
 
 namespace vp {
 
-std::vector<double> patch_unstability(const Mesh& mesh, const ChannelAnalysis& analysis,
+std::vector<double> patch_unstability(const ChannelAnalysis& analysis,
+                                      std::span<const double> triangle_areas,
                                       const std::vector<std::vector<std::uint32_t>>& edge_adjacency,
                                       std::size_t patches) {
-  VP_CHECK(mesh.triangles.size() == analysis.channel.triangle_count());
+  VP_CHECK(triangle_areas.size() == analysis.channel.triangle_count());
   const std::vector<std::uint32_t> patch_of =
-      equal_area_patches(triangle_areas(mesh), edge_adjacency, patches);
+      equal_area_patches(triangle_areas, edge_adjacency, patches);
   return unstability_sphere(cluster_polygons(analysis.channel, patch_of), analysis.sphere);
 }
 

@@ -38,6 +38,13 @@ void for_each_union(const ViewpointChannel& channel, std::size_t vi, std::size_t
   }
 }
 
+/// The angle (rad) between two viewpoints of the sphere.
+double neighbour_angle(const ViewpointSphere& sphere, std::size_t a, std::size_t b) {
+  const Vec3& p = sphere.positions[a];
+  const Vec3& q = sphere.positions[b];
+  return std::atan2(norm(cross(p, q)), dot(p, q));
+}
+
 /// KL term p log2(p/q) with 0 log 0 = 0.
 double kl_term(double p, double q) {
   return p > 0 ? p * std::log2(p / q) : 0.0;
@@ -151,16 +158,6 @@ double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSph
   for (const auto j : neighbours) sum += viewpoint_dissimilarity(channel, v, j);
   return sum / static_cast<double>(neighbours.size());  // eq. (3.10)
 }
-
-namespace {
-
-double neighbour_angle(const ViewpointSphere& sphere, std::size_t a, std::size_t b) {
-  const Vec3& p = sphere.positions[a];
-  const Vec3& q = sphere.positions[b];
-  return std::atan2(norm(cross(p, q)), dot(p, q));
-}
-
-}  // namespace
 
 double mean_squared_neighbour_angle(const ViewpointSphere& sphere) {
   double sum = 0;

@@ -42,7 +42,7 @@ Descriptor descriptor_from_channel(const Mesh& normalized_mesh, const ChannelAna
   d.set(SphereKind::heuristic, to_floats(measures.heuristic));  // eq. (2.7)
   d.set(SphereKind::kullback, to_floats(measures.kullback));    // eq. (2.9)
   d.set(SphereKind::unstability,
-        to_floats(patch_unstability(normalized_mesh, analysis, adjacency)));  // (3.10)
+        to_floats(patch_unstability(analysis, areas, adjacency)));  // (3.10)
   if (polygon_saliency != nullptr) *polygon_saliency = std::move(saliency);
   return d;
 }

@@ -230,8 +230,9 @@ TEST(PatchUnstability, AlmostUnchangedUnderSubdivision) {
   const Mesh fine = normalize_to_unit_sphere(subdivide_midpoint(subdivide_midpoint(coarse)));
   const ChannelAnalysis a = analyze_channel(coarse, settings);
   const ChannelAnalysis b = analyze_channel(fine, settings);
-  const auto u_coarse = patch_unstability(coarse, a, edge_adjacent_triangles(coarse));
-  const auto u_fine = patch_unstability(fine, b, edge_adjacent_triangles(fine));
+  const auto u_coarse =
+      patch_unstability(a, triangle_areas(coarse), edge_adjacent_triangles(coarse));
+  const auto u_fine = patch_unstability(b, triangle_areas(fine), edge_adjacent_triangles(fine));
   const double patches = relative_l2(u_coarse, u_fine);
   const double triangles = relative_l2(thesis_unstability(a), thesis_unstability(b));
   EXPECT_LT(patches, 0.1);  // 0.06 measured, against 0.30 on the triangles
