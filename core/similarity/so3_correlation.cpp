@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -19,6 +21,18 @@ constexpr double pi = std::numbers::pi;
 
 using Local = CorrelationDerivatives;
 
+constexpr int max_phase_band = WignerLayout::largest_band;
+
+// cos(k x) and sin(k x) for k = 0..band into c[0..band], s[0..band].
+void multiple_angles(double x, int band, double* c, double* s) {
+  const double c1 = std::cos(x), s1 = std::sin(x);
+  c[0] = 1, s[0] = 0;
+  for (int k = 1; k <= band; ++k) {
+    c[k] = c[k - 1] * c1 - s[k - 1] * s1;
+    s[k] = s[k - 1] * c1 + c[k - 1] * s1;
+  }
+}
+
 // C = Re sum_{m >= 0} w_m sum_n T_mn exp(-i (m alpha + n gamma)), w_0 = 1, w_m = 2, with
 // T_mn = sum_l K^l_mn d^l_mn(beta) (and T', T'' from d', d''). Real arithmetic throughout (the
 // sums over l run down one column of both layouts).
@@ -29,15 +43,15 @@ Local evaluate(const CrossPower& k, const WignerDTables& tables, const WignerD& 
   const WignerLayout& dl = tables.layout();
   const double* kr = k.real().data();
   const double* ki = k.imaginary().data();
-  std::vector<double> cos_a(static_cast<std::size_t>(band) + 1), sin_a(cos_a.size());
-  std::vector<double> cos_g(static_cast<std::size_t>(2 * band) + 1), sin_g(cos_g.size());
-  for (int m = 0; m <= band; ++m) {
-    cos_a[static_cast<std::size_t>(m)] = std::cos(m * at.alpha);
-    sin_a[static_cast<std::size_t>(m)] = std::sin(m * at.alpha);
-  }
-  for (int n = -band; n <= band; ++n) {
-    cos_g[static_cast<std::size_t>(n + band)] = std::cos(n * at.gamma);
-    sin_g[static_cast<std::size_t>(n + band)] = std::sin(n * at.gamma);
+  // cos and sin of m alpha (m = 0..band) and n gamma (n = -band..band) by the angle-addition
+  // recurrence from one sincos each (rounding grows like m eps: below 1e-14 for every band).
+  std::array<double, max_phase_band + 1> cos_a, sin_a;
+  std::array<double, 2 * max_phase_band + 1> cos_g, sin_g;
+  multiple_angles(at.alpha, band, cos_a.data(), sin_a.data());
+  multiple_angles(at.gamma, band, cos_g.data() + band, sin_g.data() + band);
+  for (int n = 1; n <= band; ++n) {
+    cos_g[static_cast<std::size_t>(band - n)] = cos_g[static_cast<std::size_t>(band + n)];
+    sin_g[static_cast<std::size_t>(band - n)] = -sin_g[static_cast<std::size_t>(band + n)];
   }
   Local out;
   for (int m = 0; m <= band; ++m) {
@@ -224,9 +238,9 @@ So3Correlation::So3Correlation(int max_band, const So3SearchSettings& settings)
   }
 }
 
-std::vector<float> So3Correlation::grid_values(const CrossPower& k, const WignerDTables& tables,
-                                               const Grid& grid,
-                                               const std::vector<WignerD>* precomputed) const {
+void So3Correlation::grid_values(const CrossPower& k, const WignerDTables& tables, const Grid& grid,
+                                 const std::vector<WignerD>* precomputed,
+                                 std::vector<float>& values) const {
   const int band = tables.max_band();
   VP_CHECK(grid.band == band);
   const WignerLayout& kl = k.layout();
@@ -234,8 +248,10 @@ std::vector<float> So3Correlation::grid_values(const CrossPower& k, const Wigner
   const std::size_t steps = static_cast<std::size_t>(grid.angle_steps);
   const std::size_t rows = static_cast<std::size_t>(band) + 1;
   const std::size_t width = static_cast<std::size_t>(2 * band + 1);
-  std::vector<float> values(grid.betas.size() * steps * steps);
-  std::vector<float> tr(rows * width), ti(rows * width), ur(rows * steps), ui(rows * steps);
+  values.resize(grid.betas.size() * steps * steps);  // every entry written below
+  thread_local std::vector<float> tr, ti, ur, ui;
+  tr.resize(rows * width), ti.resize(rows * width), ur.resize(rows * steps),
+      ui.resize(rows * steps);
   kernels::CorrelationSlice slice{rows,
                                   width,
                                   steps,
@@ -276,7 +292,6 @@ std::vector<float> So3Correlation::grid_values(const CrossPower& k, const Wigner
     slice.out = values.data() + j * steps * steps;
     kernels::correlation_slice(slice);
   }
-  return values;
 }
 
 namespace {
@@ -326,11 +341,8 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   const std::size_t steps = static_cast<std::size_t>(grid.angle_steps);
   const std::size_t betas = grid.betas.size();
   // The neighbours of an angle index on the periodic alpha and gamma axes.
-  std::vector<std::size_t> next(steps), previous(steps);
-  for (std::size_t a = 0; a < steps; ++a) {
-    next[a] = a + 1 == steps ? 0 : a + 1;
-    previous[a] = a == 0 ? steps - 1 : a - 1;
-  }
+  auto next = [steps](std::size_t a) { return a + 1 == steps ? 0 : a + 1; };
+  auto previous = [steps](std::size_t a) { return a == 0 ? steps - 1 : a - 1; };
   // A point is a local maximum when no neighbour of its 3 x 3 x 3 block is larger: the block's
   // maximum by three passes of a 3-point maximum (gamma, alpha periodic; beta clamped),
   // branch-free.
@@ -350,26 +362,39 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
     shift = std::clamp(0.5 * (below - above) / curvature, -0.5, 0.5);
     return -0.125 * (above - below) * (above - below) / curvature;
   };
-  std::vector<Peak> maxima;
+  thread_local std::vector<Peak> maxima;
+  maxima.clear();
   auto at = [&](std::size_t jj, std::size_t aa, std::size_t cc) {
     return static_cast<double>(values[(jj * steps + aa) * steps + cc]);
   };
-  for (std::size_t j = 0; j < betas; ++j) {
-    for (std::size_t a = 0; a < steps; ++a) {
-      for (std::size_t c = 0; c < steps; ++c) {
-        const std::size_t i = (j * steps + a) * steps + c;
-        if (values[i] < block[i]) continue;
-        const double v = at(j, a, c);
-        double da = 0, dc = 0, dj = 0;
-        double height = v + parabola(at(j, previous[a], c), v, at(j, next[a], c), da) +
-                        parabola(at(j, a, previous[c]), v, at(j, a, next[c]), dc);
-        if (j > 0 && j + 1 < betas) height += parabola(at(j - 1, a, c), v, at(j + 1, a, c), dj);
-        EulerZyz angles = grid.angles(j, a, c);
-        angles.alpha += da * step;
-        angles.gamma += dc * step;
-        angles.beta += dj * beta_step;
-        maxima.push_back({height, angles});
-      }
+  // The points that are their block's maximum, flagged by a loop the compiler vectorizes, then
+  // found eight flags at a time (local maxima are few).
+  thread_local std::vector<unsigned char> flags;
+  flags.resize(values.size() + 8);  // every flag written below, the 8 past the end cleared
+  std::fill(flags.end() - 8, flags.end(), 0);
+  {
+    const float* __restrict v = values.data();
+    const float* __restrict b = block.data();
+    unsigned char* __restrict f = flags.data();
+    for (std::size_t i = 0; i < values.size(); ++i) f[i] = v[i] >= b[i] ? 1 : 0;
+  }
+  for (std::size_t word = 0; word < values.size(); word += 8) {
+    std::uint64_t eight;
+    std::memcpy(&eight, flags.data() + word, sizeof eight);
+    if (eight == 0) continue;
+    for (std::size_t i = word; i < word + 8 && i < values.size(); ++i) {
+      if (flags[i] == 0) continue;
+      const std::size_t c = i % steps, a = (i / steps) % steps, j = i / (steps * steps);
+      const double v = at(j, a, c);
+      double da = 0, dc = 0, dj = 0;
+      double height = v + parabola(at(j, previous(a), c), v, at(j, next(a), c), da) +
+                      parabola(at(j, a, previous(c)), v, at(j, a, next(c)), dc);
+      if (j > 0 && j + 1 < betas) height += parabola(at(j - 1, a, c), v, at(j + 1, a, c), dj);
+      EulerZyz angles = grid.angles(j, a, c);
+      angles.alpha += da * step;
+      angles.gamma += dc * step;
+      angles.beta += dj * beta_step;
+      maxima.push_back({height, angles});
     }
   }
   std::sort(maxima.begin(), maxima.end(),
@@ -469,7 +494,8 @@ CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& star
 
 CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
   VP_CHECK(k.max_band() == max_band_);
-  const std::vector<float> values = grid_values(k, coarse_tables_, coarse_grid_, &coarse_d_);
+  thread_local std::vector<float> values;
+  grid_values(k, coarse_tables_, coarse_grid_, &coarse_d_, values);
   // Every start screened by one evaluation (the quadratic model's maximum there); Newton finishes
   // the most promising few.
   std::vector<Start> starts;
@@ -492,7 +518,8 @@ CorrelationMaximum So3Correlation::maximize_exhaustively(const CrossPower& k, in
                                                          int beta_steps, std::size_t starts) const {
   VP_CHECK(k.max_band() == max_band_ && angle_steps > 2 * max_band_ && beta_steps > 1);
   const Grid grid(max_band_, angle_steps, beta_steps);
-  const std::vector<float> values = grid_values(k, tables_, grid, nullptr);
+  std::vector<float> values;
+  grid_values(k, tables_, grid, nullptr, values);
   CorrelationMaximum best;
   best.value = -std::numeric_limits<double>::infinity();
   for (const EulerZyz& at : best_local_maxima(values, grid, starts)) {

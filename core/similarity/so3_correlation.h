@@ -103,10 +103,10 @@ class So3Correlation {
     std::vector<double> betas;
     std::vector<float> cos_m, sin_m, cos_n, sin_n;
   };
-  // Values of C on a grid of (beta, alpha, gamma) for the bands of `tables`, beta-major; the
-  // d-matrices at the grid's betas from `precomputed` when given.
-  std::vector<float> grid_values(const CrossPower& k, const WignerDTables& tables, const Grid& grid,
-                                 const std::vector<WignerD>* precomputed) const;
+  // Values of C on a grid of (beta, alpha, gamma) for the bands of `tables`, beta-major, into
+  // `values` (its buffer reused); the d-matrices at the grid's betas from `precomputed` when given.
+  void grid_values(const CrossPower& k, const WignerDTables& tables, const Grid& grid,
+                   const std::vector<WignerD>* precomputed, std::vector<float>& values) const;
   std::vector<EulerZyz> best_local_maxima(const std::vector<float>& values, const Grid& grid,
                                           std::size_t count) const;
   // A starting point with C and its derivatives there, and the quadratic model's maximum.

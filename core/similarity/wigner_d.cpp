@@ -1,5 +1,6 @@
 #include "similarity/wigner_d.h"
 
+#include <array>
 #include <cmath>
 
 #include "common/error.h"
@@ -20,7 +21,7 @@ double sqrt_binomial(int two_l, int k) {
 }  // namespace
 
 WignerLayout::WignerLayout(int max_band) : max_band_(max_band) {
-  if (max_band < 0 || max_band > 64) {
+  if (max_band < 0 || max_band > largest_band) {
     throw Error(ErrorCode::invalid_argument, "Wigner d bands must be in [0, 64]");
   }
   for (int m = 0; m <= max_band; ++m) {
@@ -85,10 +86,10 @@ void WignerDTables::evaluate(double beta, WignerD& out, bool derivatives) const 
   const int big_l = layout_.max_band();
   const std::size_t size = layout_.size();
   out.value.resize(size);
-  std::vector<double> cos_powers(static_cast<std::size_t>(2 * big_l + 1), 1.0);
-  std::vector<double> sin_powers(cos_powers.size(), 1.0);
-  const double c = std::cos(beta / 2), s = std::sin(beta / 2), cos_beta = std::cos(beta);
-  for (std::size_t k = 1; k < cos_powers.size(); ++k) {
+  std::array<double, 2 * WignerLayout::largest_band + 1> cos_powers, sin_powers;
+  const double c = std::cos(beta / 2), s = std::sin(beta / 2), cos_beta = c * c - s * s;
+  cos_powers[0] = sin_powers[0] = 1;
+  for (std::size_t k = 1; k <= static_cast<std::size_t>(2 * big_l); ++k) {
     cos_powers[k] = cos_powers[k - 1] * c;
     sin_powers[k] = sin_powers[k - 1] * s;
   }

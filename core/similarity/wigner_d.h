@@ -19,6 +19,7 @@ namespace vp {
 /// d^l_{-m,-n} = (-1)^(m-n) d^l_mn, and the correlation of real functions needs only those.
 class WignerLayout {
  public:
+  static constexpr int largest_band = 64;  ///< the largest max_band accepted
   explicit WignerLayout(int max_band);
 
   int max_band() const { return max_band_; }

@@ -1,5 +1,7 @@
 #include "index/model_index.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstring>
 #include <mutex>
@@ -219,10 +221,13 @@ std::optional<IndexedModel> ModelIndex::find(const std::string& id) const {
 std::vector<Candidate> ModelIndex::nearest(std::span<const float> features,
                                            std::size_t count) const {
   std::shared_lock lock(mutex_);
-  std::vector<Candidate> out;
-  for (const auto& [slot, distance] : tree_->nearest(features, count)) {
-    out.push_back({slots_[slot].id, slots_[slot].name, distance, signature_of(slot)});
-  }
+  const std::vector<std::pair<std::size_t, double>> found = tree_->nearest(features, count);
+  std::vector<Candidate> out(found.size());
+  // Decoding a thousand signatures is a tenth of a query: on every core.
+  tbb::parallel_for(std::size_t{0}, found.size(), [&](std::size_t i) {
+    const auto [slot, distance] = found[i];
+    out[i] = {slots_[slot].id, slots_[slot].name, distance, signature_of(slot)};
+  });
   return out;
 }
 

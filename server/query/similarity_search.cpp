@@ -1,9 +1,12 @@
 #include "query/similarity_search.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
 #include <queue>
 
 #include "query/best_matches.h"
@@ -24,6 +27,51 @@ struct ById {
 
 Match match_of(const Candidate& c, const Dissimilarity& r) {
   return {c.id, c.name, r.d, r.d_vmi, r.d_saliency, r.rotation};
+}
+
+// Registers `order` (candidates by increasing low-band bound) from its start on every core, each
+// worker taking the next candidate as soon as it is free (no batches waiting for their slowest),
+// until `budget` are registered or the k best are proven (the k-th best D at most the next bound
+// and `rest`, what every model not bounded is at least). Each registration stops once it cannot
+// enter the k best as they stand when it starts; those that finish are offered. Returns how many
+// of `order` were taken. Which candidates are registered does not depend on timing except that a
+// proof may come a registration or two later; the k best are the k best of those registered.
+std::size_t register_in_order(const Comparer& comparer, const HarmonicSignature& query,
+                              const std::vector<Candidate>& ranked,
+                              const std::vector<double>& tight,
+                              const std::vector<LowBandBound::Detail>& detail,
+                              const std::vector<std::size_t>& order, double rest,
+                              std::size_t budget, BestMatches<Match, ById>& best,
+                              SearchReport& done) {
+  std::mutex mutex;  // guards best, done and taken
+  std::size_t taken = 0;
+  auto worker = [&] {
+    for (;;) {
+      std::size_t candidate = 0;
+      double worst = 0;
+      {
+        const std::lock_guard lock(mutex);
+        if (taken == order.size() || done.registered >= budget || done.exact) return;
+        if (best.proves_exact(std::min(rest, tight[order[taken]]))) {
+          done.exact = true;
+          return;
+        }
+        candidate = order[taken++];
+        ++done.registered;
+        worst = best.worst();
+      }
+      const std::optional<Dissimilarity> r = comparer.compare_unless(
+          query, ranked[candidate].signature, worst, detail[candidate].floors);
+      if (!r) continue;
+      const std::lock_guard lock(mutex);
+      best.offer(match_of(ranked[candidate], *r), r->d);
+    }
+  };
+  tbb::task_group workers;
+  const int count = std::max(1, tbb::this_task_arena::max_concurrency());
+  for (int i = 0; i < count; ++i) workers.run(worker);
+  workers.wait();  // the calling thread works too; a worker's exception is rethrown here
+  return taken;
 }
 
 }  // namespace
@@ -104,7 +152,16 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
       break;
     }
     if (done.registered >= candidates) break;
-    if (!waiting.empty() && (lowest_waiting <= rest || next >= bounded_limit)) {
+    if (!waiting.empty() && next >= bounded_limit) {
+      // 3. Every candidate is bounded: register the waiting ones in bound order on every core.
+      std::vector<std::size_t> order;
+      for (; !waiting.empty(); waiting.pop()) order.push_back(waiting.top());
+      const std::size_t taken = register_in_order(comparer_, query.signature, ranked, tight, detail,
+                                                  order, rest, candidates, best, done);
+      for (std::size_t i = taken; i < order.size(); ++i) waiting.push(order[i]);
+      continue;
+    }
+    if (!waiting.empty() && lowest_waiting <= rest) {
       // 3. Register the best-bounded candidates (those no unbounded model can undercut).
       std::vector<std::size_t> batch;
       while (!waiting.empty() && batch.size() < kRegistrationBatch &&
