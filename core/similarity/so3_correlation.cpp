@@ -21,8 +21,6 @@ constexpr double pi = std::numbers::pi;
 
 using Local = CorrelationDerivatives;
 
-constexpr int max_phase_band = WignerLayout::largest_band;
-
 // cos(k x) and sin(k x) for k = 0..band into c[0..band], s[0..band].
 void multiple_angles(double x, int band, double* c, double* s) {
   const double c1 = std::cos(x), s1 = std::sin(x);
@@ -45,8 +43,8 @@ Local evaluate(const CrossPower& k, const WignerDTables& tables, const WignerD& 
   const double* ki = k.imaginary().data();
   // cos and sin of m alpha (m = 0..band) and n gamma (n = -band..band) by the angle-addition
   // recurrence from one sincos each (rounding grows like m eps: below 1e-14 for every band).
-  std::array<double, max_phase_band + 1> cos_a, sin_a;
-  std::array<double, 2 * max_phase_band + 1> cos_g, sin_g;
+  std::array<double, WignerLayout::largest_band + 1> cos_a, sin_a;
+  std::array<double, 2 * WignerLayout::largest_band + 1> cos_g, sin_g;
   multiple_angles(at.alpha, band, cos_a.data(), sin_a.data());
   multiple_angles(at.gamma, band, cos_g.data() + band, sin_g.data() + band);
   for (int n = 1; n <= band; ++n) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "common/error.h"
 
@@ -22,7 +23,8 @@ double sqrt_binomial(int two_l, int k) {
 
 WignerLayout::WignerLayout(int max_band) : max_band_(max_band) {
   if (max_band < 0 || max_band > largest_band) {
-    throw Error(ErrorCode::invalid_argument, "Wigner d bands must be in [0, 64]");
+    throw Error(ErrorCode::invalid_argument,
+                "Wigner d bands must be in [0, " + std::to_string(largest_band) + "]");
   }
   for (int m = 0; m <= max_band; ++m) {
     for (int n = -max_band; n <= max_band; ++n) {

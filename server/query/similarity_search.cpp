@@ -16,10 +16,9 @@ namespace vp::server {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-// Work handed to the cores at once: enough to keep them busy, few enough not to register much past
-// the point where the search could have stopped.
+// Bounds handed to the cores at once: enough to keep them busy, few enough that the threshold a
+// bound may stop at (the `candidates`-th smallest so far) tightens as the search goes.
 constexpr std::size_t kBoundBatch = 32;
-constexpr std::size_t kRegistrationBatch = 4;
 
 struct ById {
   bool operator()(const Match& a, const Match& b) const { return a.id < b.id; }
@@ -33,7 +32,8 @@ Match match_of(const Candidate& c, const Dissimilarity& r) {
 // worker taking the next candidate as soon as it is free (no batches waiting for their slowest),
 // until `budget` are registered or the k best are proven (the k-th best D at most the next bound
 // and `rest`, what every model not bounded is at least). Each registration stops once it cannot
-// enter the k best as they stand when it starts; those that finish are offered. Returns how many
+// enter the k best as they stand when it starts (its spheres not yet registered counted at their
+// low-band bounds): the same k best, less work; those that finish are offered. Returns how many
 // of `order` were taken. Which candidates are registered does not depend on timing except that a
 // proof may come a registration or two later; the k best are the k best of those registered.
 std::size_t register_in_order(const Comparer& comparer, const HarmonicSignature& query,
@@ -152,36 +152,17 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
       break;
     }
     if (done.registered >= candidates) break;
-    if (!waiting.empty() && next >= bounded_limit) {
-      // 3. Every candidate is bounded: register the waiting ones in bound order on every core.
+    if (!waiting.empty() && (lowest_waiting <= rest || next >= bounded_limit)) {
+      // 3. Register, in bound order on every core, the waiting candidates no unbounded model can
+      // undercut (all of them once every candidate is bounded).
       std::vector<std::size_t> order;
-      for (; !waiting.empty(); waiting.pop()) order.push_back(waiting.top());
+      while (!waiting.empty() && (next >= bounded_limit || tight[waiting.top()] <= rest)) {
+        order.push_back(waiting.top());
+        waiting.pop();
+      }
       const std::size_t taken = register_in_order(comparer_, query.signature, ranked, tight, detail,
                                                   order, rest, candidates, best, done);
       for (std::size_t i = taken; i < order.size(); ++i) waiting.push(order[i]);
-      continue;
-    }
-    if (!waiting.empty() && lowest_waiting <= rest) {
-      // 3. Register the best-bounded candidates (those no unbounded model can undercut).
-      std::vector<std::size_t> batch;
-      while (!waiting.empty() && batch.size() < kRegistrationBatch &&
-             done.registered + batch.size() < candidates &&
-             (batch.empty() || tight[waiting.top()] <= rest)) {
-        batch.push_back(waiting.top());
-        waiting.pop();
-      }
-      // A registration stops once the candidate cannot enter the k best (its spheres not yet
-      // registered counted at their low-band bounds): the same k best, less work.
-      const double worst = best.worst();
-      std::vector<std::optional<Dissimilarity>> results(batch.size());
-      tbb::parallel_for(std::size_t{0}, batch.size(), [&](std::size_t i) {
-        results[i] = comparer_.compare_unless(query.signature, ranked[batch[i]].signature, worst,
-                                              detail[batch[i]].floors);
-      });
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        if (results[i]) best.offer(match_of(ranked[batch[i]], *results[i]), results[i]->d);
-      }
-      done.registered += batch.size();
       continue;
     }
     if (next >= bounded_limit) {  // nothing left to bound or register
