@@ -32,17 +32,16 @@ void multiple_angles(double x, int band, double* c, double* s) {
 }
 
 // C = Re sum_{m >= 0} w_m sum_n T_mn exp(-i (m alpha + n gamma)), w_0 = 1, w_m = 2, with
-// T_mn = sum_l K^l_mn d^l_mn(beta) (and T', T'' from d', d''). Real arithmetic throughout (the
-// sums over l run down one column of both layouts).
+// T_mn = sum_l K^l_mn d^l_mn(beta) (and T', T'' from d', d''). With a + i b = w_m K^l_mn
+// exp(-i (m alpha + n gamma)) for each entry (l, m, n), C = sum d a and each derivative is a sum
+// over all entries of d, d' or d'' times a or b and a power of m and n: flat loops over the whole
+// layout (kernels::derivative_sums) instead of short ones down each column.
 Local evaluate(const CrossPower& k, const WignerDTables& tables, const WignerD& d,
                const EulerZyz& at, bool derivatives) {
+  VP_CHECK(k.max_band() == tables.max_band());
   const int band = tables.max_band();
-  const WignerLayout& kl = k.layout();
-  const WignerLayout& dl = tables.layout();
   const double* kr = k.real().data();
   const double* ki = k.imaginary().data();
-  // cos and sin of m alpha (m = 0..band) and n gamma (n = -band..band) by the angle-addition
-  // recurrence from one sincos each (rounding grows like m eps: below 1e-14 for every band).
   std::array<double, WignerLayout::largest_band + 1> cos_a, sin_a;
   std::array<double, 2 * WignerLayout::largest_band + 1> cos_g, sin_g;
   multiple_angles(at.alpha, band, cos_a.data(), sin_a.data());
@@ -51,52 +50,44 @@ Local evaluate(const CrossPower& k, const WignerDTables& tables, const WignerD& 
     cos_g[static_cast<std::size_t>(band - n)] = cos_g[static_cast<std::size_t>(band + n)];
     sin_g[static_cast<std::size_t>(band - n)] = -sin_g[static_cast<std::size_t>(band + n)];
   }
-  Local out;
-  for (int m = 0; m <= band; ++m) {
+  // w_m exp(-i (m alpha + n gamma)) by column (m-major, n from -band), then by entry.
+  thread_local std::vector<double> ce, se;
+  const std::size_t width = static_cast<std::size_t>(2 * band + 1);
+  ce.resize((static_cast<std::size_t>(band) + 1) * width);
+  se.resize(ce.size());
+  for (std::size_t m = 0; m <= static_cast<std::size_t>(band); ++m) {
     const double weight = m == 0 ? 1.0 : 2.0;
-    for (int n = -band; n <= band; ++n) {
-      const std::size_t count = static_cast<std::size_t>(band - WignerLayout::first_band(m, n) + 1);
-      const double* kr_column = kr + kl.column(m, n);
-      const double* ki_column = ki + kl.column(m, n);
-      const std::size_t dc = dl.column(m, n);
-      double tr = 0, ti = 0, t1r = 0, t1i = 0, t2r = 0, t2i = 0;
-      for (std::size_t j = 0; j < count; ++j) {
-        const double dv = d.value[dc + j];
-        tr += kr_column[j] * dv;
-        ti += ki_column[j] * dv;
-      }
-      if (derivatives) {
-        for (std::size_t j = 0; j < count; ++j) {
-          const double d1 = d.first[dc + j], d2 = d.second[dc + j];
-          t1r += kr_column[j] * d1;
-          t1i += ki_column[j] * d1;
-          t2r += kr_column[j] * d2;
-          t2i += ki_column[j] * d2;
-        }
-      }
-      // exp(-i phi) with phi = m alpha + n gamma, weighted.
-      const std::size_t mi = static_cast<std::size_t>(m), ni = static_cast<std::size_t>(n + band);
-      const double ce = weight * (cos_a[mi] * cos_g[ni] - sin_a[mi] * sin_g[ni]);
-      const double se = weight * (sin_a[mi] * cos_g[ni] + cos_a[mi] * sin_g[ni]);
-      // T e^{-i phi} = (tr + i ti)(ce - i se).
-      const double re = tr * ce + ti * se, im = ti * ce - tr * se;
-      out.value += re;
-      if (!derivatives) continue;
-      const double re1 = t1r * ce + t1i * se, im1 = t1i * ce - t1r * se;
-      const double re2 = t2r * ce + t2i * se;
-      const double fm = m, fn = n;
-      // d/dalpha multiplies by -i m, d/dgamma by -i n: Re(-i z) = Im z.
-      out.gradient[0] += fm * im;
-      out.gradient[1] += re1;
-      out.gradient[2] += fn * im;
-      out.hessian[0] -= fm * fm * re;
-      out.hessian[1] += fm * im1;
-      out.hessian[2] -= fm * fn * re;
-      out.hessian[3] += re2;
-      out.hessian[4] += fn * im1;
-      out.hessian[5] -= fn * fn * re;
+    for (std::size_t n = 0; n < width; ++n) {
+      ce[m * width + n] = weight * (cos_a[m] * cos_g[n] - sin_a[m] * sin_g[n]);
+      se[m * width + n] = weight * (sin_a[m] * cos_g[n] + cos_a[m] * sin_g[n]);
     }
   }
+  const std::size_t size = tables.layout().size();
+  const std::uint32_t* col = tables.entry_column().data();
+  const double* dv = d.value.data();
+  Local out;
+  if (!derivatives) {
+    double value = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+      value += dv[i] * (kr[i] * ce[col[i]] + ki[i] * se[col[i]]);
+    }
+    out.value = value;
+    return out;
+  }
+  thread_local std::vector<double> ta, tb;
+  ta.resize(size), tb.resize(size);
+  for (std::size_t i = 0; i < size; ++i) {
+    const double c = ce[col[i]], s = se[col[i]];
+    ta[i] = kr[i] * c + ki[i] * s;
+    tb[i] = ki[i] * c - kr[i] * s;
+  }
+  double sums[10];
+  kernels::derivative_sums({size, ta.data(), tb.data(), dv, d.first.data(), d.second.data(),
+                            tables.entry_m().data(), tables.entry_n().data()},
+                           sums);
+  out.value = sums[0];
+  out.gradient = {sums[1], sums[2], sums[3]};
+  out.hessian = {sums[4], sums[5], sums[6], sums[7], sums[8], sums[9]};
   return out;
 }
 
@@ -294,40 +285,59 @@ void So3Correlation::grid_values(const CrossPower& k, const WignerDTables& table
 
 namespace {
 
-// out[j][a][c] = the largest value of the 3 x 3 x 3 block around (beta j, alpha a, gamma c) of a
-// beta-major grid, alpha and gamma periodic, beta clamped at the poles.
-void neighbourhood_maximum(const std::vector<float>& values, std::size_t betas, std::size_t steps,
-                           std::vector<float>& out, std::vector<float>& pass) {
-  out.resize(values.size());
-  pass.resize(values.size());
-  for (std::size_t row = 0; row < betas * steps; ++row) {  // along gamma: values -> out
-    const float* v = values.data() + row * steps;
-    float* p = out.data() + row * steps;
-    for (std::size_t c = 1; c + 1 < steps; ++c) p[c] = std::max({v[c - 1], v[c], v[c + 1]});
-    p[0] = std::max({v[steps - 1], v[0], v[1]});
-    p[steps - 1] = std::max({v[steps - 2], v[steps - 1], v[0]});
-  }
-  for (std::size_t j = 0; j < betas; ++j) {  // along alpha: out -> pass
-    for (std::size_t a = 0; a < steps; ++a) {
-      const float* below = out.data() + (j * steps + (a == 0 ? steps - 1 : a - 1)) * steps;
-      const float* here = out.data() + (j * steps + a) * steps;
-      const float* above = out.data() + (j * steps + (a + 1 == steps ? 0 : a + 1)) * steps;
-      float* o = pass.data() + (j * steps + a) * steps;
-      for (std::size_t c = 0; c < steps; ++c) o[c] = std::max({below[c], here[c], above[c]});
-    }
-  }
-  const std::size_t slice = steps * steps;  // along beta: pass -> out
+// The indices of the points of a beta-major grid (alpha and gamma periodic, beta clamped at the
+// poles) that are at least each of their 26 neighbours, in grid order, into `found`. First the 6
+// neighbours along the axes of every point, by compares the compiler vectorizes (gamma rows are
+// contiguous), then the 20 diagonal ones for the few points that pass.
+void local_maxima(const std::vector<float>& values, std::size_t betas, std::size_t steps,
+                  std::vector<std::size_t>& found) {
+  thread_local std::vector<std::uint32_t> flags;
+  flags.resize(values.size() + 8);
+  std::fill(flags.end() - 8, flags.end(), 0);
+  const std::size_t slice = steps * steps;
+  auto row = [&](std::size_t j, std::size_t a) { return values.data() + (j * steps + a) * steps; };
   for (std::size_t j = 0; j < betas; ++j) {
-    const float* here = pass.data() + j * slice;
-    float* o = out.data() + j * slice;
-    std::copy(here, here + slice, o);
-    if (j > 0) {
-      const float* below = here - slice;
-      for (std::size_t i = 0; i < slice; ++i) o[i] = std::max(o[i], below[i]);
+    for (std::size_t a = 0; a < steps; ++a) {
+      const float* __restrict v = row(j, a);
+      const float* __restrict below = row(j, a == 0 ? steps - 1 : a - 1);
+      const float* __restrict above = row(j, a + 1 == steps ? 0 : a + 1);
+      const float* __restrict lower = j > 0 ? v - slice : v;  // at a pole: itself
+      const float* __restrict upper = j + 1 < betas ? v + slice : v;
+      std::uint32_t* __restrict f = flags.data() + (j * steps + a) * steps;
+      auto flag = [&](std::size_t c, std::size_t left, std::size_t right) {
+        const float highest =
+            std::max(std::max(std::max(v[left], v[right]), std::max(below[c], above[c])),
+                     std::max(lower[c], upper[c]));
+        f[c] = v[c] >= highest ? 1u : 0u;
+      };
+      for (std::size_t c = 1; c + 1 < steps; ++c) flag(c, c - 1, c + 1);
+      flag(0, steps - 1, 1);
+      flag(steps - 1, steps - 2, 0);
     }
-    if (j + 1 < betas) {
-      const float* above = here + slice;
-      for (std::size_t i = 0; i < slice; ++i) o[i] = std::max(o[i], above[i]);
+  }
+  found.clear();
+  for (std::size_t word = 0; word < values.size(); word += 8) {
+    std::uint64_t eight[4];
+    std::memcpy(eight, flags.data() + word, sizeof eight);
+    if ((eight[0] | eight[1] | eight[2] | eight[3]) == 0) continue;
+    for (std::size_t i = word; i < word + 8 && i < values.size(); ++i) {
+      if (flags[i] == 0) continue;
+      const std::size_t c = i % steps, a = (i / steps) % steps, j = i / slice;
+      const float v = values[i];
+      const std::size_t gammas[2] = {c == 0 ? steps - 1 : c - 1, c + 1 == steps ? 0 : c + 1};
+      const std::size_t alphas[3] = {a == 0 ? steps - 1 : a - 1, a, a + 1 == steps ? 0 : a + 1};
+      auto highest = [&] {
+        for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(j + 1, betas - 1); ++jj) {
+          for (const std::size_t aa : alphas) {
+            // Off the point's own row both gamma neighbours; (jj, aa, c) off both axes.
+            const float* r = row(jj, aa);
+            if ((jj != j || aa != a) && !(v >= r[gammas[0]] && v >= r[gammas[1]])) return false;
+            if (jj != j && aa != a && !(v >= r[c])) return false;
+          }
+        }
+        return true;
+      };
+      if (highest()) found.push_back(i);
     }
   }
 }
@@ -341,11 +351,9 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   // The neighbours of an angle index on the periodic alpha and gamma axes.
   auto next = [steps](std::size_t a) { return a + 1 == steps ? 0 : a + 1; };
   auto previous = [steps](std::size_t a) { return a == 0 ? steps - 1 : a - 1; };
-  // A point is a local maximum when no neighbour of its 3 x 3 x 3 block is larger: the block's
-  // maximum by three passes of a 3-point maximum (gamma, alpha periodic; beta clamped),
-  // branch-free.
-  thread_local std::vector<float> block, pass;
-  neighbourhood_maximum(values, betas, steps, block, pass);
+  // A point is a local maximum when no neighbour of its 3 x 3 x 3 block is larger.
+  thread_local std::vector<std::size_t> found;
+  local_maxima(values, betas, steps, found);
   // Each local maximum's peak estimated by a parabola through it and its two neighbours along each
   // axis: the grid value alone ranks a peak that falls between grid points too low.
   struct Peak {
@@ -365,35 +373,18 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   auto at = [&](std::size_t jj, std::size_t aa, std::size_t cc) {
     return static_cast<double>(values[(jj * steps + aa) * steps + cc]);
   };
-  // The points that are their block's maximum, flagged by a loop the compiler vectorizes, then
-  // found eight flags at a time (local maxima are few).
-  thread_local std::vector<unsigned char> flags;
-  flags.resize(values.size() + 8);  // every flag written below, the 8 past the end cleared
-  std::fill(flags.end() - 8, flags.end(), 0);
-  {
-    const float* __restrict v = values.data();
-    const float* __restrict b = block.data();
-    unsigned char* __restrict f = flags.data();
-    for (std::size_t i = 0; i < values.size(); ++i) f[i] = v[i] >= b[i] ? 1 : 0;
-  }
-  for (std::size_t word = 0; word < values.size(); word += 8) {
-    std::uint64_t eight;
-    std::memcpy(&eight, flags.data() + word, sizeof eight);
-    if (eight == 0) continue;
-    for (std::size_t i = word; i < word + 8 && i < values.size(); ++i) {
-      if (flags[i] == 0) continue;
-      const std::size_t c = i % steps, a = (i / steps) % steps, j = i / (steps * steps);
-      const double v = at(j, a, c);
-      double da = 0, dc = 0, dj = 0;
-      double height = v + parabola(at(j, previous(a), c), v, at(j, next(a), c), da) +
-                      parabola(at(j, a, previous(c)), v, at(j, a, next(c)), dc);
-      if (j > 0 && j + 1 < betas) height += parabola(at(j - 1, a, c), v, at(j + 1, a, c), dj);
-      EulerZyz angles = grid.angles(j, a, c);
-      angles.alpha += da * step;
-      angles.gamma += dc * step;
-      angles.beta += dj * beta_step;
-      maxima.push_back({height, angles});
-    }
+  for (const std::size_t i : found) {
+    const std::size_t c = i % steps, a = (i / steps) % steps, j = i / (steps * steps);
+    const double v = at(j, a, c);
+    double da = 0, dc = 0, dj = 0;
+    double height = v + parabola(at(j, previous(a), c), v, at(j, next(a), c), da) +
+                    parabola(at(j, a, previous(c)), v, at(j, a, next(c)), dc);
+    if (j > 0 && j + 1 < betas) height += parabola(at(j - 1, a, c), v, at(j + 1, a, c), dj);
+    EulerZyz angles = grid.angles(j, a, c);
+    angles.alpha += da * step;
+    angles.gamma += dc * step;
+    angles.beta += dj * beta_step;
+    maxima.push_back({height, angles});
   }
   std::sort(maxima.begin(), maxima.end(),
             [](const Peak& x, const Peak& y) { return x.height > y.height; });
@@ -454,7 +445,7 @@ NewtonStep newton_step(const Local& here, double mu) {
 So3Correlation::Start So3Correlation::start_at(const CrossPower& k, const EulerZyz& at) const {
   Start start;
   start.angles = at;
-  WignerD d;
+  thread_local WignerD d;  // buffers reused: no allocation per start
   tables_.evaluate(at.beta, d, true);
   start.local = evaluate(k, tables_, d, at, true);
   start.predicted = start.local.value + newton_step(start.local, 0).predicted_increase;
@@ -462,7 +453,7 @@ So3Correlation::Start So3Correlation::start_at(const CrossPower& k, const EulerZ
 }
 
 CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& start) const {
-  WignerD d_next;
+  thread_local WignerD d_next;  // buffers reused: no allocation per step or call
   EulerZyz x = start.angles;
   Local here = start.local;
   double mu = 0;
@@ -474,7 +465,7 @@ CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& star
     // Converged: a step under 1e-6 rad (0.00006 degrees) or a predicted gain at rounding level.
     if (length < 1e-6 || s.predicted_increase <= 1e-13 * std::abs(here.value)) break;
     const EulerZyz next{x.alpha + step[0], x.beta + step[1], x.gamma + step[2]};
-    tables_.evaluate(next.beta, d_next, true);  // reused buffers: no allocation per step
+    tables_.evaluate(next.beta, d_next, true);
     const Local there = evaluate(k, tables_, d_next, next, true);
     const double scale = std::max(
         {std::abs(here.hessian[0]), std::abs(here.hessian[3]), std::abs(here.hessian[5]), 1e-12});

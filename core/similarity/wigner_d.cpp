@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/cpu_features.h"
 #include "common/error.h"
 
 namespace vp {
@@ -17,6 +18,39 @@ double log_factorial(int k) {
 // sqrt(binomial(2 l, k)) through logarithms (exact enough for every band we use).
 double sqrt_binomial(int two_l, int k) {
   return std::exp(0.5 * (log_factorial(two_l) - log_factorial(k) - log_factorial(two_l - k)));
+}
+
+// result[i] = down[i] in[down_index[i]] - up[i] in[up_index[i]]: written once, compiled twice (the
+// twin vectorizes the indexed loads with AVX2 gathers).
+struct Ladder {
+  std::size_t size;
+  const double *down, *up;
+  const std::size_t *down_index, *up_index;
+};
+
+[[gnu::always_inline]] inline void ladder_loop(const Ladder& l, const double* __restrict in,
+                                               double* __restrict result) {
+  for (std::size_t i = 0; i < l.size; ++i) {
+    result[i] = l.down[i] * in[l.down_index[i]] - l.up[i] * in[l.up_index[i]];
+  }
+}
+
+void ladder_default(const Ladder& l, const double* in, double* result) {
+  ladder_loop(l, in, result);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2,fma"))) void ladder_avx2(const Ladder& l, const double* in,
+                                                     double* result) {
+  ladder_loop(l, in, result);
+}
+#endif
+
+void ladder(const Ladder& l, const double* in, double* result) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (use_avx2_kernels()) return ladder_avx2(l, in, result);
+#endif
+  ladder_default(l, in, result);
 }
 
 }  // namespace
@@ -41,6 +75,9 @@ WignerDTables::WignerDTables(int max_band) : layout_(max_band) {
   up_.assign(layout_.size(), 0.0);
   down_index_.assign(layout_.size(), 0);
   up_index_.assign(layout_.size(), 0);
+  entry_column_.assign(layout_.size(), 0);
+  entry_m_.assign(layout_.size(), 0.0);
+  entry_n_.assign(layout_.size(), 0.0);
   for (int m = 0; m <= big_l; ++m) {
     for (int n = -big_l; n <= big_l; ++n) {
       const int l0 = WignerLayout::first_band(m, n);
@@ -62,6 +99,9 @@ WignerDTables::WignerDTables(int max_band) : layout_(max_band) {
       columns_.push_back(column);
       for (int l = l0; l <= big_l; ++l) {
         const std::size_t i = layout_.index(l, m, n);
+        entry_column_[i] = static_cast<std::uint32_t>(columns_.size() - 1);
+        entry_m_[i] = m;
+        entry_n_[i] = n;
         if (l > l0) {
           // d^l = A ((cos beta - mn / ((l-1) l)) d^{l-1} - B d^{l-2}), from band k = l - 1.
           const double k = l - 1.0, l1 = l;
@@ -117,14 +157,11 @@ void WignerDTables::evaluate(double beta, WignerD& out, bool derivatives) const 
   }
   if (!derivatives) return;
   // d' = L(n) d_{m,n-1} - L(-n) d_{m,n+1} with L(n) = sqrt((l+n)(l-n+1)) / 2; d'' likewise of d'.
-  auto ladder = [&](const std::vector<double>& in, std::vector<double>& result) {
-    result.resize(size);
-    for (std::size_t i = 0; i < size; ++i) {
-      result[i] = down_[i] * in[down_index_[i]] - up_[i] * in[up_index_[i]];
-    }
-  };
-  ladder(out.value, out.first);
-  ladder(out.first, out.second);
+  const Ladder steps{size, down_.data(), up_.data(), down_index_.data(), up_index_.data()};
+  out.first.resize(size);
+  out.second.resize(size);
+  ladder(steps, out.value.data(), out.first.data());
+  ladder(steps, out.first.data(), out.second.data());
 }
 
 double wigner_d_formula(int l, int m, int n, double beta) {

@@ -8,6 +8,7 @@
 // l = max(|m|, |n|) by closed forms -- and the ladder form of the derivative,
 // d/dbeta <lm|exp(-i beta J_y)|ln> = <lm|exp(-i beta J_y) (J_- - J_+) / 2|ln>.
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <vector>
 
@@ -54,6 +55,12 @@ class WignerDTables {
   /// Fills `out` for this angle; the derivatives only when `derivatives`.
   void evaluate(double beta, WignerD& out, bool derivatives) const;
 
+  /// Of each entry (by layout index): its column's number (m-major, as the layout's columns) and
+  /// its m and n, for sums over all entries at once.
+  const std::vector<std::uint32_t>& entry_column() const { return entry_column_; }
+  const std::vector<double>& entry_m() const { return entry_m_; }
+  const std::vector<double>& entry_n() const { return entry_n_; }
+
  private:
   WignerLayout layout_;
   // Per column (m, n): the seed d^{l0}_mn = seed cos(beta/2)^p sin(beta/2)^q, then for l = l0..L-1
@@ -71,6 +78,8 @@ class WignerDTables {
   // Ladder coefficients sqrt((l+n)(l-n+1)) / 2 by layout index (down) and for -n (up).
   std::vector<double> down_, up_;
   std::vector<std::size_t> down_index_, up_index_;  ///< layout index of (l, m, n-1), (l, m, n+1)
+  std::vector<std::uint32_t> entry_column_;
+  std::vector<double> entry_m_, entry_n_;
 };
 
 /// d^l_mn(beta) of one entry by Wigner's closed formula (a sum; for tests).
