@@ -285,15 +285,21 @@ void So3Correlation::grid_values(const CrossPower& k, const WignerDTables& table
 
 namespace {
 
-// The indices of the points of a beta-major grid (alpha and gamma periodic, beta clamped at the
-// poles) that are at least each of their 26 neighbours, in grid order, into `found`. First the 6
-// neighbours along the axes of every point, by compares the compiler vectorizes (gamma rows are
-// contiguous), then the 20 diagonal ones for the few points that pass.
+// A point of a beta-major grid of Euler angles: beta, alpha and gamma indices.
+struct GridPoint {
+  std::size_t j, a, c;
+};
+
+// The points of a beta-major grid (alpha and gamma periodic, beta clamped at the poles) that are
+// at least each of their 26 neighbours, in grid order, into `found`. Row by row (gamma is
+// contiguous): the 6 neighbours along the axes for every point of the row by compares the compiler
+// vectorizes, then the 20 diagonal ones for the few points that pass.
 void local_maxima(const std::vector<float>& values, std::size_t betas, std::size_t steps,
-                  std::vector<std::size_t>& found) {
+                  std::vector<GridPoint>& found) {
   thread_local std::vector<std::uint32_t> flags;
-  flags.resize(values.size() + 8);
-  std::fill(flags.end() - 8, flags.end(), 0);
+  flags.resize(steps + 8);  // the 8 past the end stay 0
+  std::fill(flags.begin() + static_cast<std::ptrdiff_t>(steps), flags.end(), 0);
+  found.clear();
   const std::size_t slice = steps * steps;
   auto row = [&](std::size_t j, std::size_t a) { return values.data() + (j * steps + a) * steps; };
   for (std::size_t j = 0; j < betas; ++j) {
@@ -303,7 +309,7 @@ void local_maxima(const std::vector<float>& values, std::size_t betas, std::size
       const float* __restrict above = row(j, a + 1 == steps ? 0 : a + 1);
       const float* __restrict lower = j > 0 ? v - slice : v;  // at a pole: itself
       const float* __restrict upper = j + 1 < betas ? v + slice : v;
-      std::uint32_t* __restrict f = flags.data() + (j * steps + a) * steps;
+      std::uint32_t* __restrict f = flags.data();
       auto flag = [&](std::size_t c, std::size_t left, std::size_t right) {
         const float highest =
             std::max(std::max(std::max(v[left], v[right]), std::max(below[c], above[c])),
@@ -313,31 +319,31 @@ void local_maxima(const std::vector<float>& values, std::size_t betas, std::size
       for (std::size_t c = 1; c + 1 < steps; ++c) flag(c, c - 1, c + 1);
       flag(0, steps - 1, 1);
       flag(steps - 1, steps - 2, 0);
-    }
-  }
-  found.clear();
-  for (std::size_t word = 0; word < values.size(); word += 8) {
-    std::uint64_t eight[4];
-    std::memcpy(eight, flags.data() + word, sizeof eight);
-    if ((eight[0] | eight[1] | eight[2] | eight[3]) == 0) continue;
-    for (std::size_t i = word; i < word + 8 && i < values.size(); ++i) {
-      if (flags[i] == 0) continue;
-      const std::size_t c = i % steps, a = (i / steps) % steps, j = i / slice;
-      const float v = values[i];
-      const std::size_t gammas[2] = {c == 0 ? steps - 1 : c - 1, c + 1 == steps ? 0 : c + 1};
       const std::size_t alphas[3] = {a == 0 ? steps - 1 : a - 1, a, a + 1 == steps ? 0 : a + 1};
-      auto highest = [&] {
-        for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(j + 1, betas - 1); ++jj) {
-          for (const std::size_t aa : alphas) {
-            // Off the point's own row both gamma neighbours; (jj, aa, c) off both axes.
-            const float* r = row(jj, aa);
-            if ((jj != j || aa != a) && !(v >= r[gammas[0]] && v >= r[gammas[1]])) return false;
-            if (jj != j && aa != a && !(v >= r[c])) return false;
+      for (std::size_t c = 0; c < steps; ++c) {
+        if (c % 8 == 0) {  // eight flags at once (local maxima are few)
+          std::uint64_t eight[4];
+          std::memcpy(eight, f + c, sizeof eight);
+          if ((eight[0] | eight[1] | eight[2] | eight[3]) == 0) {
+            c += 7;
+            continue;
           }
         }
-        return true;
-      };
-      if (highest()) found.push_back(i);
+        if (f[c] == 0) continue;
+        const std::size_t left = c == 0 ? steps - 1 : c - 1, right = c + 1 == steps ? 0 : c + 1;
+        auto highest = [&] {
+          for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(j + 1, betas - 1); ++jj) {
+            for (const std::size_t aa : alphas) {
+              // Off the point's own row both gamma neighbours; (jj, aa, c) off both axes.
+              const float* r = row(jj, aa);
+              if ((jj != j || aa != a) && !(v[c] >= r[left] && v[c] >= r[right])) return false;
+              if (jj != j && aa != a && !(v[c] >= r[c])) return false;
+            }
+          }
+          return true;
+        };
+        if (highest()) found.push_back({j, a, c});
+      }
     }
   }
 }
@@ -352,7 +358,7 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   auto next = [steps](std::size_t a) { return a + 1 == steps ? 0 : a + 1; };
   auto previous = [steps](std::size_t a) { return a == 0 ? steps - 1 : a - 1; };
   // A point is a local maximum when no neighbour of its 3 x 3 x 3 block is larger.
-  thread_local std::vector<std::size_t> found;
+  thread_local std::vector<GridPoint> found;
   local_maxima(values, betas, steps, found);
   // Each local maximum's peak estimated by a parabola through it and its two neighbours along each
   // axis: the grid value alone ranks a peak that falls between grid points too low.
@@ -373,8 +379,7 @@ std::vector<EulerZyz> So3Correlation::best_local_maxima(const std::vector<float>
   auto at = [&](std::size_t jj, std::size_t aa, std::size_t cc) {
     return static_cast<double>(values[(jj * steps + aa) * steps + cc]);
   };
-  for (const std::size_t i : found) {
-    const std::size_t c = i % steps, a = (i / steps) % steps, j = i / (steps * steps);
+  for (const auto [j, a, c] : found) {
     const double v = at(j, a, c);
     double da = 0, dc = 0, dj = 0;
     double height = v + parabola(at(j, previous(a), c), v, at(j, next(a), c), da) +
