@@ -42,6 +42,8 @@ Local evaluate(const CrossPower& k, const WignerDTables& tables, const WignerD& 
   const int band = tables.max_band();
   const double* kr = k.real().data();
   const double* ki = k.imaginary().data();
+  // cos and sin of m alpha (m = 0..band) and n gamma (n = -band..band) by the angle-addition
+  // recurrence from one sincos each (rounding grows like m eps: below 1e-14 for every band).
   std::array<double, WignerLayout::largest_band + 1> cos_a, sin_a;
   std::array<double, 2 * WignerLayout::largest_band + 1> cos_g, sin_g;
   multiple_angles(at.alpha, band, cos_a.data(), sin_a.data());
