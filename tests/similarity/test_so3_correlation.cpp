@@ -1,6 +1,7 @@
 // Wigner d-matrices, harmonic fits and the SO(3) correlation: closed forms, derivatives by finite
 // differences, unitarity, exact reproduction of band-limited functions, the correlation against
-// numerical quadrature, and the fast search against brute force.
+// numerical quadrature, the fast search against brute force, and its maxima stationary by finite
+// differences.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,6 +193,46 @@ TEST(So3Correlation, FastSearchFindsTheBruteForceMaximum) {
     ++pairs;
   }
   EXPECT_EQ(same, pairs);
+}
+
+// Newton's method stops where the analytic gradient vanishes: if the derivative sums were wrong,
+// the point returned would not be a maximum of C. Checked by central differences of C itself in
+// each Euler angle, for the low-band bound's grid (band 4 on 12 x 6 x 12: the compiled 12-step
+// loops), the registration's (band 8 on 40 x 20 x 40) and a grid of other sizes.
+TEST(So3Correlation, MaximaAreStationaryByFiniteDifferences) {
+  struct Case {
+    int band, steps, betas;
+  };
+  for (const Case c : {Case{4, 12, 6}, Case{8, 40, 20}, Case{6, 26, 13}}) {
+    So3SearchSettings settings;
+    settings.coarse_band = c.band;
+    settings.coarse_angle_steps = c.steps;
+    settings.coarse_beta_steps = c.betas;
+    const So3Correlation search(c.band, settings);
+    for (unsigned seed = 0; seed < 4; ++seed) {
+      CrossPower k(c.band);
+      k.add(complex_coefficients(random_coefficients(c.band, 300 + seed)),
+            complex_coefficients(random_coefficients(c.band, 400 + seed)), 1.0);
+      const CorrelationMaximum best = search.maximize(k);
+      const CrossPower* powers[] = {&k};
+      auto at = [&](double da, double db, double dg) {
+        const EulerZyz x{best.angles.alpha + da, best.angles.beta + db, best.angles.gamma + dg};
+        return search.correlations(powers, x).front();
+      };
+      const double value = at(0, 0, 0), scale = std::abs(value) + 1;
+      EXPECT_NEAR(best.value, value, 1e-12 * scale);
+      const double h = 1e-4;
+      const double gradient[3] = {(at(h, 0, 0) - at(-h, 0, 0)) / (2 * h),
+                                  (at(0, h, 0) - at(0, -h, 0)) / (2 * h),
+                                  (at(0, 0, h) - at(0, 0, -h)) / (2 * h)};
+      for (const double g : gradient) EXPECT_LT(std::abs(g), 1e-6 * scale) << c.band << " " << seed;
+      for (const double step : {1e-2, -1e-2}) {  // and a maximum, not a saddle, along each axis
+        EXPECT_LE(at(step, 0, 0), value + 1e-12 * scale);
+        EXPECT_LE(at(0, step, 0), value + 1e-12 * scale);
+        EXPECT_LE(at(0, 0, step), value + 1e-12 * scale);
+      }
+    }
+  }
 }
 
 }  // namespace
