@@ -1,5 +1,6 @@
 #include "similarity/correlation_grid_kernels.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "common/cpu_features.h"
@@ -69,17 +70,17 @@ using Double4 = double __attribute__((vector_size(32)));
 [[gnu::always_inline]] inline void derivative_loops(const DerivativeTerms& t, double* sums) {
   constexpr std::size_t terms = 10;
   Double4 part[terms] = {};
-  std::size_t i = 0;
-  for (; i + 4 <= t.size; i += 4) {
-    // Loaded by memcpy, unaligned (no helper returning a vector: that ABI differs between twins).
+  // Four entries from i on (loaded by memcpy, unaligned; no helper returns a vector: that ABI
+  // differs between the twins).
+  auto add_four = [&part](const DerivativeTerms& in, std::size_t i) {
     Double4 a, b, d, d1, d2, m, n;
-    std::memcpy(&a, t.a + i, sizeof a);
-    std::memcpy(&b, t.b + i, sizeof b);
-    std::memcpy(&d, t.d + i, sizeof d);
-    std::memcpy(&d1, t.d1 + i, sizeof d1);
-    std::memcpy(&d2, t.d2 + i, sizeof d2);
-    std::memcpy(&m, t.m + i, sizeof m);
-    std::memcpy(&n, t.n + i, sizeof n);
+    std::memcpy(&a, in.a + i, sizeof a);
+    std::memcpy(&b, in.b + i, sizeof b);
+    std::memcpy(&d, in.d + i, sizeof d);
+    std::memcpy(&d1, in.d1 + i, sizeof d1);
+    std::memcpy(&d2, in.d2 + i, sizeof d2);
+    std::memcpy(&m, in.m + i, sizeof m);
+    std::memcpy(&n, in.n + i, sizeof n);
     const Double4 re = d * a, im = d * b, re1 = d1 * a, im1 = d1 * b;
     part[0] += re;
     part[1] += m * im;
@@ -91,24 +92,17 @@ using Double4 = double __attribute__((vector_size(32)));
     part[7] += d2 * a;
     part[8] += n * im1;
     part[9] -= n * n * re;
+  };
+  std::size_t i = 0;
+  for (; i + 4 <= t.size; i += 4) add_four(t, i);
+  if (i < t.size) {  // the last one to three entries, padded with zeros (every term has a or b)
+    double tail[7][4] = {};
+    const double* from[7] = {t.a, t.b, t.d, t.d1, t.d2, t.m, t.n};
+    for (std::size_t k = 0; k < 7; ++k) std::copy(from[k] + i, from[k] + t.size, tail[k]);
+    add_four({4, tail[0], tail[1], tail[2], tail[3], tail[4], tail[5], tail[6]}, 0);
   }
   for (std::size_t k = 0; k < terms; ++k) {
     sums[k] = (part[k][0] + part[k][1]) + (part[k][2] + part[k][3]);
-  }
-  for (; i < t.size; ++i) {
-    const double re = t.d[i] * t.a[i], im = t.d[i] * t.b[i];
-    const double re1 = t.d1[i] * t.a[i], im1 = t.d1[i] * t.b[i];
-    const double m = t.m[i], n = t.n[i];
-    sums[0] += re;
-    sums[1] += m * im;
-    sums[2] += re1;
-    sums[3] += n * im;
-    sums[4] -= m * m * re;
-    sums[5] += m * im1;
-    sums[6] -= m * n * re;
-    sums[7] += t.d2[i] * t.a[i];
-    sums[8] += n * im1;
-    sums[9] -= n * n * re;
   }
 }
 
