@@ -1,48 +1,88 @@
 #include "index/feature_index.h"
 
+#include <tbb/parallel_for.h>
 #include <flann/flann.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "common/error.h"
 
 namespace vp::server {
 
-// One randomized k-d tree searched without a check limit is exact (FLANN's getExactNeighbors);
-// unlike the single-index tree, it takes added points without rebuilding.
-struct FeatureIndex::Tree {
-  flann::Index<flann::L2<float>> index{flann::KDTreeIndexParams(1)};
+namespace {
+
+// Shards for a few cores to share a scan.
+constexpr std::size_t kShards = 4;
+
+struct Shard {
+  flann::Index<flann::L2<float>> index{flann::LinearIndexParams()};
   bool built = false;
+  std::size_t size = 0;  // live points
 };
 
-FeatureIndex::FeatureIndex(std::size_t dimension)
-    : dimension_(dimension), tree_(std::make_unique<Tree>()) {
+}  // namespace
+
+struct FeatureIndex::Shards {
+  std::array<Shard, kShards> shard;
+};
+
+FeatureIndex::FeatureIndex(std::size_t dimension, std::size_t chunk)
+    : dimension_(dimension), chunk_(chunk), shards_(std::make_unique<Shards>()) {
   if (dimension == 0) throw Error(ErrorCode::internal, "feature index of dimension 0");
+  if (chunk == 0) throw Error(ErrorCode::internal, "feature index of chunk 0");
+}
+
+// Points c chunk .. (c + 1) chunk - 1 go to shard c mod kShards, which numbers its own in order.
+std::size_t FeatureIndex::shard_of(std::size_t point) const {
+  return point / chunk_ % kShards;
+}
+
+std::size_t FeatureIndex::local_of(std::size_t point) const {
+  return point / (chunk_ * kShards) * chunk_ + point % chunk_;
+}
+
+std::size_t FeatureIndex::point_of(std::size_t shard, std::size_t local) const {
+  return (local / chunk_ * kShards + shard) * chunk_ + local % chunk_;
 }
 
 FeatureIndex::~FeatureIndex() = default;
 
 void FeatureIndex::add(const float* rows, std::size_t count) {
-  if (count == 0) return;
-  // FLANN's matrices are of non-const elements; it only reads them.
-  const flann::Matrix<float> points(const_cast<float*>(rows), count, dimension_);
-  if (!tree_->built) {
-    tree_->index.buildIndex(points);
-    tree_->built = true;
-  } else {
-    // FLANN rebuilds the whole tree once the points have doubled since its last build.
-    tree_->index.addPoints(points, 2.0f);
+  // A shard's rows contiguous by chunks: its scan streams through memory (every fourth row alone
+  // took four times as long).
+  for (std::size_t done = 0; done < count;) {
+    const std::size_t point = added_ + done;
+    const std::size_t run = std::min(count - done, chunk_ - point % chunk_);
+    // FLANN's matrices are of non-const elements; it only reads them.
+    const flann::Matrix<float> points(const_cast<float*>(rows + done * dimension_), run,
+                                      dimension_);
+    Shard& shard = shards_->shard[shard_of(point)];
+    if (!shard.built) {
+      shard.index.buildIndex(points);
+      shard.built = true;
+    } else {
+      shard.index.addPoints(points);
+    }
+    shard.size += run;
+    done += run;
   }
+  added_ += count;
   size_ += count;
 }
 
 void FeatureIndex::remove(std::size_t point) {
-  tree_->index.removePoint(point);
+  Shard& shard = shards_->shard[shard_of(point)];
+  shard.index.removePoint(local_of(point));
+  --shard.size;
   --size_;
 }
 
 void FeatureIndex::rebuild() {
-  if (tree_->built && size_ > 0) tree_->index.buildIndex();
+  for (Shard& shard : shards_->shard) {
+    if (shard.built) shard.index.buildIndex();
+  }
 }
 
 std::vector<std::pair<std::size_t, double>> FeatureIndex::nearest(std::span<const float> query,
@@ -52,18 +92,32 @@ std::vector<std::pair<std::size_t, double>> FeatureIndex::nearest(std::span<cons
                                          ", index has " + std::to_string(dimension_));
   }
   count = std::min(count, size_);
-  if (!tree_->built || count == 0) return {};
+  if (count == 0) return {};
   std::vector<float> row(query.begin(), query.end());
-  std::vector<std::vector<std::size_t>> points;
-  std::vector<std::vector<float>> distances;
-  flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED);
-  // knnSearch only reads the tree: concurrent searches are safe under the caller's shared lock.
-  tree_->index.knnSearch(flann::Matrix<float>(row.data(), 1, dimension_), points, distances, count,
-                         params);
+  const flann::Matrix<float> asked(row.data(), 1, dimension_);
+  // Each shard's `count` nearest (squared distances, point numbers), then the `count` nearest of
+  // all: the same as one scan.
+  std::array<std::vector<std::pair<float, std::size_t>>, kShards> found;
+  tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t s) {
+    const Shard& shard = shards_->shard[s];
+    if (!shard.built || shard.size == 0) return;
+    std::vector<std::vector<std::size_t>> points;
+    std::vector<std::vector<float>> distances;
+    // knnSearch only reads the index: concurrent searches are safe under the caller's shared lock.
+    shard.index.knnSearch(asked, points, distances, std::min(count, shard.size),
+                          flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+    for (std::size_t i = 0; i < points[0].size(); ++i) {
+      found[s].emplace_back(distances[0][i], point_of(s, points[0][i]));
+    }
+  });
+  std::vector<std::pair<float, std::size_t>> all;
+  for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
+  count = std::min(count, all.size());
+  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(count), all.end());
   std::vector<std::pair<std::size_t, double>> out;
-  out.reserve(points[0].size());
-  for (std::size_t i = 0; i < points[0].size(); ++i) {
-    out.emplace_back(points[0][i], std::sqrt(static_cast<double>(distances[0][i])));
+  out.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    out.emplace_back(all[i].second, std::sqrt(static_cast<double>(all[i].first)));
   }
   return out;
 }

@@ -1,8 +1,10 @@
 #pragma once
-// The prefilter's tree: FLANN's k-d tree over feature rows the caller owns (one tree searched
-// exactly, so the nearest are the true nearest), points numbered in the order they were added.
-// Points are added and removed in place; the tree is rebuilt by FLANN when it has doubled since its
-// last build, and by `rebuild` on demand. Not synchronized: ModelIndex guards it.
+// The prefilter's index: FLANN's linear (exact) index over feature rows the caller owns, in shards
+// searched in parallel (points dealt to them in chunks), numbered in the order they were added.
+// In the features' 44 dimensions no tree prunes: FLANN's exact k-d tree took 2.3x the time of one
+// linear scan for the 1 025 nearest of 100 000 synthetic models' features, and of 1 000 000
+// (README). Points are added and removed in place; `rebuild` drops removed points from the scans.
+// Not synchronized: ModelIndex guards it.
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -13,7 +15,9 @@ namespace vp::server {
 
 class FeatureIndex {
  public:
-  explicit FeatureIndex(std::size_t dimension);
+  /// Points are dealt to the shards in runs of `chunk` (the caller's rows are contiguous by such
+  /// runs: ModelIndex's blocks).
+  explicit FeatureIndex(std::size_t dimension, std::size_t chunk = 4096);
   ~FeatureIndex();
   FeatureIndex(const FeatureIndex&) = delete;
   FeatureIndex& operator=(const FeatureIndex&) = delete;
@@ -24,7 +28,7 @@ class FeatureIndex {
   void add(const float* rows, std::size_t count);
   /// Removes a point (its number stays taken).
   void remove(std::size_t point);
-  /// Rebuilds a balanced tree over the points not removed.
+  /// Compacts the shards over the points not removed (numbers are kept).
   void rebuild();
   /// The `count` nearest points to `query` (#dimension), nearest first, with their Euclidean
   /// distances.
@@ -34,10 +38,16 @@ class FeatureIndex {
   std::size_t size() const { return size_; }
 
  private:
-  struct Tree;
+  struct Shards;
+  std::size_t shard_of(std::size_t point) const;
+  std::size_t local_of(std::size_t point) const;  // its number in its shard
+  std::size_t point_of(std::size_t shard, std::size_t local) const;
+
   std::size_t dimension_;
-  std::size_t size_ = 0;
-  std::unique_ptr<Tree> tree_;
+  std::size_t chunk_;
+  std::size_t size_ = 0;   // live points
+  std::size_t added_ = 0;  // points ever added: the next point's number
+  std::unique_ptr<Shards> shards_;
 };
 
 }  // namespace vp::server

@@ -36,7 +36,7 @@ ModelIndex::ModelIndex(const Comparer& comparer, CoefficientPrecision precision)
   probe.kinds = kinds_;
   probe.coefficients.assign(coefficient_count_, 0.0f);
   dimension_ = comparer.features(probe).size();
-  tree_ = std::make_unique<FeatureIndex>(dimension_);
+  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots);
 }
 
 ModelIndex::~ModelIndex() = default;
@@ -109,7 +109,7 @@ void ModelIndex::insert_locked(IndexedModel& m, std::span<const float> features)
 void ModelIndex::remove_locked(std::size_t slot) {
   slot_of_.erase(slots_[slot].id);
   slots_[slot] = {};
-  tree_->remove(slot);
+  prefilter_->remove(slot);
   ++removed_;
 }
 
@@ -139,7 +139,7 @@ void ModelIndex::insert(std::vector<IndexedModel> models) {
   // Rows are contiguous within a block: add each block's run at once.
   for (std::size_t slot = first; slot < slots_.size();) {
     const std::size_t run = std::min(slots_.size(), (slot / kBlockSlots + 1) * kBlockSlots) - slot;
-    tree_->add(features_of(slot), run);
+    prefilter_->add(features_of(slot), run);
     slot += run;
   }
 }
@@ -163,7 +163,7 @@ void ModelIndex::compact_locked() {
   feature_blocks_.clear();
   slot_of_.clear();
   removed_ = 0;
-  tree_ = std::make_unique<FeatureIndex>(dimension_);
+  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots);
   for (std::size_t old = 0; old < slots.size(); ++old) {
     if (slots[old].id.empty()) continue;
     const std::size_t slot = slots_.size();
@@ -181,7 +181,7 @@ void ModelIndex::compact_locked() {
   }
   for (std::size_t slot = 0; slot < slots_.size();) {
     const std::size_t run = std::min(slots_.size(), (slot / kBlockSlots + 1) * kBlockSlots) - slot;
-    tree_->add(features_of(slot), run);
+    prefilter_->add(features_of(slot), run);
     slot += run;
   }
 }
@@ -191,7 +191,7 @@ void ModelIndex::rebalance() {
   if (removed_ > 0) {
     compact_locked();
   } else {
-    tree_->rebuild();
+    prefilter_->rebuild();
   }
 }
 
@@ -221,7 +221,7 @@ std::optional<IndexedModel> ModelIndex::find(const std::string& id) const {
 std::vector<Candidate> ModelIndex::nearest(std::span<const float> features,
                                            std::size_t count) const {
   std::shared_lock lock(mutex_);
-  const std::vector<std::pair<std::size_t, double>> found = tree_->nearest(features, count);
+  const std::vector<std::pair<std::size_t, double>> found = prefilter_->nearest(features, count);
   std::vector<Candidate> out(found.size());
   // Decoding a thousand signatures is a tenth of a query: on every core.
   tbb::parallel_for(std::size_t{0}, found.size(), [&](std::size_t i) {

@@ -1,14 +1,14 @@
 #pragma once
 // The in-memory descriptor index: for every stored model its name, the harmonic signature that
-// registration compares and the prefilter's features, beside the FLANN tree over the features.
+// registration compares and the prefilter's features, beside FLANN's index over the features.
 // Loaded from the store at start-up, updated on insert and delete; the query path reads only this,
 // never the store. Readers share a lock, writers exclude; a query copies out what it needs and
 // registers without holding it.
 //
 // Memory: the signatures of one comparer share one layout (spheres, bands), so each model is a
 // fixed stride of coefficients in blocks of stable addresses (float32, or binary16 when compact:
-// half the bytes, retrieval scores within 0.05 points, see README), its features a row the tree
-// points into.
+// half the bytes, retrieval scores within 0.05 points, see README), its features a row the
+// prefilter points into.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -55,16 +55,16 @@ class ModelIndex {
   /// Adds (or replaces) a model; its features are those of the signature as held. Throws
   /// invalid_argument for a signature of another layout.
   void insert(IndexedModel model);
-  /// Adds many at once (start-up): one lock, the tree extended once.
+  /// Adds many at once (start-up): one lock, the prefilter extended once.
   void insert(std::vector<IndexedModel> models);
   /// Removes a model; false if it was not indexed.
   bool remove(const std::string& id);
-  /// Rebuilds the tree balanced over every model (after loading).
+  /// Compacts the prefilter over the models not removed (after loading).
   void rebalance();
 
   std::size_t size() const;
   CoefficientPrecision precision() const { return precision_; }
-  /// Bytes held for signatures, features, names and ids (not FLANN's tree).
+  /// Bytes held for signatures, features, names and ids (not FLANN's point lists).
   std::size_t memory_bytes() const;
 
   /// A signature rounded as the index holds signatures (unchanged in float32), so a query
@@ -104,12 +104,12 @@ class ModelIndex {
   std::size_t coefficient_bytes_ = 0;  // per slot
 
   mutable std::shared_mutex mutex_;
-  std::vector<Slot> slots_;  // slot = point number in the tree
+  std::vector<Slot> slots_;  // slot = point number in the prefilter
   std::vector<std::unique_ptr<std::byte[]>> coefficient_blocks_;
   std::vector<std::unique_ptr<float[]>> feature_blocks_;
   std::unordered_map<std::string, std::size_t> slot_of_;
   std::size_t removed_ = 0;
-  std::unique_ptr<FeatureIndex> tree_;
+  std::unique_ptr<FeatureIndex> prefilter_;
 };
 
 }  // namespace vp::server

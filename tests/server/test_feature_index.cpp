@@ -1,6 +1,7 @@
-// The in-memory index: the FLANN tree finds the same neighbours as brute force after inserts,
-// deletes and rebuilds; the model index gives back what it was given (exactly in float32, within
-// binary16 rounding when compact), across replacements, removals and compaction.
+// The in-memory index: FLANN's sharded linear index finds the same neighbours as brute force after
+// inserts (in runs of any length across the shards), deletes and rebuilds; the model index gives
+// back what it was given (exactly in float32, within binary16 rounding when compact), across
+// replacements, removals and compaction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,6 +61,7 @@ TEST(FeatureIndex, EmptyIndexAnswersNothing) {
   EXPECT_TRUE(index.nearest(std::vector<float>(4, 0.0f), 5).empty());
   EXPECT_EQ(index.size(), 0u);
   EXPECT_THROW(FeatureIndex(0), Error);
+  EXPECT_THROW(FeatureIndex(4, 0), Error);
 }
 
 TEST(FeatureIndex, NearestMatchesBruteForceWithDistances) {
@@ -103,6 +105,34 @@ TEST(FeatureIndex, RemovalsAndRebuildsKeepMatchingBruteForce) {
     }
     index.rebuild();  // the same answers from a balanced tree
   }
+}
+
+TEST(FeatureIndex, UnevenRunsAcrossTheShardsAnswerAsOneScan) {
+  // Runs that start and end anywhere among the shards, fewer points than shards in some, and as
+  // many asked as there are points (more than any one shard holds).
+  const std::size_t dimension = 5;
+  const auto rows = random_rows(40, dimension, 6);
+  FeatureIndex index(dimension, 3);  // chunks of 3: every shard holds some, in pieces
+  std::size_t added = 0;
+  for (std::size_t run : {1, 3, 7, 2, 13, 1, 9, 4}) {
+    index.add(&rows[added * dimension], run);
+    added += run;
+  }
+  ASSERT_EQ(added, 40u);
+  std::set<std::size_t> removed{0, 8, 9, 17, 39};
+  for (std::size_t p : removed) index.remove(p);
+  const auto queries = random_rows(6, dimension, 7);
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t q = 0; q < 6; ++q) {
+      const float* query = &queries[q * dimension];
+      for (std::size_t k : {1, 3, 20, 35, 100}) {
+        const auto found = index.nearest(std::span(query, dimension), k);
+        EXPECT_EQ(points_of(found), brute_force(rows, dimension, removed, query, k)) << k;
+      }
+    }
+    index.rebuild();  // removed points dropped from the scan, numbers kept
+  }
+  EXPECT_EQ(index.size(), 35u);
 }
 
 TEST(HalfFloat, RoundsToNearestAndBack) {
