@@ -105,17 +105,24 @@ ChannelTotals channel_totals(const ViewpointChannel& channel) {
   totals.H_O = entropy(channel.p_o);
   // Each viewpoint's terms in parallel, summed in viewpoint order (the same sums on any cores).
   const std::size_t n = channel.viewpoint_count();
-  std::vector<double> h(n, 0.0), i(n, 0.0);
+  std::vector<double> h(n, 0.0), vmi(n, 0.0);
   tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
     if (channel.p_v[v] == 0) return;
-    h[v] = channel.p_v[v] * viewpoint_entropy(channel, v);             // eq. (3.2)
-    i[v] = channel.p_v[v] * viewpoint_mutual_information(channel, v);  // eq. (3.3)
+    h[v] = channel.p_v[v] * viewpoint_entropy(channel, v);  // eq. (3.2)
+    vmi[v] = viewpoint_mutual_information(channel, v);
   });
-  for (std::size_t v = 0; v < n; ++v) {
-    totals.H_O_given_V += h[v];
-    totals.I_VO += i[v];
-  }
+  for (std::size_t v = 0; v < n; ++v) totals.H_O_given_V += h[v];
+  totals.I_VO = channel_mutual_information(channel, vmi);
   return totals;
+}
+
+double channel_mutual_information(const ViewpointChannel& channel, std::span<const double> vmi) {
+  VP_CHECK(vmi.size() == channel.viewpoint_count());
+  double total = 0;
+  for (std::size_t v = 0; v < vmi.size(); ++v) {
+    if (channel.p_v[v] != 0) total += channel.p_v[v] * vmi[v];  // eq. (3.3)
+  }
+  return total;
 }
 
 double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, std::size_t vj) {
@@ -136,16 +143,23 @@ double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, 
 double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj) {
   check_viewpoint(channel, vi);
   check_viewpoint(channel, vj);
+  if (!(channel.p_v[vi] + channel.p_v[vj] > 0)) return 0.0;
+  return viewpoint_dissimilarity_js(channel, vi, vj, viewpoint_entropy(channel, vi),
+                                    viewpoint_entropy(channel, vj));
+}
+
+double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj,
+                                  double entropy_i, double entropy_j) {
+  check_viewpoint(channel, vi);
+  check_viewpoint(channel, vj);
   const double merged_p = channel.p_v[vi] + channel.p_v[vj];
   if (!(merged_p > 0)) return 0.0;
   const double wi = channel.p_v[vi] / merged_p, wj = channel.p_v[vj] / merged_p;
-  double mixture = 0, hi = 0, hj = 0;
+  double mixture = 0;
   for_each_union(channel, vi, vj, [&](double pi, double pj, std::uint32_t) {
     mixture += entropy_term(wi * pi + wj * pj);
-    hi += entropy_term(pi);
-    hj += entropy_term(pj);
   });
-  return mixture - wi * hi - wj * hj;  // eq. (3.9) with JS of eq. (2.6)
+  return mixture - wi * entropy_i - wj * entropy_j;  // eq. (3.9) with JS of eq. (2.6)
 }
 
 double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSphere& sphere,

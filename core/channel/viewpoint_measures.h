@@ -35,6 +35,10 @@ double heuristic_measure(const ViewpointChannel& channel, std::size_t v, double 
 /// I(v,O) of every viewpoint (#N), computed in parallel.
 std::vector<double> all_viewpoint_mutual_information(const ViewpointChannel& channel);
 
+/// I(V,O) = sum_v p(v) I(v,O), eq. (3.3), from `vmi` I(v,O) of every viewpoint (#N); the same sum
+/// as channel_totals' I_VO.
+double channel_mutual_information(const ViewpointChannel& channel, std::span<const double> vmi);
+
 /// Every viewpoint's measures, one #N sphere each (the viewpoint side of ch. 2-3; unstability,
 /// which needs the sphere's layout, is unstability_sphere).
 struct ViewpointMeasureSpheres {
@@ -55,6 +59,10 @@ double viewpoint_dissimilarity(const ViewpointChannel& channel, std::size_t vi, 
 
 /// The same dissimilarity by its Jensen-Shannon form, eq. (3.9).
 double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj);
+/// The same with H(O|vi) and H(O|vj) of eq. (2.8) given (viewpoint_entropy), for callers that
+/// compare one viewpoint with many.
+double viewpoint_dissimilarity_js(const ViewpointChannel& channel, std::size_t vi, std::size_t vj,
+                                  double entropy_i, double entropy_j);
 
 /// Viewpoint unstability U(v), eq. (3.10): mean dissimilarity to the icosphere neighbours.
 double viewpoint_unstability(const ViewpointChannel& channel, const ViewpointSphere& sphere,
@@ -93,5 +101,15 @@ double merged_mutual_information(const MergedViewpoint& merged, const ViewpointC
 /// I(v^,O) of the merge plus viewpoint v, without changing the merge (for greedy selection).
 double merged_mutual_information_with(const MergedViewpoint& merged,
                                       const ViewpointChannel& channel, std::size_t v);
+/// S = sum_o w log2(w/p(o)) of the merge plus viewpoint v (the merge unchanged): what
+/// merged_mutual_information_with turns into I(v^,O) by mutual_information_of_merge.
+double merged_log_sum_with(const MergedViewpoint& merged, const ViewpointChannel& channel,
+                           std::size_t v);
+/// I(v^,O) = S/p(v^) - log2 p(v^) (3.4 on 3.6) of a merge of probability p and sum S, at least 0
+/// (0 for p = 0). Increasing in S.
+double mutual_information_of_merge(double p, double log_sum);
+/// What viewpoint v alone adds to S, from its I(v,O) (3.4): pv log2(pv) sum_o p(o|v) + pv I(v,O);
+/// equal to merged_log_sum_with on an empty merge up to rounding. 0 for p(v) = 0.
+double merged_log_sum_of_single_view(const ViewpointChannel& channel, std::size_t v, double vmi);
 
 }  // namespace vp

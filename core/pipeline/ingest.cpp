@@ -120,10 +120,11 @@ ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view for
       render_thumbnail(mesh, result.best_views, result.up_axis, settings.thumbnail_size);
   report(progress, 0.9);
   result.vertex_saliency = area_weighted_vertex_values(mesh, polygon_saliency);
-  result.vertex_ao =
-      area_weighted_vertex_values(mesh, information_ambient_occlusion(analysis.channel));
-  result.vertex_pmi =
-      area_weighted_vertex_values(mesh, polygonal_mutual_information(analysis.channel));
+  // I(o,V) (5.2) once, for both the AO (6.1) and the PMI fields.
+  const std::vector<double> pmi = polygonal_mutual_information(analysis.channel);
+  result.vertex_ao = area_weighted_vertex_values(
+      mesh, ambient_occlusion_from_information(pmi, analysis.channel.p_o));
+  result.vertex_pmi = area_weighted_vertex_values(mesh, pmi);
   report(progress, 1.0);
   return result;
 }

@@ -2,42 +2,39 @@
 #include "selection/best_views.h"
 
 #include <cmath>
-#include <limits>
 
 #include <tbb/parallel_for.h>
 
 #include "channel/viewpoint_measures.h"
 #include "common/error.h"
+#include "selection/least_score.h"
+#include "selection/mutual_information_merge.h"
 
 namespace vp {
 
 namespace {
 
-/// The merge of the views selected so far, scored by I(v^,O) against p(O) (3.4 on 3.6).
-class MutualInformationMerge {
- public:
-  explicit MutualInformationMerge(const ViewpointChannel& channel)
-      : channel_(channel), merged_(empty_merge(channel.triangle_count())) {}
-  double with(std::size_t v) const { return merged_mutual_information_with(merged_, channel_, v); }
-  void add(std::size_t v) { merge_into(merged_, channel_, v); }
-  double value() const { return merged_mutual_information(merged_, channel_); }
-
- private:
-  const ViewpointChannel& channel_;
-  MergedViewpoint merged_;
-};
-
 /// The merge scored by KL(p(O|v^) | p'(O)) over the polygons with p'(o) > 0, the EVMI (5.8).
 /// With m(o) = sum p(v) p(o|v) over the merge and P = p(v^), the divergence is
 /// (S - M log P) / P with S = sum m log(m/p') and M = sum m, so adding a view only touches its row.
+/// What a view adds to S only grows as the merge does (m log(m/p') is convex in m) and what it adds
+/// to M does not change, so the last ones found bound its divergence from below.
 class TargetMerge {
  public:
   TargetMerge(const ViewpointChannel& channel, std::span<const double> target)
-      : channel_(channel), target_(target), merged_(empty_merge(channel.triangle_count())) {}
+      : channel_(channel),
+        target_(target),
+        merged_(empty_merge(channel.triangle_count())),
+        found_(channel.viewpoint_count()) {}
 
-  double with(std::size_t v) const {
-    const Delta d = delta(v);
-    return divergence(sum_ + d.sum, mass_ + d.mass, merged_.p + channel_.p_v[v]);
+  /// The divergence of the merge plus v; keeps what v adds as its bound (parallel for distinct v).
+  double with(std::size_t v) {
+    found_[v] = delta(v);
+    return divergence(sum_ + found_[v].sum, mass_ + found_[v].mass, merged_.p + channel_.p_v[v]);
+  }
+  /// A lower bound of with(v); with(v) must have been called once (on any earlier merge).
+  double lower_bound(std::size_t v) const {
+    return divergence(sum_ + found_[v].sum, mass_ + found_[v].mass, merged_.p + channel_.p_v[v]);
   }
   void add(std::size_t v) {
     const Delta d = delta(v);
@@ -78,6 +75,7 @@ class TargetMerge {
   const ViewpointChannel& channel_;
   std::span<const double> target_;
   MergedViewpoint merged_;
+  std::vector<Delta> found_;  ///< #N what each view added when last scored
   double sum_ = 0;
   double mass_ = 0;
 };
@@ -86,27 +84,23 @@ template <class Merge>
 BestViewSelection greedy_selection(const ViewpointChannel& channel,
                                    const BestViewSettings& settings, Merge& merge,
                                    const std::vector<double>& single_view, double total) {
-  const std::size_t count = channel.viewpoint_count();
   BestViewSelection selection;
   selection.total = total;
-  std::vector<char> selected(count, 0);
-  std::vector<double> score(count);
-  while (selection.views.size() < settings.max_views) {
-    // Score every candidate merge in parallel; the least I(v^,O) wins (lowest id on ties).
-    tbb::parallel_for(std::size_t{0}, count, [&](std::size_t v) {
-      score[v] = selected[v] || channel.p_v[v] <= 0 ? std::numeric_limits<double>::infinity()
-                                                    : merge.with(v);
-    });
-    std::size_t best = count;
-    for (std::size_t v = 0; v < count; ++v) {
-      if (std::isfinite(score[v]) && (best == count || score[v] < score[best])) best = v;
-    }
-    if (best == count) break;  // every viewpoint that sees the object is selected
+  std::vector<std::uint32_t> candidates;  // unselected viewpoints that see the object, by id
+  for (std::uint32_t v = 0; v < channel.viewpoint_count(); ++v) {
+    if (channel.p_v[v] > 0) candidates.push_back(v);
+  }
+  const CandidateScore scores = scores_of(merge);
+  while (selection.views.size() < settings.max_views && !candidates.empty()) {
+    // The least I(v^,O) wins (lowest id on ties).
+    const auto chosen =
+        candidates.begin() + static_cast<std::ptrdiff_t>(least_score(candidates, scores));
+    const std::uint32_t best = *chosen;
+    candidates.erase(chosen);
     merge.add(best);
-    selected[best] = 1;
     const double merged = merge.value();
     const double ratio = total > 0 ? merged / total : 0.0;
-    selection.views.push_back({static_cast<std::uint32_t>(best), single_view[best], merged, ratio});
+    selection.views.push_back({best, single_view[best], merged, ratio});
     if (ratio < settings.ratio_threshold) break;
   }
   return selection;
@@ -116,9 +110,9 @@ BestViewSelection greedy_selection(const ViewpointChannel& channel,
 
 BestViewSelection select_best_views(const ViewpointChannel& channel,
                                     const BestViewSettings& settings) {
-  MutualInformationMerge merge(channel);
-  return greedy_selection(channel, settings, merge, all_viewpoint_mutual_information(channel),
-                          channel_totals(channel).I_VO);
+  const std::vector<double> vmi = all_viewpoint_mutual_information(channel);
+  MutualInformationMerge merge(channel, vmi);
+  return greedy_selection(channel, settings, merge, vmi, channel_mutual_information(channel, vmi));
 }
 
 BestViewSelection select_best_views(const ViewpointChannel& channel,
@@ -126,13 +120,13 @@ BestViewSelection select_best_views(const ViewpointChannel& channel,
                                     std::span<const double> target) {
   VP_CHECK(target.size() == channel.triangle_count());
   // Single-view EVMI I'(v,O) is the divergence of a merge of v alone; I'(V,O) their p(v) average.
-  const TargetMerge empty(channel, target);
+  // Scoring them on the empty merge also gives every view its first bound.
+  TargetMerge merge(channel, target);
   std::vector<double> single_view(channel.viewpoint_count());
   tbb::parallel_for(std::size_t{0}, single_view.size(),
-                    [&](std::size_t v) { single_view[v] = empty.with(v); });
+                    [&](std::size_t v) { single_view[v] = merge.with(v); });
   double total = 0;
   for (std::size_t v = 0; v < single_view.size(); ++v) total += channel.p_v[v] * single_view[v];
-  TargetMerge merge(channel, target);
   return greedy_selection(channel, settings, merge, single_view, total);
 }
 

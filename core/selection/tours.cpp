@@ -7,6 +7,8 @@
 
 #include "channel/viewpoint_measures.h"
 #include "common/error.h"
+#include "selection/least_score.h"
+#include "selection/mutual_information_merge.h"
 
 namespace vp {
 
@@ -15,7 +17,8 @@ namespace {
 /// VMI-ratio of the merge of path[0..k] for every k.
 std::vector<double> merged_ratios(const ViewpointChannel& channel,
                                   std::span<const std::uint32_t> path) {
-  const double total = channel_totals(channel).I_VO;
+  const double total =
+      channel_mutual_information(channel, all_viewpoint_mutual_information(channel));
   MergedViewpoint merged = empty_merge(channel.triangle_count());
   std::vector<double> ratios;
   ratios.reserve(path.size());
@@ -24,6 +27,40 @@ std::vector<double> merged_ratios(const ViewpointChannel& channel,
     ratios.push_back(total > 0 ? merged_mutual_information(merged, channel) / total : 0.0);
   }
   return ratios;
+}
+
+/// JS divergences (3.9) between viewpoints, each viewpoint's H(O|v) (2.8) computed once.
+class JsDissimilarity {
+ public:
+  explicit JsDissimilarity(const ViewpointChannel& channel)
+      : channel_(channel), entropy_(channel.viewpoint_count(), -1.0) {}
+  double operator()(std::uint32_t a, std::uint32_t b) {
+    return viewpoint_dissimilarity_js(channel_, a, b, entropy(a), entropy(b));
+  }
+
+ private:
+  double entropy(std::uint32_t v) {
+    if (entropy_[v] < 0) entropy_[v] = viewpoint_entropy(channel_, v);
+    return entropy_[v];
+  }
+
+  const ViewpointChannel& channel_;
+  std::vector<double> entropy_;  ///< #N H(O|v), -1 until computed
+};
+
+/// The first of `candidates` least dissimilar (3.9) to `from`.
+std::vector<std::uint32_t>::iterator nearest(std::vector<std::uint32_t>& candidates,
+                                             std::uint32_t from, JsDissimilarity& js) {
+  auto nearest = candidates.begin();
+  double least = std::numeric_limits<double>::infinity();
+  for (auto it = candidates.begin(); it != candidates.end(); ++it) {
+    const double d = js(from, *it);
+    if (d < least) {
+      least = d;
+      nearest = it;
+    }
+  }
+  return nearest;
 }
 
 /// Hop distance of every viewpoint to `target` through unvisited viewpoints (-1: unreachable).
@@ -55,16 +92,13 @@ Tour guided_tour(const ViewpointChannel& channel, const ViewpointSphere& sphere,
   visited[best_views[0]] = 1;
   std::vector<std::uint32_t> remaining(best_views.begin() + 1, best_views.end());
   std::uint32_t last_reached = best_views[0];
+  JsDissimilarity js(channel);
 
   for (;;) {
     std::erase_if(remaining, [&](std::uint32_t v) { return visited[v] != 0; });
     if (remaining.empty()) break;
     // Next target: the remaining best view nearest to the last one reached (3.9).
-    const auto target_it =
-        std::min_element(remaining.begin(), remaining.end(), [&](auto a, auto b) {
-          return viewpoint_dissimilarity_js(channel, last_reached, a) <
-                 viewpoint_dissimilarity_js(channel, last_reached, b);
-        });
+    const auto target_it = nearest(remaining, last_reached, js);
     const std::uint32_t target = *target_it;
     remaining.erase(target_it);
 
@@ -77,7 +111,7 @@ Tour guided_tour(const ViewpointChannel& channel, const ViewpointSphere& sphere,
       int next_hops = std::numeric_limits<int>::max();
       for (const std::uint32_t n : sphere.neighbours[current]) {
         if (visited[n] || hops[n] < 0 || hops[n] > next_hops) continue;
-        const double d = viewpoint_dissimilarity_js(channel, n, target);
+        const double d = js(n, target);
         if (hops[n] < next_hops || d < next_dissimilarity) {
           next = n;
           next_hops = hops[n];
@@ -105,32 +139,28 @@ Tour exploratory_tour(const ViewpointChannel& channel, const ViewpointSphere& sp
     if (seen && (channel.p_v[start] <= 0 || vmi[v] < vmi[start])) start = v;
   }
 
-  const double total = channel_totals(channel).I_VO;
+  const double total = channel_mutual_information(channel, vmi);
   Tour tour;
   std::vector<char> visited(sphere.size(), 0);
-  MergedViewpoint merged = empty_merge(channel.triangle_count());
+  MutualInformationMerge merge(channel, vmi);
+  const CandidateScore scores = scores_of(merge);
   std::uint32_t current = start;
   for (;;) {
     tour.path.push_back(current);
     visited[current] = 1;
-    merge_into(merged, channel, current);
-    const double ratio = total > 0 ? merged_mutual_information(merged, channel) / total : 0.0;
+    merge.add(current);
+    const double ratio = total > 0 ? merge.value() / total : 0.0;
     tour.ratio.push_back(ratio);
     if (ratio < settings.ratio_threshold) break;
     if (settings.max_steps > 0 && tour.path.size() >= settings.max_steps) break;
-    // The most novel neighbour: the one whose merge with everything seen has the least I(v^,O).
-    std::uint32_t next = current;
-    double least = std::numeric_limits<double>::infinity();
+    // The most novel neighbour: the one whose merge with everything seen has the least I(v^,O)
+    // (the first in the sphere's order on ties).
+    std::vector<std::uint32_t> unvisited;
     for (const std::uint32_t n : sphere.neighbours[current]) {
-      if (visited[n]) continue;
-      const double mi = merged_mutual_information_with(merged, channel, n);
-      if (mi < least) {
-        least = mi;
-        next = n;
-      }
+      if (!visited[n]) unvisited.push_back(n);
     }
-    if (next == current) break;  // every neighbour already visited
-    current = next;
+    if (unvisited.empty()) break;  // every neighbour already visited
+    current = unvisited[least_score(unvisited, scores)];
   }
   return tour;
 }
