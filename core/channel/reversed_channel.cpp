@@ -1,7 +1,8 @@
 #include "channel/reversed_channel.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,30 +12,38 @@
 
 namespace vp {
 
+namespace {
+
+/// Adds p(v) p(o|v) log2(p(o|v)/p(o)) of viewpoint v to `sums` (#F), for I(o,V) of (5.2).
+void add_weighted_terms(const ViewpointChannel& channel, std::size_t v, std::vector<double>& sums) {
+  const double pv = channel.p_v[v];
+  if (pv == 0) return;
+  const auto tris = channel.conditional.row_triangles(v);
+  const auto probs = channel.conditional.row_areas(v);
+  for (std::size_t k = 0; k < tris.size(); ++k) {
+    const double p = probs[k];
+    if (p > 0) sums[tris[k]] += pv * p * std::log2(p / channel.p_o[tris[k]]);
+  }
+}
+
+}  // namespace
+
 std::vector<double> polygonal_mutual_information(const ViewpointChannel& channel) {
   const std::size_t f = channel.triangle_count();
   // By Bayes p(v|o)/p(v) = p(o|v)/p(o), so I(o,V) = (1/p(o)) sum_v p(v) p(o|v) log2(p(o|v)/p(o)):
   // one pass over the forward rows, with no transposed matrix.
-  std::vector<double> pmi = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, channel.viewpoint_count(), 16),
-      std::vector<double>(f, 0.0),
-      [&](const tbb::blocked_range<std::size_t>& r, std::vector<double> acc) {
-        for (std::size_t v = r.begin(); v < r.end(); ++v) {
-          const double pv = channel.p_v[v];
-          if (pv == 0) continue;
-          const auto tris = channel.conditional.row_triangles(v);
-          const auto probs = channel.conditional.row_areas(v);
-          for (std::size_t k = 0; k < tris.size(); ++k) {
-            const double p = probs[k];
-            if (p > 0) acc[tris[k]] += pv * p * std::log2(p / channel.p_o[tris[k]]);
-          }
-        }
-        return acc;
-      },
-      [](std::vector<double> a, const std::vector<double>& b) {
-        for (std::size_t i = 0; i < a.size(); ++i) a[i] += b[i];
-        return a;
-      });
+  // One dense accumulator per thread (a reduction by value would copy #F doubles per chunk).
+  tbb::enumerable_thread_specific<std::vector<double>> sums(std::vector<double>(f, 0.0));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, channel.viewpoint_count(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t v = r.begin(); v < r.end(); ++v) {
+                        add_weighted_terms(channel, v, sums.local());
+                      }
+                    });
+  std::vector<double> pmi(f, 0.0);
+  for (const std::vector<double>& acc : sums) {
+    for (std::size_t o = 0; o < f; ++o) pmi[o] += acc[o];
+  }
   for (std::size_t o = 0; o < f; ++o)
     pmi[o] = channel.p_o[o] > 0 ? pmi[o] / channel.p_o[o] : 0.0;  // (5.2)
   return pmi;
