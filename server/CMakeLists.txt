@@ -27,7 +27,8 @@ add_library(vp_server STATIC
   routes/model_json.cpp routes/model_routes.cpp routes/query_routes.cpp routes/report_routes.cpp
   routes/ops_routes.cpp routes/static_routes.cpp routes/compare_routes.cpp
   store/database.cpp store/database_identity.cpp store/migrations.cpp store/store.cpp
-  store/sqlite_store.cpp store/disk_reserve.cpp store/content_hash.cpp store/open_store.cpp
+  store/sqlite_store.cpp store/background_check.cpp store/disk_reserve.cpp store/content_hash.cpp
+  store/open_store.cpp
   store/postgres_connection.cpp store/postgres_store.cpp store/postgres_migrations.cpp
   store/postgres_notifications.cpp
   ${vp_migrations_cpp} ${vp_postgres_migrations_cpp}

@@ -69,6 +69,7 @@ int serve(const ServerSettings& settings) {
   // The index filled from the stored signatures (other settings' made again), older models queued
   // for their descriptor record (resumed below with the other pending jobs). Workers keep none.
   const IndexLoad load = serves_api ? prepare_index(store, index, comparer) : IndexLoad{};
+  store.start_background_checks();  // after the load: not competing with it for the disk
   const std::size_t reanalyses = load.jobs.size();
   spdlog::info(
       "index: {} models ({} signatures made again, {} left out, {} outdated records queued for "

@@ -95,11 +95,12 @@ void require_viewpoint_database(Database& db) {
                   ", tables: " + (listed.empty() ? "none" : listed) + "); left untouched");
 }
 
-void require_intact_database(Database& db) {
+std::string quick_check_problems(Database& db, const std::string& table) {
   std::string problems;
   int rows = 0;
   try {
-    auto statement = db.prepare("PRAGMA quick_check(5)");
+    auto statement = db.prepare(table.empty() ? std::string("PRAGMA quick_check(5)")
+                                              : "PRAGMA quick_check(\"" + table + "\")");
     while (statement.step()) {
       const std::string row = statement.column_text(0);
       if (row == "ok") continue;
@@ -108,9 +109,15 @@ void require_intact_database(Database& db) {
   } catch (const Error& e) {
     problems = e.what();
   }
+  return problems;
+}
+
+void require_intact_database(Database& db, const std::string& table) {
+  const std::string problems = quick_check_problems(db, table);
   if (problems.empty()) return;
   throw Error(ErrorCode::bad_input,
-              "database " + db.path() + " failed PRAGMA quick_check: " + problems +
+              "database " + db.path() + " failed PRAGMA quick_check" +
+                  (table.empty() ? "" : " of " + table) + ": " + problems +
                   " (restore a backup, or recover it with sqlite3's .recover)");
 }
 

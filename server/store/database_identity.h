@@ -37,7 +37,18 @@ class DatabaseOwner {
 /// Throws vp::Error(bad_input) unless `db` is a Viewpoint store or empty. Only reads.
 void require_viewpoint_database(Database& db);
 
-/// Throws vp::Error(bad_input) with the first problems PRAGMA quick_check reports.
-void require_intact_database(Database& db);
+/// Files up to this size are checked whole before the server starts (PRAGMA quick_check reads
+/// every page: about a minute per 10 GiB on this machine's disk when not cached); larger ones by
+/// their small tables before, and whole in the background once the server is up
+/// (store/background_check.h).
+constexpr std::uintmax_t kWholeStartCheckBytes = std::uintmax_t{2} << 30;
+
+/// The first problems PRAGMA quick_check reports (of `table` and its indexes only, when given),
+/// "" when there are none; an error while checking is a problem too.
+std::string quick_check_problems(Database& db, const std::string& table = {});
+
+/// Throws vp::Error(bad_input) with the first problems PRAGMA quick_check reports (of `table`
+/// only, when given).
+void require_intact_database(Database& db, const std::string& table = {});
 
 }  // namespace vp::server

@@ -1,5 +1,7 @@
 #include "store/sqlite_store.h"
 
+#include <filesystem>
+
 #include "common/error.h"
 #include "store/database.h"
 #include "store/migrations.h"
@@ -84,7 +86,8 @@ std::span<const std::byte> as_bytes(const std::vector<std::uint8_t>& v) {
 
 }  // namespace
 
-SqliteStore::SqliteStore(const std::string& path) : owner_(path), db_(path), reserve_(path) {
+SqliteStore::SqliteStore(const std::string& path, std::uintmax_t whole_check_bytes)
+    : owner_(path), db_(path), reserve_(path) {
   // Read-only checks first: a foreign or damaged file is refused exactly as it was found.
   try {
     require_viewpoint_database(db_);
@@ -92,7 +95,15 @@ SqliteStore::SqliteStore(const std::string& path) : owner_(path), db_(path), res
     owner_.remove_created_lock_file();
     throw;
   }
-  require_intact_database(db_);
+  std::error_code unknown;
+  const std::uintmax_t bytes = path == ":memory:" ? 0 : std::filesystem::file_size(path, unknown);
+  if (unknown || bytes <= whole_check_bytes) {
+    require_intact_database(db_);
+  } else {
+    // The jobs the start resumes; the models and signatures it reads fail it if damaged.
+    require_intact_database(db_, "jobs");
+    background_check_ = std::make_unique<BackgroundCheck>(path);
+  }
   db_.use_write_ahead_log();
   db_.checkpoint_and_truncate();  // a WAL a previous run left behind
   apply_migrations(db_);          // 004 records the application_id
@@ -123,7 +134,19 @@ void SqliteStore::after_write(std::size_t bytes) {
   if (bytes >= kLargeWrite) db_.checkpoint_and_truncate();
 }
 
+void SqliteStore::start_background_checks() {
+  if (background_check_) background_check_->start();
+}
+
+bool SqliteStore::background_check_finished() const {
+  return background_check_ && background_check_->finished();
+}
+
 std::size_t SqliteStore::check_health() {
+  if (const auto problems = background_check_ ? background_check_->problems() : std::nullopt) {
+    throw Error(ErrorCode::unavailable,
+                "store damaged: PRAGMA quick_check (run since start) found: " + *problems);
+  }
   const StoreErrorCounts errors = error_counts();
   if (errors.corrupt > 0 || errors.io > 0) {
     throw Error(ErrorCode::unavailable,

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <unordered_set>
 
+#include "store/background_check.h"
 #include "store/database.h"
 #include "store/database_identity.h"
 #include "store/disk_reserve.h"
@@ -17,8 +18,11 @@ class SqliteStore final : public Store {
  public:
   /// Takes ownership of the database (a path or ":memory:"; see DatabaseOwner), refuses a file
   /// that is not a Viewpoint store or fails PRAGMA quick_check (vp::Error, the file untouched),
-  /// then turns on WAL and applies the migrations.
-  explicit SqliteStore(const std::string& path);
+  /// then turns on WAL and applies the migrations. A file larger than `whole_check_bytes` has only
+  /// its jobs checked first; the whole file is checked by start_background_checks, and what that
+  /// finds fails check_health.
+  explicit SqliteStore(const std::string& path,
+                       std::uintmax_t whole_check_bytes = kWholeStartCheckBytes);
   ~SqliteStore() override;
 
   // Models.
@@ -73,6 +77,10 @@ class SqliteStore final : public Store {
   /// with the reason when the store is failing: the probe fails, or a corrupt page or an I/O
   /// error was met since start (those do not heal by themselves).
   std::size_t check_health() override;
+  void start_background_checks() override;
+  /// Whether the background check of a large file has run to its end (false for files checked
+  /// whole at start).
+  bool background_check_finished() const;
   /// SQLite failures since start on both connections.
   StoreErrorCounts error_counts() const override;
 
@@ -135,8 +143,9 @@ class SqliteStore final : public Store {
   Database db_;
   DiskReserve reserve_;  ///< given back when a deletion meets a full disk
   std::mutex probe_mutex_;
-  std::unique_ptr<Database> probe_;  ///< files only; :memory: probes db_ itself
-  std::mutex geometry_mutex_;        ///< one lazy geometry computation at a time
+  std::unique_ptr<Database> probe_;                    ///< files only; :memory: probes db_ itself
+  std::unique_ptr<BackgroundCheck> background_check_;  ///< large files only
+  std::mutex geometry_mutex_;                          ///< one lazy geometry computation at a time
   mutable std::mutex missing_geometry_mutex_;
   std::unordered_set<std::string> missing_geometry_;  ///< models stored without their geometry
   void note_geometry(const std::string& id, bool stored);

@@ -148,6 +148,9 @@ class Store {
   /// with the reason when the store is failing: the probe fails, or a corrupt page or an I/O
   /// error was met since start (those do not heal by themselves).
   virtual std::size_t check_health() = 0;
+  /// Starts what checks the store in the background once the server has loaded what it needs
+  /// (the SQLite store: the whole-file check of a large store); nothing by default.
+  virtual void start_background_checks() {}
   /// SQLite failures since start on both connections.
   virtual StoreErrorCounts error_counts() const = 0;
 

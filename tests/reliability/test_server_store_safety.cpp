@@ -19,6 +19,7 @@
 #include "store/database.h"
 #include "store/database_identity.h"
 #include "store/migrations.h"
+#include "store/sqlite_store.h"
 #include "support/test_paths.h"
 
 namespace vp::server::test {
@@ -151,6 +152,50 @@ TEST(ServerStoreSafety, ACorruptPageFailsHealthAndTheNextStart) {
   const ServerExit restart = run_server_to_exit(small_server_args(db.string()));
   EXPECT_EQ(restart.status, 1) << restart.err;
   EXPECT_NE(restart.err.find("quick_check"), std::string::npos) << restart.err;
+}
+
+// The health message once the background check of `store` has finished ("" if healthy), waiting
+// for it at most a minute.
+std::string health_after_background_check(SqliteStore& store) {
+  store.start_background_checks();
+  for (int i = 0; i < 1200 && !store.background_check_finished(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_TRUE(store.background_check_finished());
+  try {
+    store.check_health();
+    return "";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::unavailable);
+    return e.what();
+  }
+}
+
+TEST(ServerStoreSafety, ALargeStoreIsCheckedWholeOnceStarted) {
+  const auto dir = vp::test::temporary_directory("safety-large");
+  const fs::path db = dir / "viewpoint.db";
+  {
+    ServerProcess server(small_server_args(db.string()), (dir / "server.log").string());
+    upload_and_wait(server, make_torus(1.0, 0.3, 16, 8), "torus");
+    EXPECT_EQ(server.stop(), 0);
+  }
+  {  // Intact, opened as a large store (every file above the limit): checked, and healthy.
+    SqliteStore store(db.string(), 0);
+    EXPECT_EQ(health_after_background_check(store), "");
+  }
+  damage_root_page(db, "thumbnails");  // a table the start does not read
+  // Small enough to be checked whole first: refused.
+  try {
+    SqliteStore refused(db.string());
+    ADD_FAILURE() << "a damaged store was opened";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("quick_check"), std::string::npos) << e.what();
+  }
+  // As a large store: it opens and answers, then the background check finds the damage.
+  SqliteStore store(db.string(), 0);
+  EXPECT_EQ(store.model_count(), 1u);
+  const std::string health = health_after_background_check(store);
+  EXPECT_NE(health.find("quick_check"), std::string::npos) << health;
 }
 
 TEST(ServerStoreSafety, AnEmptyApiKeyIsRefusedAtStart) {
