@@ -50,8 +50,8 @@ std::size_t FeatureIndex::point_of(std::size_t shard, std::size_t local) const {
 FeatureIndex::~FeatureIndex() = default;
 
 void FeatureIndex::add(const float* rows, std::size_t count) {
-  // A shard's rows contiguous by chunks: its scan streams through memory (every fourth row alone
-  // took four times as long).
+  // A shard's rows contiguous by chunks: its scan streams through memory (eight shards of every
+  // eighth row each took 4.5x the time of one scan, searched one after the other).
   for (std::size_t done = 0; done < count;) {
     const std::size_t point = added_ + done;
     const std::size_t run = std::min(count - done, chunk_ - point % chunk_);

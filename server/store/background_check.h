@@ -4,7 +4,6 @@
 // server answers meanwhile (at 1 000 000 models the check reads 27 GiB for minutes), and
 // what the check finds makes the store unhealthy (/healthz 503 with the problems) until restart.
 // Stopped (sqlite3_interrupt) and joined on destruction.
-#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
