@@ -32,7 +32,7 @@ add_library(vp_server STATIC
   store/postgres_connection.cpp store/postgres_store.cpp store/postgres_migrations.cpp
   store/postgres_notifications.cpp
   ${vp_migrations_cpp} ${vp_postgres_migrations_cpp}
-  index/feature_index.cpp index/model_index.cpp index/prepare_index.cpp index/index_follower.cpp
+  index/feature_distance.cpp index/feature_index.cpp index/model_index.cpp index/prepare_index.cpp index/index_follower.cpp
   jobs/worker_pool.cpp jobs/ingestion_job.cpp jobs/geometry_ply.cpp jobs/thumbnail_job.cpp
   jobs/job_claimer.cpp
   query/similarity_search.cpp query/low_band_bound.cpp

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "index/feature_distance.h"
 
 namespace vp::server {
 
@@ -17,7 +18,7 @@ namespace {
 constexpr std::size_t kShards = 4;
 
 struct Shard {
-  flann::Index<flann::L2<float>> index{flann::LinearIndexParams()};
+  flann::Index<FeatureL2> index{flann::LinearIndexParams()};
   bool built = false;
   std::size_t size = 0;  // live points
 };

@@ -1,6 +1,7 @@
 #pragma once
 // The prefilter's index: FLANN's linear (exact) index over feature rows the caller owns, in shards
-// searched in parallel (points dealt to them in chunks), numbered in the order they were added.
+// searched in parallel (points dealt to them in chunks), numbered in the order they were added,
+// on a vectorized squared distance (index/feature_distance.h).
 // In the features' 44 dimensions no tree prunes: FLANN's exact k-d tree took 2.3x the time of one
 // linear scan for the 1 025 nearest of 100 000 synthetic models' features, and of 1 000 000
 // (README). Points are added and removed in place; `rebuild` drops removed points from the scans.

@@ -12,6 +12,11 @@ target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_
 vp_test(test_server_store SOURCES test_store.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_index SOURCES test_feature_index.cpp test_similarity_search.cpp
         LIBS vp_server_test_support LABELS unit)
+# The prefilter through the scalar twin of its distance kernel.
+add_test(NAME test_server_index_scalar
+         COMMAND test_server_index --gtest_filter=FeatureDistance.*:FeatureIndex.*)
+set_tests_properties(test_server_index_scalar PROPERTIES ENVIRONMENT VP_SCALAR_KERNELS=1
+                     LABELS unit)
 vp_test(test_server_routes SOURCES test_routes.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_parsing SOURCES test_request_parsing.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support LABELS unit)

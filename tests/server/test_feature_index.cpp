@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "index/feature_distance.h"
 #include "index/feature_index.h"
 #include "index/half_float.h"
 #include "index/model_index.h"
@@ -54,6 +55,22 @@ std::vector<std::size_t> points_of(const std::vector<std::pair<std::size_t, doub
   std::vector<std::size_t> out;
   for (const auto& [point, d] : found) out.push_back(point);
   return out;
+}
+
+// The prefilter's distance is the squared Euclidean distance for every length (the lanes, the
+// four-wide step and the scalar tail), on floats through the vector kernel and on FLANN's double
+// centres through the plain loop. Run again on the scalar twin (VP_SCALAR_KERNELS, CMakeLists).
+TEST(FeatureDistance, IsTheSquaredEuclideanDistanceAtEveryLength) {
+  const FeatureL2 l2;
+  for (std::size_t size = 0; size <= 50; ++size) {
+    const std::vector<float> a = random_rows(1, size, 7 + static_cast<unsigned>(size));
+    const std::vector<float> b = random_rows(1, size, 1000 + static_cast<unsigned>(size));
+    const double expected = size == 0 ? 0.0 : std::pow(distance(a.data(), b.data(), size), 2);
+    EXPECT_NEAR(l2(a.data(), b.data(), size), expected, 1e-5 * (1 + expected)) << size;
+    const std::vector<double> centre(b.begin(), b.end());
+    EXPECT_NEAR(l2(a.data(), centre.data(), size), expected, 1e-5 * (1 + expected)) << size;
+    EXPECT_EQ(l2(a.data(), a.data(), size), 0.0f) << size;
+  }
 }
 
 TEST(FeatureIndex, EmptyIndexAnswersNothing) {
