@@ -80,6 +80,7 @@ int serve(const ServerSettings& settings) {
   Services services{settings.service, store, index, search, metrics, nullptr};
   // Local store: a pool fed by this process's uploads. Shared store: workers that claim jobs from
   // it, and an index that follows it.
+  ParsedUploads parsed_uploads(kParsedUploadsBudget);  // outlives the workers that take from it
   std::unique_ptr<WorkerPool> workers;
   std::unique_ptr<JobClaimer> claimer;
   std::unique_ptr<IndexFollower> follower;
@@ -92,6 +93,7 @@ int serve(const ServerSettings& settings) {
                             [&services] { return services.workers->stopping(); });
         });
     services.workers = workers.get();
+    services.parsed_uploads = &parsed_uploads;
     resumed = resume_unfinished_jobs(services);
   } else {
     if (ingests) {

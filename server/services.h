@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "index/model_index.h"
+#include "jobs/parsed_uploads.h"
 #include "jobs/worker_pool.h"
 #include "ops/metrics.h"
 #include "query/similarity_search.h"
@@ -19,6 +20,8 @@ struct Services {
   SimilaritySearch& search;
   Metrics& metrics;
   WorkerPool* workers = nullptr;  ///< null in handler tests that do not ingest
+  /// Meshes parsed by the upload route for this process's workers (null: they parse the upload).
+  ParsedUploads* parsed_uploads = nullptr;
 };
 
 }  // namespace vp::server

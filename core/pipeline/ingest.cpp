@@ -77,8 +77,13 @@ std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> by
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
                           const IngestSettings& settings, const Comparer& comparer,
                           const IngestProgress& progress) {
-  // Load and normalize (smallest enclosing sphere to the unit sphere).
-  const LoadedMesh loaded = load_mesh_memory(bytes, format_hint, settings.load);
+  return ingest_loaded_mesh(load_mesh_memory(bytes, format_hint, settings.load), settings, comparer,
+                            progress);
+}
+
+ModelAnalysis ingest_loaded_mesh(const LoadedMesh& loaded, const IngestSettings& settings,
+                                 const Comparer& comparer, const IngestProgress& progress) {
+  // Normalize (smallest enclosing sphere to the unit sphere).
   BoundingSphere original;
   const Mesh mesh = normalize_to_unit_sphere(loaded.mesh, &original);
   report(progress, 0.05);

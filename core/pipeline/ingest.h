@@ -97,5 +97,9 @@ std::vector<std::uint8_t> render_thumbnail_of_file(std::span<const std::byte> by
 ModelAnalysis ingest_mesh(std::span<const std::byte> bytes, std::string_view format_hint,
                           const IngestSettings& settings, const Comparer& comparer,
                           const IngestProgress& progress = {});
+/// The same for a mesh already loaded and validated (load_mesh_memory with `settings.load`): what
+/// ingest_mesh does after the load.
+ModelAnalysis ingest_loaded_mesh(const LoadedMesh& loaded, const IngestSettings& settings,
+                                 const Comparer& comparer, const IngestProgress& progress = {});
 
 }  // namespace vp

@@ -47,6 +47,9 @@ void reanalyze(const JobRecord& job, Services& services, const std::function<boo
 
 void ingest(const JobRecord& job, Services& services, const std::function<bool()>& stopping,
             std::chrono::steady_clock::time_point started) {
+  // The mesh the upload route parsed, when this process holds it (taken whatever happens next).
+  const std::shared_ptr<const LoadedMesh> parsed =
+      services.parsed_uploads ? services.parsed_uploads->take(job.id) : nullptr;
   const auto upload = services.store.job_upload(job.id);
   if (!upload) {
     services.store.fail_job(job.id, "upload missing");
@@ -61,11 +64,14 @@ void ingest(const JobRecord& job, Services& services, const std::function<bool()
   IngestSettings settings = services.settings.ingest;
   if (job.up_axis) settings.up_axis = parse_up_axis(*job.up_axis);
   const auto analysing = std::chrono::steady_clock::now();
-  const ModelAnalysis analysis = ingest_mesh(
-      *upload, job.format_hint, settings, services.search.comparer(), [&](double fraction) {
-        if (stopping()) throw Abandoned{};
-        services.store.set_job_progress(job.id, 0.95 * fraction);
-      });
+  const IngestProgress progress = [&](double fraction) {
+    if (stopping()) throw Abandoned{};
+    services.store.set_job_progress(job.id, 0.95 * fraction);
+  };
+  const ModelAnalysis analysis =
+      parsed
+          ? ingest_loaded_mesh(*parsed, settings, services.search.comparer(), progress)
+          : ingest_mesh(*upload, job.format_hint, settings, services.search.comparer(), progress);
   if (stopping()) throw Abandoned{};
   services.metrics.observe_ingestion_stage("analysis", seconds_since(analysing));
   // Jobs created by an older server carry no geometry: the model gets it on its first request.

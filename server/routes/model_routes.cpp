@@ -1,6 +1,9 @@
 // Models and jobs: upload (202 + job), list, get, delete, and each stored artifact.
 #include <spdlog/spdlog.h>
+#include <tbb/task_group.h>
+
 #include <charconv>
+#include <memory>
 
 #include "http/ascii.h"
 #include "jobs/geometry_ply.h"
@@ -143,8 +146,18 @@ Response upload_model(const RouteCall& call, Services& services) {
   // accepted and failed later in a job; nothing is stored for them. The loader throws vp::Error,
   // which the router maps to the status. (Uploads run on the heavy pool: this parse never delays
   // /healthz or cheap reads.)
-  const LoadedMesh loaded = load_mesh_memory(bytes, format, services.settings.ingest.load);
-  const std::string hash = content_hash(bytes);
+  // The hash beside the parse, on another core (each ~0.3 s and ~1.3 s at ~1M triangles).
+  std::string hash;
+  tbb::task_group hashing;
+  hashing.run([&] { hash = content_hash(bytes); });
+  auto loaded = std::make_shared<LoadedMesh>();
+  try {
+    *loaded = load_mesh_memory(bytes, format, services.settings.ingest.load);
+  } catch (...) {
+    hashing.wait();
+    throw;
+  }
+  hashing.wait();
   const std::string id = model_id_for_hash(hash);
   if (name.empty()) name = "model-" + id;
 
@@ -169,8 +182,12 @@ Response upload_model(const RouteCall& call, Services& services) {
   // The geometry the viewer will ask for, from this parse: stored with the model at ingestion.
   const JobRecord job = services.store.create_job(id, name, hash, format, bytes,
                                                   up_axis_name(up.value_or(format_up_axis(format))),
-                                                  geometry_ply(loaded.mesh));
+                                                  geometry_ply(loaded->mesh));
+  // This process's worker takes the mesh parsed here rather than parsing the upload again; held
+  // before the job is queued, so the worker finds it.
+  if (local_queue && services.parsed_uploads) services.parsed_uploads->put(job.id, loaded);
   if (local_queue && !services.workers->submit(job.id)) {
+    if (services.parsed_uploads) services.parsed_uploads->take(job.id);
     services.store.fail_job(job.id, "ingestion queue is full");
     throw Error(ErrorCode::unavailable, "ingestion queue is full; retry later");
   }

@@ -17,7 +17,8 @@ add_test(NAME test_server_index_scalar
          COMMAND test_server_index --gtest_filter=FeatureDistance.*:FeatureIndex.*)
 set_tests_properties(test_server_index_scalar PROPERTIES ENVIRONMENT VP_SCALAR_KERNELS=1
                      LABELS unit)
-vp_test(test_server_routes SOURCES test_routes.cpp LIBS vp_server_test_support LABELS unit)
+vp_test(test_server_routes SOURCES test_routes.cpp test_parsed_uploads.cpp
+        LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_parsing SOURCES test_request_parsing.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_openapi SOURCES test_openapi.cpp LIBS vp_server_test_support LABELS unit)
 vp_test(test_server_http SOURCES test_http_integration.cpp LIBS vp_server_test_support

@@ -40,6 +40,7 @@ ServerFixture::ServerFixture(ServiceSettings settings, const std::string& databa
         run_ingestion_job(job, waited, *services_, [this] { return workers_->stopping(); });
       });
   services_->workers = workers_.get();
+  services_->parsed_uploads = &parsed_uploads_;
   resume_unfinished_jobs(*services_);
 }
 

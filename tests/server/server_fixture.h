@@ -25,6 +25,7 @@ class ServerFixture {
   Store& store() { return *store_; }
   ModelIndex& index() { return *index_; }
   WorkerPool& workers() { return *workers_; }
+  ParsedUploads& parsed_uploads() { return parsed_uploads_; }
 
   /// Runs a request through the router.
   Response request(const std::string& method, const std::string& target, std::string body = "",
@@ -39,6 +40,7 @@ class ServerFixture {
   std::unique_ptr<Metrics> metrics_;
   std::unique_ptr<SimilaritySearch> search_;
   std::unique_ptr<Services> services_;
+  ParsedUploads parsed_uploads_{kParsedUploadsBudget};
   std::unique_ptr<WorkerPool> workers_;
 };
 
