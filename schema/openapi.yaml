@@ -269,6 +269,10 @@ paths:
                   store_errors:
                     type: integer
                     description: store failures since start, SQLite or PostgreSQL (by kind in /metrics; a lost PostgreSQL connection counts as io)
+                  integrity_check:
+                    type: string
+                    enum: [running, done]
+                    description: running while the background PRAGMA quick_check of a SQLite file over 2 GiB has not finished (what it finds then answers 503); done otherwise (smaller files are checked before the start)
         "400":
           $ref: "#/components/responses/Error"
         "503":

@@ -9,12 +9,14 @@ Response health(const RouteCall&, Services& services) {
   // up; a store that met a corrupt page or an I/O error answers 503 with the reason.
   const std::size_t models = services.store.check_health();
   const StoreErrorCounts errors = services.store.error_counts();
-  return json_response(200, {{"status", "ok"},
-                             {"models", models},
-                             {"index_size", services.index.size()},
-                             {"queue", services.workers ? services.workers->queued() : 0},
-                             {"store_errors", errors.corrupt + errors.io + errors.full +
-                                                  errors.busy + errors.other}});
+  return json_response(
+      200, {{"status", "ok"},
+            {"models", models},
+            {"index_size", services.index.size()},
+            {"queue", services.workers ? services.workers->queued() : 0},
+            {"store_errors", errors.corrupt + errors.io + errors.full + errors.busy + errors.other},
+            // A store over 2 GiB is checked whole after the start (README).
+            {"integrity_check", services.store.background_checks_pending() ? "running" : "done"}});
 }
 
 Response metrics(const RouteCall&, Services& services) {

@@ -138,6 +138,10 @@ void SqliteStore::start_background_checks() {
   if (background_check_) background_check_->start();
 }
 
+bool SqliteStore::background_checks_pending() const {
+  return background_check_ && !background_check_->finished();
+}
+
 bool SqliteStore::background_check_finished() const {
   return background_check_ && background_check_->finished();
 }

@@ -78,6 +78,7 @@ class SqliteStore final : public Store {
   /// error was met since start (those do not heal by themselves).
   std::size_t check_health() override;
   void start_background_checks() override;
+  bool background_checks_pending() const override;
   /// Whether the background check of a large file has run to its end (false for files checked
   /// whole at start).
   bool background_check_finished() const;

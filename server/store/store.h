@@ -151,6 +151,8 @@ class Store {
   /// Starts what checks the store in the background once the server has loaded what it needs
   /// (the SQLite store: the whole-file check of a large store); nothing by default.
   virtual void start_background_checks() {}
+  /// Whether a background check has yet to finish (what it finds fails check_health then).
+  virtual bool background_checks_pending() const { return false; }
   /// SQLite failures since start on both connections.
   virtual StoreErrorCounts error_counts() const = 0;
 

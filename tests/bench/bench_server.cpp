@@ -7,8 +7,11 @@
 // enter the 10 best). Ingestion: real meshes through the whole pipeline, stage by stage.
 //
 // Usage: bench_server [--models N] [--queries Q] [--recall-queries R] [--db PATH] [--json]
-//                     [--truth bounded|exhaustive] [--no-ingest] [--server-arg ARG]...
+//                     [--truth bounded|exhaustive] [--no-ingest] [--during-check]
+//                     [--server-arg ARG]...
 //        bench_server --calibrate [DIR [CACHE]]   (synthetic separation against a real set's)
+// The queries wait for the background integrity check of a store over 2 GiB (/healthz says
+// "integrity_check":"running" until it ends; minutes at a million models) unless --during-check.
 // --db keeps the store (made again only when it does not hold N models; a postgresql:// URL
 // measures the PostgreSQL store); with --json the last
 // line is {"models","p50_ms","p99_ms","recall_at_10","startup_s","rss_mib"}.
@@ -55,6 +58,7 @@ struct Options {
   bool exhaustive_truth = false;  ///< --truth exhaustive: register every model (slow) for recall
   std::vector<std::string> calibration_set;  // DIR [CACHE]
   std::vector<std::string> server_args;
+  bool during_check = false;  ///< --during-check: query while the background check runs
 };
 
 double percentile(std::vector<double> values, double q) {
@@ -172,6 +176,19 @@ void bench_scale(const Options& options) {
   const double started = bench::now_seconds();
   test::ServerProcess server(args, log);
   const double startup = bench::now_seconds() - started;
+  // The steady state: a large store's whole-file check (after the start, at the lowest priority)
+  // done, unless the queries are to see it running.
+  const double checking = bench::now_seconds();
+  while (!options.during_check) {
+    const auto health = server.get("/healthz");
+    if (health.status != 200) {
+      throw Error(ErrorCode::internal,
+                  "healthz answered " + std::to_string(health.status) + ": " + health.body);
+    }
+    if (nlohmann::json::parse(health.body).value("integrity_check", "done") == "done") break;
+    usleep(500000);
+  }
+  const double check_seconds = bench::now_seconds() - checking;
 
   // Queries: stored models spread over the collection, one at a time; three first to warm up.
   std::vector<std::string> ids;
@@ -229,11 +246,13 @@ void bench_scale(const Options& options) {
     std::printf(
         "scale    models=%zu: similar?k=10 over HTTP p50 %.1f ms, p99 %.1f ms (%zu queries); "
         "recall@10 %.3f (%zu queries, exact answers %.1f s and %zu registrations each); start-up "
-        "%.1f s; server RSS %.0f MiB (peak %.0f MiB); store %.1f GiB\n",
+        "%.1f s (then the background check %s %.1f s); server RSS %.0f MiB (peak %.0f MiB); store "
+        "%.1f GiB\n",
         n, p50, p99, latencies.size(), recall, recall_queries,
         truth_seconds / static_cast<double>(std::max<std::size_t>(recall_queries, 1)),
-        registered / std::max<std::size_t>(recall_queries, 1), startup, rss, peak,
-        static_cast<double>(stored_bytes) / (1 << 30));
+        registered / std::max<std::size_t>(recall_queries, 1), startup,
+        options.during_check ? "running through the queries, not waited for:" : "waited for",
+        check_seconds, rss, peak, static_cast<double>(stored_bytes) / (1 << 30));
   }
   if (temporary) std::filesystem::remove_all(dir);
   if (options.json) {
@@ -370,6 +389,8 @@ Options parse(int argc, char** argv) {
         throw Error(ErrorCode::invalid_argument, "--truth must be exhaustive or bounded");
       }
       o.exhaustive_truth = truth == "exhaustive";
+    } else if (a == "--during-check") {
+      o.during_check = true;
     } else if (a == "--no-ingest") {
       o.ingest = false;
     } else if (a == "--server-arg") {

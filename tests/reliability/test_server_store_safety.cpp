@@ -157,11 +157,13 @@ TEST(ServerStoreSafety, ACorruptPageFailsHealthAndTheNextStart) {
 // The health message once the background check of `store` has finished ("" if healthy), waiting
 // for it at most a minute.
 std::string health_after_background_check(SqliteStore& store) {
+  EXPECT_TRUE(store.background_checks_pending()) << "not started yet";
   store.start_background_checks();
   for (int i = 0; i < 1200 && !store.background_check_finished(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   EXPECT_TRUE(store.background_check_finished());
+  EXPECT_FALSE(store.background_checks_pending());
   try {
     store.check_health();
     return "";
@@ -178,6 +180,10 @@ TEST(ServerStoreSafety, ALargeStoreIsCheckedWholeOnceStarted) {
     ServerProcess server(small_server_args(db.string()), (dir / "server.log").string());
     upload_and_wait(server, make_torus(1.0, 0.3, 16, 8), "torus");
     EXPECT_EQ(server.stop(), 0);
+  }
+  {  // Small: checked whole before it opens, nothing pending.
+    SqliteStore store(db.string());
+    EXPECT_FALSE(store.background_checks_pending());
   }
   {  // Intact, opened as a large store (every file above the limit): checked, and healthy.
     SqliteStore store(db.string(), 0);

@@ -710,6 +710,7 @@ TEST(Routes, HealthAndMetrics) {
   EXPECT_EQ(health["status"], "ok");
   EXPECT_EQ(health["models"], 1);
   EXPECT_EQ(health["store_errors"], 0);
+  EXPECT_EQ(health["integrity_check"], "done");  // checked whole before the start: a small file
   const Response metrics = server.request("GET", "/metrics");
   EXPECT_TRUE(metrics.content_type.starts_with("text/plain"));
   EXPECT_NE(metrics.body.find("viewpoint_jobs{state=\"done\"} 1"), std::string::npos);
