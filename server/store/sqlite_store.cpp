@@ -142,10 +142,6 @@ bool SqliteStore::background_checks_pending() const {
   return background_check_ && !background_check_->finished();
 }
 
-bool SqliteStore::background_check_finished() const {
-  return background_check_ && background_check_->finished();
-}
-
 std::size_t SqliteStore::check_health() {
   if (const auto problems = background_check_ ? background_check_->problems() : std::nullopt) {
     throw Error(ErrorCode::unavailable,

@@ -79,9 +79,6 @@ class SqliteStore final : public Store {
   std::size_t check_health() override;
   void start_background_checks() override;
   bool background_checks_pending() const override;
-  /// Whether the background check of a large file has run to its end (false for files checked
-  /// whole at start).
-  bool background_check_finished() const;
   /// SQLite failures since start on both connections.
   StoreErrorCounts error_counts() const override;
 

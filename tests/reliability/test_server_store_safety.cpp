@@ -159,11 +159,10 @@ TEST(ServerStoreSafety, ACorruptPageFailsHealthAndTheNextStart) {
 std::string health_after_background_check(SqliteStore& store) {
   EXPECT_TRUE(store.background_checks_pending()) << "not started yet";
   store.start_background_checks();
-  for (int i = 0; i < 1200 && !store.background_check_finished(); ++i) {
+  for (int i = 0; i < 1200 && store.background_checks_pending(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  EXPECT_TRUE(store.background_check_finished());
-  EXPECT_FALSE(store.background_checks_pending());
+  EXPECT_FALSE(store.background_checks_pending()) << "finished within a minute";
   try {
     store.check_health();
     return "";
