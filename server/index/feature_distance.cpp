@@ -2,7 +2,12 @@
 
 #include <cstring>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #include "common/cpu_features.h"
+#include "index/half_float.h"
 
 namespace vp::server {
 
@@ -49,7 +54,53 @@ __attribute__((target("avx2,fma"))) float distance_avx2(const float* a, const fl
 }
 #endif
 
+float half_distance_default(const std::uint16_t* a, const std::uint16_t* b, std::size_t size) {
+  float sum = 0;
+  for (std::size_t j = 0; j < size; ++j) {
+    const float gap = half_to_float(a[j]) - half_to_float(b[j]);
+    sum += gap * gap;
+  }
+  return sum;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2,fma,f16c"))) float half_distance_f16c(const std::uint16_t* a,
+                                                                  const std::uint16_t* b,
+                                                                  std::size_t size) {
+  __m256 sum = _mm256_setzero_ps();
+  std::size_t j = 0;
+  for (; j + 8 <= size; j += 8) {
+    const __m256 x = _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + j)));
+    const __m256 y = _mm256_cvtph_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(b + j)));
+    const __m256 gap = _mm256_sub_ps(x, y);
+    sum = _mm256_fmadd_ps(gap, gap, sum);
+  }
+  __m128 half = _mm_add_ps(_mm256_castps256_ps128(sum), _mm256_extractf128_ps(sum, 1));
+  if (j + 4 <= size) {  // the features' 44 = 5 x 8 + 4
+    const __m128 x = _mm_cvtph_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(a + j)));
+    const __m128 y = _mm_cvtph_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(b + j)));
+    const __m128 gap = _mm_sub_ps(x, y);
+    half = _mm_fmadd_ps(gap, gap, half);
+    j += 4;
+  }
+  half = _mm_add_ps(half, _mm_movehl_ps(half, half));
+  float total = _mm_cvtss_f32(_mm_add_ss(half, _mm_shuffle_ps(half, half, 1)));
+  for (; j < size; ++j) {
+    const float gap = half_to_float(a[j]) - half_to_float(b[j]);
+    total += gap * gap;
+  }
+  return total;
+}
+#endif
+
 }  // namespace
+
+HalfSquaredDistance half_squared_distance_kernel() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (use_avx2_kernels() && __builtin_cpu_supports("f16c")) return half_distance_f16c;
+#endif
+  return half_distance_default;
+}
 
 SquaredDistance squared_distance_kernel() {
 #if defined(__x86_64__) && defined(__GNUC__)

@@ -2,8 +2,10 @@
 // The prefilter's distance: FLANN's Distance concept (its L2: squared Euclidean, the same
 // ordering) with the sum over a row's floats in eight lanes at once, AVX2 when the CPU has it.
 // FLANN's own L2 sums four terms at a time in one scalar chain, which made the linear scan of a
-// million 44-float rows twice as slow as this (README).
+// million 44-float rows twice as slow as this (README). The scan itself reads the rows in binary16
+// (HalfL2: half the bytes of a memory-bound pass, F16C's conversions when the CPU has them).
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 namespace vp::server {
@@ -38,6 +40,26 @@ struct FeatureL2 {
 
  private:
   SquaredDistance kernel_ = squared_distance_kernel();
+};
+
+/// The same over `size` binary16 values (index/half_float.h), summed in float.
+using HalfSquaredDistance = float (*)(const std::uint16_t* a, const std::uint16_t* b,
+                                      std::size_t size);
+HalfSquaredDistance half_squared_distance_kernel();
+
+/// FLANN's Distance concept on binary16 rows, for its linear index only (no tree asks for it).
+struct HalfL2 {
+  typedef bool is_kdtree_distance;
+  typedef std::uint16_t ElementType;
+  typedef float ResultType;
+
+  ResultType operator()(const std::uint16_t* a, const std::uint16_t* b, std::size_t size,
+                        ResultType /*worst*/ = -1) const {
+    return kernel_(a, b, size);
+  }
+
+ private:
+  HalfSquaredDistance kernel_ = half_squared_distance_kernel();
 };
 
 }  // namespace vp::server

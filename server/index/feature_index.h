@@ -1,12 +1,16 @@
 #pragma once
 // The prefilter's index: FLANN's linear (exact) index over feature rows the caller owns, in shards
 // searched in parallel (points dealt to them in chunks), numbered in the order they were added,
-// on a vectorized squared distance (index/feature_distance.h).
+// on a vectorized squared distance (index/feature_distance.h). The scan reads a binary16 copy of
+// the rows (half the bytes of a pass bound by memory); its nearest are scored again on the float
+// rows, and the scan widened until the rounding provably cannot have left one out: the answers are
+// the float rows' exact nearest.
 // In the features' 44 dimensions no tree prunes: FLANN's exact k-d tree took 2.3x the time of one
 // linear scan for the 1 025 nearest of 100 000 synthetic models' features, and of 1 000 000
 // (README). Points are added and removed in place; `rebuild` drops removed points from the scans.
 // Not synchronized: ModelIndex guards it.
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <utility>
@@ -37,17 +41,26 @@ class FeatureIndex {
                                                       std::size_t count) const;
   /// Points added and not removed.
   std::size_t size() const { return size_; }
+  /// Bytes of its binary16 rows and row pointers (not FLANN's point lists).
+  std::size_t memory_bytes() const {
+    return added_ * (dimension_ * sizeof(std::uint16_t) + sizeof(const float*));
+  }
 
  private:
   struct Shards;
   std::size_t shard_of(std::size_t point) const;
   std::size_t local_of(std::size_t point) const;  // its number in its shard
   std::size_t point_of(std::size_t shard, std::size_t local) const;
+  // The `count` nearest of the binary16 scan, by squared distance (then point number).
+  std::vector<std::pair<float, std::size_t>> scan(const std::vector<std::uint16_t>& query,
+                                                  std::size_t count) const;
 
   std::size_t dimension_;
   std::size_t chunk_;
-  std::size_t size_ = 0;   // live points
-  std::size_t added_ = 0;  // points ever added: the next point's number
+  std::size_t size_ = 0;            // live points
+  std::size_t added_ = 0;           // points ever added: the next point's number
+  std::vector<const float*> rows_;  // each point's float row (the caller's)
+  double rounding_ = 0;             // the largest ||half(row) - row|| of any point added
   std::unique_ptr<Shards> shards_;
 };
 

@@ -207,6 +207,7 @@ std::size_t ModelIndex::memory_bytes() const {
   for (const Slot& s : slots_) {
     bytes += sizeof s + s.id.capacity() + s.name.capacity();
   }
+  bytes += prefilter_->memory_bytes();
   return bytes + slot_of_.size() * (sizeof(std::pair<std::string, std::size_t>) + 16);
 }
 

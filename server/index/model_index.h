@@ -64,7 +64,8 @@ class ModelIndex {
 
   std::size_t size() const;
   CoefficientPrecision precision() const { return precision_; }
-  /// Bytes held for signatures, features, names and ids (not FLANN's point lists).
+  /// Bytes held for signatures, features (and the prefilter's binary16 copy), names and ids (not
+  /// FLANN's point lists).
   std::size_t memory_bytes() const;
 
   /// A signature rounded as the index holds signatures (unchanged in float32), so a query

@@ -1,5 +1,6 @@
 // The in-memory index: FLANN's sharded linear index finds the same neighbours as brute force after
-// inserts (in runs of any length across the shards), deletes and rebuilds; the model index gives
+// inserts (in runs of any length across the shards), deletes and rebuilds, though it scans rows
+// in binary16; the model index gives
 // back what it was given (exactly in float32, within binary16 rounding when compact), across
 // replacements, removals and compaction.
 #include <gtest/gtest.h>
@@ -70,6 +71,49 @@ TEST(FeatureDistance, IsTheSquaredEuclideanDistanceAtEveryLength) {
     const std::vector<double> centre(b.begin(), b.end());
     EXPECT_NEAR(l2(a.data(), centre.data(), size), expected, 1e-5 * (1 + expected)) << size;
     EXPECT_EQ(l2(a.data(), a.data(), size), 0.0f) << size;
+  }
+}
+
+// The scan's binary16 distance is the squared Euclidean distance of the rounded rows, at every
+// length (the F16C lanes, the four-wide step, the scalar tail; the scalar twin again).
+TEST(FeatureDistance, HalfIsTheSquaredDistanceOfTheRoundedRows) {
+  const HalfL2 l2;
+  for (std::size_t size = 0; size <= 50; ++size) {
+    const std::vector<float> a = random_rows(1, size, 70 + static_cast<unsigned>(size));
+    const std::vector<float> b = random_rows(1, size, 900 + static_cast<unsigned>(size));
+    std::vector<std::uint16_t> ha, hb;
+    double expected = 0;
+    for (std::size_t j = 0; j < size; ++j) {
+      ha.push_back(float_to_half(a[j]));
+      hb.push_back(float_to_half(b[j]));
+      const double gap = double(half_to_float(ha[j])) - half_to_float(hb[j]);
+      expected += gap * gap;
+    }
+    EXPECT_NEAR(l2(ha.data(), hb.data(), size), expected, 1e-5 * (1 + expected)) << size;
+    EXPECT_EQ(l2(ha.data(), ha.data(), size), 0.0f) << size;
+  }
+}
+
+// Rows apart by less than binary16 can tell (around 1000 its step is 0.5): the scan ranks them
+// all alike, and only the float rows order them. The index must still give brute force's order
+// and distances: it widens its scan until the rounding cannot have left a nearer row out.
+TEST(FeatureIndex, RowsBinary16CannotTellApartStillComeInFloatOrder) {
+  const std::size_t dimension = 12;
+  std::vector<float> rows = random_rows(600, dimension, 11);
+  for (std::size_t p = 0; p < 600; ++p) {
+    for (std::size_t j = 0; j < dimension; ++j)
+      rows[p * dimension + j] = 1000 + 0.01f * rows[p * dimension + j];
+  }
+  FeatureIndex index(dimension, 64);
+  index.add(rows.data(), 600);
+  std::vector<float> query(dimension, 1000.0f);
+  query[0] = 1000.02f;
+  for (std::size_t k : {1, 10, 100}) {
+    const auto found = index.nearest(query, k);
+    EXPECT_EQ(points_of(found), brute_force(rows, dimension, {}, query.data(), k)) << k;
+    for (const auto& [point, d] : found) {
+      EXPECT_NEAR(d, distance(&rows[point * dimension], query.data(), dimension), 1e-4);
+    }
   }
 }
 
