@@ -2,6 +2,10 @@
 
 #include <cstdlib>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 namespace vp {
 
 namespace {
@@ -17,6 +21,20 @@ bool use_avx2_kernels() {
 #if defined(__x86_64__)
   static const bool yes =
       !scalar_forced() && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+#else
+  return false;
+#endif
+}
+
+bool use_f16c_kernels() {
+#if defined(__x86_64__)
+  // CPUID leaf 1, ECX bit 29 (Clang's __builtin_cpu_supports does not know "f16c").
+  static const bool yes = [] {
+    unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+    return use_avx2_kernels() && __get_cpuid(1, &eax, &ebx, &ecx, &edx) != 0 &&
+           (ecx & bit_F16C) != 0;
+  }();
   return yes;
 #else
   return false;

@@ -6,6 +6,9 @@ namespace vp {
 /// AVX2 and FMA, unless VP_SCALAR_KERNELS is set.
 bool use_avx2_kernels();
 
+/// AVX2 and FMA with F16C's half-precision conversions, unless VP_SCALAR_KERNELS is set.
+bool use_f16c_kernels();
+
 /// AVX-512 F, unless VP_SCALAR_KERNELS is set.
 bool use_avx512_kernels();
 

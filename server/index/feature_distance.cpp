@@ -1,5 +1,6 @@
 #include "index/feature_distance.h"
 
+#include <bit>
 #include <cstring>
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -7,39 +8,63 @@
 #endif
 
 #include "common/cpu_features.h"
-#include "index/half_float.h"
 
 namespace vp::server {
 
 namespace {
 
+// A half's float without branches, so that the lanes below vectorize on any CPU: the exponent
+// and mantissa shifted into a float's and scaled by 2^112 give every finite half exactly (the
+// subnormals too, as float subnormals); infinities and NaNs are put back by a bit mask.
+[[gnu::always_inline]] inline float widen(std::uint16_t h) {
+  const std::uint32_t magnitude = h & 0x7fffu;
+  const std::uint32_t finite =
+      std::bit_cast<std::uint32_t>(std::bit_cast<float>(magnitude << 13) * 0x1p112f);
+  const std::uint32_t special = 0x7f800000u | ((magnitude & 0x3ffu) << 13);
+  const std::uint32_t is_special = 0u - static_cast<std::uint32_t>(magnitude >= 0x7c00u);
+  return std::bit_cast<float>((finite & ~is_special) | (special & is_special) |
+                              ((h & 0x8000u) << 16));
+}
+[[gnu::always_inline]] inline float widen(float x) {
+  return x;
+}
+
 // Eight and four lanes of floats (GCC's vector extension: one AVX register or two SSE ones, one
-// SSE register), loaded by memcpy (unaligned).
+// SSE register), loaded by memcpy (unaligned) from floats or widened from halves.
 using Float8 = float __attribute__((vector_size(32)));
 using Float4 = float __attribute__((vector_size(16)));
 
-[[gnu::always_inline]] inline float distance_loops(const float* a, const float* b,
-                                                   std::size_t size) {
+// (An out-parameter: a 32-byte vector returned by value would change the ABI without AVX.)
+template <typename Lanes, typename T>
+[[gnu::always_inline]] inline void load(const T* p, Lanes& out) {
+  constexpr std::size_t n = sizeof(Lanes) / sizeof(float);
+  float values[n];
+  for (std::size_t t = 0; t < n; ++t) values[t] = widen(p[t]);
+  std::memcpy(&out, values, sizeof out);
+}
+
+template <typename T>
+[[gnu::always_inline]] inline float distance_loops(const T* a, const T* b, std::size_t size) {
   Float8 sum = {};
   std::size_t j = 0;
   for (; j + 8 <= size; j += 8) {
     Float8 x, y;
-    std::memcpy(&x, a + j, sizeof x);
-    std::memcpy(&y, b + j, sizeof y);
+    load(a + j, x);
+    load(b + j, y);
     const Float8 gap = x - y;
     sum += gap * gap;
   }
   Float4 half = {sum[0] + sum[4], sum[1] + sum[5], sum[2] + sum[6], sum[3] + sum[7]};
   if (j + 4 <= size) {  // the features' 44 = 5 x 8 + 4
     Float4 x, y;
-    std::memcpy(&x, a + j, sizeof x);
-    std::memcpy(&y, b + j, sizeof y);
+    load(a + j, x);
+    load(b + j, y);
     const Float4 gap = x - y;
     half += gap * gap;
     j += 4;
   }
   float total = (half[0] + half[2]) + (half[1] + half[3]);
-  for (; j < size; ++j) total += (a[j] - b[j]) * (a[j] - b[j]);
+  for (; j < size; ++j) total += (widen(a[j]) - widen(b[j])) * (widen(a[j]) - widen(b[j]));
   return total;
 }
 
@@ -55,12 +80,7 @@ __attribute__((target("avx2,fma"))) float distance_avx2(const float* a, const fl
 #endif
 
 float half_distance_default(const std::uint16_t* a, const std::uint16_t* b, std::size_t size) {
-  float sum = 0;
-  for (std::size_t j = 0; j < size; ++j) {
-    const float gap = half_to_float(a[j]) - half_to_float(b[j]);
-    sum += gap * gap;
-  }
-  return sum;
+  return distance_loops(a, b, size);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -85,10 +105,7 @@ __attribute__((target("avx2,fma,f16c"))) float half_distance_f16c(const std::uin
   }
   half = _mm_add_ps(half, _mm_movehl_ps(half, half));
   float total = _mm_cvtss_f32(_mm_add_ss(half, _mm_shuffle_ps(half, half, 1)));
-  for (; j < size; ++j) {
-    const float gap = half_to_float(a[j]) - half_to_float(b[j]);
-    total += gap * gap;
-  }
+  for (; j < size; ++j) total += (widen(a[j]) - widen(b[j])) * (widen(a[j]) - widen(b[j]));
   return total;
 }
 #endif
@@ -97,7 +114,7 @@ __attribute__((target("avx2,fma,f16c"))) float half_distance_f16c(const std::uin
 
 HalfSquaredDistance half_squared_distance_kernel() {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (use_avx2_kernels() && __builtin_cpu_supports("f16c")) return half_distance_f16c;
+  if (use_f16c_kernels()) return half_distance_f16c;
 #endif
   return half_distance_default;
 }

@@ -92,6 +92,21 @@ TEST(FeatureDistance, HalfIsTheSquaredDistanceOfTheRoundedRows) {
     EXPECT_NEAR(l2(ha.data(), hb.data(), size), expected, 1e-5 * (1 + expected)) << size;
     EXPECT_EQ(l2(ha.data(), ha.data(), size), 0.0f) << size;
   }
+  // Subnormal halves, the largest finite ones and signed zeros widen exactly too: each value alone
+  // in a row of zeros, at every position (the eight lanes, the four, the scalar tail).
+  const std::vector<float> edge{5.9604645e-08f, -3.0e-5f, 6.0e-5f, 65504.0f, -65504.0f,
+                                -0.0f,          1.0e-7f,  -2.5f,   1000.0f,  0.5f,
+                                -6.1e-5f,       1.0e-6f,  7.0e-6f};
+  const std::vector<std::uint16_t> zeros(edge.size(), float_to_half(0.0f));
+  for (std::size_t at = 0; at < edge.size(); ++at) {
+    for (const float x : edge) {
+      std::vector<std::uint16_t> row = zeros;
+      row[at] = float_to_half(x);
+      const double widened = half_to_float(row[at]);
+      EXPECT_EQ(l2(row.data(), zeros.data(), row.size()), static_cast<float>(widened * widened))
+          << x << " at " << at;
+    }
+  }
 }
 
 // Rows apart by less than binary16 can tell (around 1000 its step is 0.5): the scan ranks them
