@@ -1,6 +1,5 @@
 #include "index/feature_distance.h"
 
-#include <bit>
 #include <cstring>
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -8,22 +7,15 @@
 #endif
 
 #include "common/cpu_features.h"
+#include "index/half_float.h"
 
 namespace vp::server {
 
 namespace {
 
-// A half's float without branches, so that the lanes below vectorize on any CPU: the exponent
-// and mantissa shifted into a float's and scaled by 2^112 give every finite half exactly (the
-// subnormals too, as float subnormals); infinities and NaNs are put back by a bit mask.
+// Lanes of floats from floats or from halves (half_to_float has no branches: the loads vectorize).
 [[gnu::always_inline]] inline float widen(std::uint16_t h) {
-  const std::uint32_t magnitude = h & 0x7fffu;
-  const std::uint32_t finite =
-      std::bit_cast<std::uint32_t>(std::bit_cast<float>(magnitude << 13) * 0x1p112f);
-  const std::uint32_t special = 0x7f800000u | ((magnitude & 0x3ffu) << 13);
-  const std::uint32_t is_special = 0u - static_cast<std::uint32_t>(magnitude >= 0x7c00u);
-  return std::bit_cast<float>((finite & ~is_special) | (special & is_special) |
-                              ((h & 0x8000u) << 16));
+  return half_to_float(h);
 }
 [[gnu::always_inline]] inline float widen(float x) {
   return x;

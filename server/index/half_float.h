@@ -34,23 +34,23 @@ constexpr std::uint16_t float_to_half(float value) {
   return static_cast<std::uint16_t>(sign | half);
 }
 
-/// The float a half stands for (exact).
+/// The float a half stands for (exact). Without branches, so that loops over halves vectorize,
+/// and without a float subnormal on the way, so that flush-to-zero and denormals-are-zero modes
+/// (which the visibility core sets on its threads, TBB's shared workers) cannot change it.
 constexpr float half_to_float(std::uint16_t half) {
   const std::uint32_t sign = std::uint32_t{half & 0x8000u} << 16;
-  const std::uint32_t exponent = (half >> 10) & 0x1fu;
-  std::uint32_t mantissa = half & 0x3ffu;
-  if (exponent == 0x1f) return std::bit_cast<float>(sign | 0x7f800000u | (mantissa << 13));
-  if (exponent != 0) {
-    return std::bit_cast<float>(sign | ((exponent + 112) << 23) | (mantissa << 13));
-  }
-  if (mantissa == 0) return std::bit_cast<float>(sign);
-  // Subnormal half: normalize it into a float.
-  std::uint32_t e = 113;
-  while ((mantissa & 0x400u) == 0) {
-    mantissa <<= 1;
-    --e;
-  }
-  return std::bit_cast<float>(sign | (e << 23) | ((mantissa & 0x3ffu) << 13));
+  const std::uint32_t magnitude = half & 0x7fffu;
+  // Normal: the exponent rebiased (15 -> 127) under the shifted mantissa.
+  const std::uint32_t normal = (magnitude << 13) + (112u << 23);
+  // Subnormal or zero: the mantissa times 2^-24, from an exact integer conversion.
+  const std::uint32_t subnormal =
+      std::bit_cast<std::uint32_t>(static_cast<float>(magnitude) * 0x1p-24f);
+  // Infinity or NaN (the mantissa kept).
+  const std::uint32_t special = 0x7f800000u | ((magnitude & 0x3ffu) << 13);
+  const std::uint32_t is_subnormal = 0u - std::uint32_t{magnitude < 0x400u};
+  const std::uint32_t is_special = 0u - std::uint32_t{magnitude >= 0x7c00u};
+  return std::bit_cast<float>(sign | (normal & ~(is_subnormal | is_special)) |
+                              (subnormal & is_subnormal) | (special & is_special));
 }
 
 }  // namespace vp::server

@@ -1,15 +1,18 @@
 // The in-memory index: FLANN's sharded linear index finds the same neighbours as brute force after
-// inserts (in runs of any length across the shards), deletes and rebuilds, though it scans rows
-// in binary16; the model index gives
-// back what it was given (exactly in float32, within binary16 rounding when compact), across
-// replacements, removals and compaction.
+// inserts (in runs of any length across the shards), deletes and rebuilds, though it scans rows in
+// binary16; the model index gives back what it was given (exactly in float32, within binary16
+// rounding when compact), across replacements, removals and compaction.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <set>
 #include <thread>
+#if defined(__x86_64__)
+#include <xmmintrin.h>
+#endif
 
 #include "common/error.h"
 #include "index/feature_distance.h"
@@ -116,8 +119,9 @@ TEST(FeatureIndex, RowsBinary16CannotTellApartStillComeInFloatOrder) {
   const std::size_t dimension = 12;
   std::vector<float> rows = random_rows(600, dimension, 11);
   for (std::size_t p = 0; p < 600; ++p) {
-    for (std::size_t j = 0; j < dimension; ++j)
+    for (std::size_t j = 0; j < dimension; ++j) {
       rows[p * dimension + j] = 1000 + 0.01f * rows[p * dimension + j];
+    }
   }
   FeatureIndex index(dimension, 64);
   index.add(rows.data(), 600);
@@ -224,6 +228,35 @@ TEST(HalfFloat, RoundsToNearestAndBack) {
   EXPECT_TRUE(std::isinf(half_to_float(float_to_half(1e6f))));
   EXPECT_TRUE(std::isnan(half_to_float(float_to_half(std::nanf("")))));
   EXPECT_EQ(half_to_float(float_to_half(1e-9f)), 0.0f);
+}
+
+// Every half widens exactly (rounding it back gives the same bits; NaNs stay NaN), and to the same
+// bits with flush-to-zero and denormals-are-zero set, as the visibility core leaves TBB's workers.
+TEST(HalfFloat, EveryHalfWidensExactlyInAnyDenormalMode) {
+  auto widened = [] {
+    std::vector<float> out;
+    for (std::uint32_t h = 0; h <= 0xffffu; ++h) {
+      volatile std::uint16_t bits = static_cast<std::uint16_t>(h);  // computed at run time
+      out.push_back(half_to_float(bits));
+    }
+    return out;
+  };
+  const std::vector<float> plain = widened();
+  for (std::uint32_t h = 0; h <= 0xffffu; ++h) {
+    const float x = plain[h];
+    if ((h & 0x7c00u) == 0x7c00u && (h & 0x3ffu) != 0) {
+      EXPECT_TRUE(std::isnan(x)) << h;
+    } else {
+      EXPECT_EQ(float_to_half(x), h) << h;
+    }
+  }
+#if defined(__x86_64__)
+  const unsigned mode = _mm_getcsr();
+  _mm_setcsr(mode | 0x8040u);  // FTZ and DAZ
+  const std::vector<float> flushing = widened();
+  _mm_setcsr(mode);
+  EXPECT_EQ(std::memcmp(plain.data(), flushing.data(), plain.size() * sizeof(float)), 0);
+#endif
 }
 
 // Models of a comparer on 162 viewpoints (8 bands).
