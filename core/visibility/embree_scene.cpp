@@ -1,6 +1,7 @@
 #include "visibility/embree_scene.h"
 
 #include <pmmintrin.h>
+#include <tbb/parallel_for.h>
 #include <xmmintrin.h>
 
 #include <string>
@@ -27,9 +28,18 @@ void check(RTCDevice device, const char* what) {
   }
 }
 
+// Embree's commit sets flush-to-zero on the calling thread and builds on TBB. A thread's TBB arena
+// keeps the floating-point mode of the moment it is made, for every task it ever runs; were it
+// made inside the commit, all the thread's later work (registrations, queries) would flush
+// subnormals. Made here first, in the caller's own mode.
+void enter_task_arena() {
+  tbb::parallel_for(0, 1, [](int) {});
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const Mesh& mesh) {
+  enter_task_arena();
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw Error(ErrorCode::internal, "Embree device could not be created");
   rtcSetDeviceErrorFunction(device_, on_embree_error, nullptr);
@@ -73,9 +83,13 @@ EmbreeScene::~EmbreeScene() {
   rtcReleaseDevice(device_);
 }
 
-void set_flush_denormals() {
+FlushDenormals::FlushDenormals() : saved_(_mm_getcsr()) {
   _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
   _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
+FlushDenormals::~FlushDenormals() {
+  _mm_setcsr(saved_);
 }
 
 }  // namespace vp

@@ -22,7 +22,18 @@ class EmbreeScene {
   RTCScene scene_ = nullptr;
 };
 
-/// Sets flush-to-zero and denormals-are-zero on the calling thread (Embree's advice for speed).
-void set_flush_denormals();
+/// Flush-to-zero and denormals-are-zero on the calling thread while it lives (Embree's advice for
+/// speed), the thread's previous mode restored after: the visibility loop runs on TBB's shared
+/// workers, which go on to run queries and registrations that must see IEEE arithmetic.
+class FlushDenormals {
+ public:
+  FlushDenormals();
+  ~FlushDenormals();
+  FlushDenormals(const FlushDenormals&) = delete;
+  FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+ private:
+  unsigned int saved_;
+};
 
 }  // namespace vp

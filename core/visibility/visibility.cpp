@@ -76,7 +76,7 @@ ProjectedAreas compute_projected_areas(const Mesh& mesh, const ViewpointSphere& 
   std::atomic<std::size_t> done{0};
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        set_flush_denormals();
+        const FlushDenormals flush_denormals;
         auto& acc = accumulators.local();
         auto& arena = arenas.local();
         for (std::size_t v = r.begin(); v < r.end(); ++v) {

@@ -41,7 +41,7 @@ void bare_embree_loop(const Mesh& mesh, const ViewpointSphere& sphere, int width
   tbb::enumerable_thread_specific<unsigned long long> hits(0ull);
   // Scheduled as the channel schedules its viewpoints: one per task.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sphere.size(), 1), [&](const auto& range) {
-    set_flush_denormals();
+    const FlushDenormals flush_denormals;
     for (std::size_t v = range.begin(); v < range.end(); ++v) {
       const Camera camera = make_viewpoint_camera(sphere.positions[v], width, height);
       unsigned long long& local = hits.local();

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+#include <xmmintrin.h>
 
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -173,6 +176,28 @@ TEST(Visibility, ProgressReachesTotal) {
   });
   EXPECT_EQ(calls.load(), 12u);
   EXPECT_EQ(last.load(), 12u);
+}
+
+// The loop flushes denormals for Embree's speed on TBB's shared workers (and the calling thread,
+// which works too); afterwards every thread must be back in IEEE mode, or a later query or
+// registration on those threads would flush its subnormal intermediates to zero.
+TEST(Visibility, LeavesEveryThreadsFloatingPointModeAsItFound) {
+  constexpr unsigned flush_bits = 0x8040u;  // MXCSR flush-to-zero and denormals-are-zero
+  ASSERT_EQ(_mm_getcsr() & flush_bits, 0u);
+  const auto sphere = make_viewpoint_sphere(1);
+  for (const Estimator e : {Estimator::image, Estimator::object}) {
+    VisibilitySettings s;
+    s.estimator = e;
+    s.width = 64;
+    s.height = 48;
+    compute_projected_areas(make_icosphere(2), sphere, s);
+  }
+  EXPECT_EQ(_mm_getcsr() & flush_bits, 0u);
+  std::atomic<unsigned> seen{0};
+  tbb::parallel_for(0, 4096, [&](int) { seen |= _mm_getcsr() & flush_bits; });
+  EXPECT_EQ(seen.load(), 0u);
+  volatile float tiny = 1e-39f;  // a float subnormal survives arithmetic in IEEE mode
+  EXPECT_GT(tiny * 1.0f, 0.0f);
 }
 
 }  // namespace
