@@ -357,16 +357,51 @@ paths:
       security:
         - {}
         - bearer: []
-      summary: every stored model
+      summary: the stored models, oldest first; all of them, or a page at a time with limit
+      description: >-
+        Without limit, every stored model. With limit, at most that many, and while more follow,
+        a Link header whose rel="next" target is the next page (after the last model of this one,
+        so a model added or deleted meanwhile never shifts a page). The order is the time of
+        storage, then the id.
+      parameters:
+        - name: limit
+          in: query
+          required: false
+          description: models per page (absent, every model)
+          schema:
+            type: integer
+            minimum: 1
+            maximum: 10000
+        - name: after
+          in: query
+          required: false
+          description: the cursor of the page before, as the Link header gives it
+          schema:
+            type: string
+            maxLength: 129
+        - name: name
+          in: query
+          required: false
+          description: only models whose name contains this text (ASCII letters in any case)
+          schema:
+            type: string
+            maxLength: 200
       responses:
         "200":
           description: models, oldest first
+          headers:
+            Link:
+              description: '<...>; rel="next": the next page, while one follows (with limit only)'
+              schema:
+                type: string
           content:
             application/json:
               schema:
                 type: array
                 items:
                   $ref: "#/components/schemas/Model"
+        "400":
+          $ref: "#/components/responses/Error"
         "401":
           description: with --protect-reads, a missing or wrong key
           content:

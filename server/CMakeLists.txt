@@ -24,7 +24,7 @@ add_library(vp_server STATIC
   settings.cpp
   http/http_server.cpp http/request_framing.cpp
   routes/router.cpp routes/responses.cpp routes/target.cpp routes/multipart.cpp
-  routes/model_json.cpp routes/model_routes.cpp routes/query_routes.cpp routes/report_routes.cpp
+  routes/model_json.cpp routes/model_pages.cpp routes/model_routes.cpp routes/query_routes.cpp routes/report_routes.cpp
   routes/ops_routes.cpp routes/static_routes.cpp routes/compare_routes.cpp
   store/database.cpp store/database_identity.cpp store/migrations.cpp store/store.cpp
   store/sqlite_store.cpp store/background_check.cpp store/disk_reserve.cpp store/content_hash.cpp

@@ -13,6 +13,7 @@
 #include "render/up_axis.h"
 #include "routes/handlers.h"
 #include "routes/model_json.h"
+#include "routes/model_pages.h"
 #include "routes/multipart.h"
 #include "routes/responses.h"
 #include "sphere/viewpoint_sphere.h"
@@ -196,10 +197,15 @@ Response upload_model(const RouteCall& call, Services& services) {
   return response;
 }
 
-Response list_models(const RouteCall&, Services& services) {
+Response list_models(const RouteCall& call, Services& services) {
+  const ModelListing listing = model_listing(call.target);
+  std::vector<ModelRecord> page = services.store.list_models(listing);
+  const std::optional<std::string> next = next_page_link(listing, page);
   nlohmann::json models = nlohmann::json::array();
-  for (const ModelRecord& model : services.store.list_models()) models.push_back(model_json(model));
-  return json_response(200, models);
+  for (const ModelRecord& model : page) models.push_back(model_json(model));
+  Response response = json_response(200, models);
+  if (next) response.headers.emplace_back("Link", *next);
+  return response;
 }
 
 Response get_model(const RouteCall& call, Services& services) {

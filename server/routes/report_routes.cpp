@@ -36,7 +36,7 @@ Response dissimilarity_report(const RouteCall& call, Services& services) {
   const auto ids_it = call.target.query.find("ids");
   std::vector<std::string> ids;
   if (ids_it == call.target.query.end() || ids_it->second == "all") {
-    for (const ModelRecord& model : services.store.list_models()) ids.push_back(model.id);
+    for (const ModelRecord& model : services.store.list_models({})) ids.push_back(model.id);
   } else {
     ids = split_ids(ids_it->second);
   }

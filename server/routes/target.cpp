@@ -47,6 +47,25 @@ std::optional<std::string> percent_decode(const std::string& text, bool plus_is_
   return out;
 }
 
+std::string percent_encode(const std::string& text) {
+  static constexpr char digits[] = "0123456789ABCDEF";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool unreserved = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
+                            (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' || c == '~';
+    if (unreserved) {
+      out.push_back(c);
+    } else {
+      out.push_back('%');
+      out.push_back(digits[byte >> 4]);
+      out.push_back(digits[byte & 15]);
+    }
+  }
+  return out;
+}
+
 Target parse_target(const std::string& raw) {
   if (raw.empty() || raw[0] != '/') throw Error(ErrorCode::bad_request, "target must start with /");
   Target target;

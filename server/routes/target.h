@@ -21,6 +21,10 @@ Target parse_target(const std::string& target);
 /// Decodes %XX (and '+' as space when `plus_is_space`); nullopt on a bad escape or a NUL byte.
 std::optional<std::string> percent_decode(const std::string& text, bool plus_is_space);
 
+/// Encodes every byte but RFC 3986's unreserved ones (A-Z a-z 0-9 - . _ ~) as %XX: a value for a
+/// query parameter of a link the server writes.
+std::string percent_encode(const std::string& text);
+
 /// Integer query parameter in [min, max], `fallback` when absent; vp::Error(invalid_argument)
 /// otherwise.
 long query_integer(const Target& target, const std::string& name, long fallback, long min,

@@ -1,6 +1,8 @@
 #include "store/postgres_store.h"
 
+#include <algorithm>
 #include <cstring>
+#include <limits>
 
 #include "common/error.h"
 #include "store/database.h"
@@ -143,10 +145,20 @@ std::optional<ModelRecord> PostgresStore::find_model(const std::string& id) {
   return model;
 }
 
-std::vector<ModelRecord> PostgresStore::list_models() {
+std::vector<ModelRecord> PostgresStore::list_models(const ModelListing& listing) {
+  // Every parameter is always bound (PostgreSQL must type each one); the planner drops the
+  // conditions their values make true.
+  const std::string after_at = listing.after ? listing.after->created_at : "";
+  const std::string after_id = listing.after ? listing.after->id : "";
+  const auto limit = static_cast<std::int64_t>(
+      std::min<std::size_t>(listing.limit, std::numeric_limits<std::int64_t>::max()));
   std::vector<ModelRecord> models;
   pool_.transact([&](pqxx::work& w) {
-    for (const auto& row : w.exec(model_query("ORDER BY created_at, id"))) {
+    const auto rows = w.exec_params(
+        model_query("WHERE ($1 = '' OR (created_at, id) > ($1, $2)) "
+                    "AND strpos(lower(name), lower($3)) > 0 ORDER BY created_at, id LIMIT $4"),
+        after_at, after_id, listing.name, limit);
+    for (const auto& row : rows) {
       models.push_back(read_model(row));
     }
   });

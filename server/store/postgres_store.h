@@ -33,7 +33,7 @@ class PostgresStore final : public Store {
   bool shared() const override { return true; }
 
   std::optional<ModelRecord> find_model(const std::string& id) override;
-  std::vector<ModelRecord> list_models() override;
+  std::vector<ModelRecord> list_models(const ModelListing& listing) override;
   std::size_t model_count() override;
   bool delete_model(const std::string& id) override;
   std::optional<StoredDescriptor> descriptor(const std::string& id) override;

@@ -1,6 +1,7 @@
 #include "store/sqlite_store.h"
 
 #include <filesystem>
+#include <limits>
 
 #include "common/error.h"
 #include "store/database.h"
@@ -180,10 +181,20 @@ std::optional<ModelRecord> SqliteStore::find_model(const std::string& id) {
   return read_model(s);
 }
 
-std::vector<ModelRecord> SqliteStore::list_models() {
+std::vector<ModelRecord> SqliteStore::list_models(const ModelListing& listing) {
+  // Only the conditions asked for: SQLite plans a range on the index from a plain comparison, not
+  // from one inside an OR.
+  std::string sql = std::string("SELECT ") + kModelColumns + " FROM models WHERE 1";
+  if (listing.after) sql += " AND (created_at, id) > (?1, ?2)";
+  if (!listing.name.empty()) sql += " AND instr(lower(name), lower(?3)) > 0";
+  sql += " ORDER BY created_at, id LIMIT ?4";
   std::lock_guard lock(mutex_);
-  auto s =
-      db_.prepare(std::string("SELECT ") + kModelColumns + " FROM models ORDER BY created_at, id");
+  auto s = db_.prepare(sql);
+  if (listing.after) s.bind(1, listing.after->created_at).bind(2, listing.after->id);
+  if (!listing.name.empty()) s.bind(3, listing.name);
+  s.bind(4, listing.limit > static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max())
+                ? std::int64_t{-1}  // no limit
+                : static_cast<std::int64_t>(listing.limit));
   std::vector<ModelRecord> models;
   while (s.step()) models.push_back(read_model(s));
   return models;

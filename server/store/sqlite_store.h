@@ -27,7 +27,7 @@ class SqliteStore final : public Store {
 
   // Models.
   std::optional<ModelRecord> find_model(const std::string& id) override;
-  std::vector<ModelRecord> list_models() override;
+  std::vector<ModelRecord> list_models(const ModelListing& listing) override;
   std::size_t model_count() override;
   /// Deletes a model and all its rows; false if there was none. Works on a full disk: the space
   /// reserve is given back for it.

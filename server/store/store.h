@@ -5,6 +5,7 @@
 // implementation is thread-safe and writes a model with all its rows in one transaction.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -36,6 +37,19 @@ struct ModelRecord {
   int height = 0;
   ChannelTotals totals;
   std::string up_axis = "+Y";  ///< up in its pictures: "+X", "-X", "+Y", "-Y", "+Z" or "-Z"
+};
+
+/// Where a page of the models starts: after the model of (created_at, id), in listing order.
+struct ModelCursor {
+  std::string created_at;
+  std::string id;
+};
+
+/// Which models to list, oldest first (created_at, then id).
+struct ModelListing {
+  std::optional<ModelCursor> after;  ///< only those after it (none: from the oldest)
+  std::string name;                  ///< only names containing it, ASCII case ignored ("": all)
+  std::size_t limit = std::numeric_limits<std::size_t>::max();  ///< at most this many
 };
 
 struct StoredDescriptor {
@@ -98,7 +112,9 @@ class Store {
 
   // Models.
   virtual std::optional<ModelRecord> find_model(const std::string& id) = 0;
-  virtual std::vector<ModelRecord> list_models() = 0;
+  /// The models `listing` selects, oldest first; a page reads only its rows (an index on
+  /// (created_at, id)), however many models there are.
+  virtual std::vector<ModelRecord> list_models(const ModelListing& listing) = 0;
   virtual std::size_t model_count() = 0;
   /// Deletes a model and all its rows; false if there was none. Works on a full disk: the space
   /// reserve is given back for it.

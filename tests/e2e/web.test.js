@@ -176,6 +176,51 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
     assert.equal(await page.locator('#library-grid li').count(), 8);
   });
 
+  await t.test('library: a library larger than a page comes in pages, and a filter then asks the server', async () => {
+    // Pages of 3 instead of the page's 120 (its requests rewritten): the 8 models take three pages.
+    await page.route('**/api/models?limit=*', async (route) => {
+      const url = new URL(route.request().url());
+      if (route.request().method() === 'GET' && url.searchParams.get('limit') === '120') {
+        url.searchParams.set('limit', '3');
+        await route.continue({ url: url.toString() });
+      } else {
+        await route.continue();
+      }
+    });
+    const cards = () => page.evaluate(() => [...document.querySelectorAll('#library-grid li')].map((li) => li.dataset.modelId));
+    try {
+      await page.goto(`${base}/#/library`);
+      await page.reload();
+      await page.locator('#library-more:not([hidden])').waitFor();
+      assert.equal((await cards()).length, 3);
+      assert.equal(await page.locator('#library-count').innerText(), '3+ models');
+      for (const shown of [6, 8]) {
+        await page.click('#library-more');
+        await page.waitForFunction((n) => document.querySelectorAll('#library-grid li').length === n, shown);
+      }
+      assert.ok(await page.locator('#library-more').isHidden(), 'no more button after the last page');
+      assert.equal(await page.locator('#library-count').innerText(), '8 models');
+      const every = (await (await api('/api/models')).json()).map((m) => m.id);
+      assert.deepEqual(await cards(), every, 'the pages, one after another, are the library oldest first');
+
+      // With only the first page here, a filter finds the names on the server: both turned models
+      // were stored last.
+      await page.reload();
+      await page.locator('#library-more:not([hidden])').waitFor();
+      await page.fill('#library-filter', 'TURNED');
+      await page.waitForFunction(() => document.querySelectorAll('#library-grid li').length === 2);
+      const names = await page.evaluate(() => [...document.querySelectorAll('#library-grid li')].map((li) => li.dataset.name));
+      assert.deepEqual(names.sort(), ['bunny_turned', 'chair_turned']);
+      assert.equal(await page.locator('#library-count').innerText(), '2 of 3+ models');
+      await page.fill('#library-filter', 'no such model');
+      await page.locator('.empty:not([hidden])').waitFor();
+      assert.match(await page.locator('.empty').innerText(), /No model name contains/);
+      await page.fill('#library-filter', '');
+    } finally {
+      await page.unroute('**/api/models?limit=*');  // the later tests see pages of 120 again
+    }
+  });
+
   await t.test('thumbnails stand on the format’s up axis, or on ?up=, and a change of axis draws them again', async () => {
     // A chair stands when its legs are at the bottom of the picture: the OBJ is +Y up, the STL +Z.
     for (const name of ['chair', 'chair_z', 'chair_turned']) {

@@ -4,7 +4,7 @@ if(NOT TARGET vp_server)
   return()
 endif()
 add_library(vp_server_test_support STATIC server_fixture.cpp server_process.cpp database_file.cpp
-            yaml_subset.cpp)
+            model_pages_check.cpp yaml_subset.cpp)
 target_include_directories(vp_server_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_test_support
                       GTest::gtest PRIVATE vp_warnings)

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "model_pages_check.h"
 #include "postgres_cluster.h"
 #include "store/postgres_store.h"
 
@@ -52,6 +53,11 @@ TEST_F(PostgresStoreTest, MigratesOnceAndKeepsJobsAcrossOpenings) {
   EXPECT_EQ(upload->size(), 8u);
   EXPECT_FALSE(again.job_geometry(id));  // an empty geometry is stored as none
   EXPECT_EQ(again.active_job_for_hash("hash1")->id, id);
+}
+
+TEST_F(PostgresStoreTest, ModelsAreListedInPagesOldestFirst) {
+  PostgresStore store(url_);
+  expect_pages_cover_the_models(store, 23);
 }
 
 TEST_F(PostgresStoreTest, OneWorkerHoldsAJobUntilItsLeaseRunsOut) {

@@ -9,6 +9,7 @@
 #include "index/prepare_index.h"
 #include "mesh/load_mesh.h"
 #include "mesh/procedural.h"
+#include "model_pages_check.h"
 #include "render/png.h"
 #include "routes/router.h"
 #include "server_fixture.h"
@@ -606,6 +607,80 @@ TEST(Routes, ErrorPathsAnswerJsonErrors) {
   EXPECT_TRUE(has_header(wrong_method, "Allow"));
   EXPECT_EQ(server.request("POST", "/api/query", "").status, 400);
   EXPECT_EQ(server.request("POST", "/api/query", "\x7f garbage").status, 415);
+}
+
+// The value of a response's header, "" when absent.
+std::string header(const Response& response, const std::string& name) {
+  for (const auto& [key, value] : response.headers) {
+    if (key == name) return value;
+  }
+  return "";
+}
+
+std::vector<std::string> ids_in(const json& models) {
+  std::vector<std::string> ids;
+  for (const json& m : models) ids.push_back(m["id"]);
+  return ids;
+}
+
+// Pages from `first`, each through the Link of the one before, until a page has none.
+std::vector<std::string> follow_links(ServerFixture& server, std::string target, std::size_t page) {
+  std::vector<std::string> ids;
+  for (int pages = 0; pages < 100 && !target.empty(); ++pages) {
+    const Response response = server.request("GET", target);
+    EXPECT_EQ(response.status, 200) << target;
+    const json models = body(response);
+    EXPECT_LE(models.size(), page) << target;
+    for (const std::string& id : ids_in(models)) ids.push_back(id);
+    const std::string link = header(response, "Link");
+    target.clear();
+    if (link.empty()) break;
+    EXPECT_EQ(link.substr(link.find('>')), ">; rel=\"next\"");
+    target = link.substr(1, link.find('>') - 1);
+  }
+  return ids;
+}
+
+TEST(Routes, ModelsArePagedThroughTheLinkHeader) {
+  ServerFixture server;
+  const ModelAnalysis analysis = small_analysis(12);
+  const std::vector<std::string> names = {"Stuhl ü & co", "table",          "stuhl Ü & co 2",
+                                          "lamp",         "stuhl ü & co 3", "sofa",
+                                          "desk",         "shelf",          "bed"};
+  std::vector<NewModel> models;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string id = "00000000000000a" + std::to_string(i);
+    models.push_back(
+        {model_record(id, names[i], "hash" + std::to_string(i), 0, analysis), &analysis, {}});
+  }
+  server.store().insert_models(models, "key");
+
+  // Without limit: every model, no Link (the list as it always was).
+  const Response whole = server.request("GET", "/api/models");
+  EXPECT_EQ(header(whole, "Link"), "");
+  const std::vector<std::string> every = ids_in(body(whole));
+  ASSERT_EQ(every.size(), names.size());
+  for (const std::size_t page : {1u, 4u, 9u, 10u}) {
+    EXPECT_EQ(follow_links(server, "/api/models?limit=" + std::to_string(page), page), every)
+        << page;
+  }
+  // By name, the filter kept in every link (percent-encoded: a space, "&" and a two-byte
+  // character); ASCII letters in any case, other characters as they are.
+  std::vector<std::string> stuhl;
+  for (const json& m : body(whole)) {
+    if (m["name"].get<std::string>().find("ü & co") != std::string::npos) stuhl.push_back(m["id"]);
+  }
+  ASSERT_EQ(stuhl.size(), 2u);
+  EXPECT_EQ(follow_links(server, "/api/models?limit=1&name=%C3%BC%20%26%20CO", 1), stuhl);
+
+  for (const std::string& target : std::vector<std::string>{
+           "/api/models?limit=0", "/api/models?limit=10001", "/api/models?limit=x",
+           "/api/models?limit=2&after=nonsense", "/api/models?after=2026-01-01T00:00:00Z.XYZ",
+           "/api/models?after=.00000000000000a1", "/api/models?name=" + std::string(201, 'a')}) {
+    const Response refused = server.request("GET", target);
+    EXPECT_EQ(refused.status, 400) << target;
+    EXPECT_EQ(error_code(refused), "invalid_argument") << target;
+  }
 }
 
 TEST(Routes, ApiKeyGuardsWritesAndOptionallyReads) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "model_pages_check.h"
 #include "store/content_hash.h"
 #include "store/database.h"
 #include "store/migrations.h"
@@ -11,11 +12,8 @@
 namespace vp::server {
 namespace {
 
-// A comparer for 12-viewpoint descriptors (what the small analyses' signatures are made with).
-const Comparer& small_comparer() {
-  static const Comparer comparer(0, SimilaritySettings{});
-  return comparer;
-}
+using test::small_analysis;
+using test::small_comparer;
 
 // Every stored signature row, as the index loads them.
 std::vector<SignatureRow> signatures(Store& store) {
@@ -25,32 +23,6 @@ std::vector<SignatureRow> signatures(Store& store) {
     for (auto& row : rows) all.push_back(std::move(row));
   });
   return all;
-}
-
-ModelAnalysis small_analysis(std::size_t viewpoints) {
-  ModelAnalysis a;
-  a.mesh.format = "obj";
-  a.mesh.triangles = 12;
-  a.mesh.vertices = 8;
-  a.viewpoints = static_cast<int>(viewpoints);
-  a.descriptor.settings.viewpoints = viewpoints;
-  for (SphereKind kind : all_sphere_kinds) {
-    std::vector<float> values;
-    for (std::size_t v = 0; v < viewpoints; ++v) {
-      values.push_back(static_cast<float>(v % 5) + 0.1f * static_cast<float>(kind));
-    }
-    a.descriptor.set(kind, values);
-  }
-  a.signature = small_comparer().signature(a.descriptor);
-  a.features = small_comparer().features(a.signature);
-  a.best_views = {{3, {0, 0, 3}, 0.5, 0.25}, {7, {3, 0, 0}, 0.1, 0.05}};
-  a.thumbnail_png = {0x89, 'P', 'N', 'G'};
-  a.vertex_saliency = std::vector<double>(8, 0.5);
-  a.vertex_ao = std::vector<double>(8, 0.25);
-  a.vertex_pmi = std::vector<double>(8, 0.125);
-  a.guided_tour = {3, 1, 7};
-  a.exploratory_tour = {3, 4};
-  return a;
 }
 
 TEST(Migrations, ApplyOnceAndRecordTheVersion) {
@@ -259,6 +231,11 @@ TEST(ContentHash, KnownDigestAndIds) {
   EXPECT_FALSE(is_model_id("A9993E364706816A"));
   EXPECT_FALSE(is_model_id("../../etc/passwd"));
   EXPECT_FALSE(is_model_id(""));
+}
+
+TEST(Store, ModelsAreListedInPagesOldestFirst) {
+  SqliteStore store(":memory:");
+  test::expect_pages_cover_the_models(store, 23);
 }
 
 TEST(Store, CompleteJobWritesTheModelAndAllItsRows) {

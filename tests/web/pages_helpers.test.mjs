@@ -6,6 +6,7 @@ import { parse_hash, format_hash } from '../../client/web/js/hash_route.js';
 import { MEASURES, lower_is_better, measure_label } from '../../client/web/js/measures.js';
 import { project_viewpoints } from '../../client/web/js/sphere_plot.js';
 import { sphere_names, largest_differences, norm } from '../../client/web/js/comparison.js';
+import { next_link } from '../../client/web/js/api.js';
 
 test('the hash holds a path and parameters, and round-trips', () => {
   assert.deepEqual(parse_hash('#/model/abc?view=12'), { path: '/model/abc', params: { view: '12' } });
@@ -44,4 +45,14 @@ test('a comparison lists its spheres, known ones first, and finds where they dif
   assert.deepEqual(sphere_names({ spheres: { shape_index: {}, saliency: {}, vmi: {} } }), ['vmi', 'saliency', 'shape_index']);
   assert.deepEqual(largest_differences([0.1, -0.9, 0.5, 0.9], 2).map((d) => d.index), [1, 3]);
   assert.equal(norm([3, -4]), 5);
+});
+
+test('the next page is the Link header\'s rel="next" target, among other links or none', () => {
+  assert.equal(next_link('</api/models?limit=3&after=2026-01-01T00%3A00%3A00Z.00ab>; rel="next"'),
+    '/api/models?limit=3&after=2026-01-01T00%3A00%3A00Z.00ab');
+  assert.equal(next_link('</first>; rel="first", </n?x=1>; rel=next; title="more"'), '/n?x=1');
+  assert.equal(next_link('</p>; rel="prev"'), null);
+  assert.equal(next_link('</p>; rel="nextish"'), null);
+  assert.equal(next_link(''), null);
+  assert.equal(next_link(null), null);
 });

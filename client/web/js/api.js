@@ -47,6 +47,22 @@ export async function get_json(url) {
   return (await request('GET', url)).json();
 }
 
+/// The target of a Link header's rel="next" (RFC 8288: `<target>; rel="next"`, among others
+/// separated by commas), or null when there is none.
+export function next_link(header) {
+  for (const part of String(header || '').split(',')) {
+    const match = /^\s*<([^>]*)>\s*;(.*)$/.exec(part);
+    if (match && /(^|;)\s*rel\s*=\s*"?next"?\s*(;|$)/.test(match[2])) return match[1];
+  }
+  return null;
+}
+
+/// GET of one page of a paged listing: its JSON and the URL of the page after it (null: the last).
+export async function get_json_page(url) {
+  const response = await request('GET', url);
+  return { body: await response.json(), next: next_link(response.headers.get('Link')) };
+}
+
 export async function get_array_buffer(url) {
   return (await request('GET', url)).arrayBuffer();
 }

@@ -1,11 +1,14 @@
 // Library: the stored models as a grid of thumbnails, a name filter, the upload queue (files picked
 // here or dropped anywhere on the page), delete.
-import { get_json, delete_resource, model_url } from '../api.js';
+import { get_json, get_json_page, delete_resource, model_url } from '../api.js';
 import { el, set_page, show_error, show_message, format_date, format_count, breakable } from '../ui.js';
 import { upload_queue, summarize, MESH_EXTENSIONS, ACTIVE_STATES } from '../upload_queue.js';
 import { UP_AXES } from '../up_axis.js';
 
-/// The list of models from GET /api/models.
+/// Models a page of the library loads at a time (a library of a million models is never read whole).
+export const LIBRARY_PAGE = 120;
+
+/// Every model from GET /api/models (the pickers of the reports and search pages).
 export async function fetch_models() {
   const doc = await get_json('/api/models');
   return Array.isArray(doc) ? doc : doc.models || [];
@@ -139,32 +142,90 @@ export function show_library() {
       el('span', { class: 'hint' }, ' (STL is +Z up, the other formats +Y, unless you choose)')));
   const queue = queue_panel();
 
-  let models = [];
-  const render = () => {
-    const needle = filter.value.trim().toLowerCase();
-    const shown = models.filter((m) => !needle || String(m.name).toLowerCase().includes(needle));
-    grid.replaceChildren(...shown.map((m) => model_card(m, refresh)));
-    count.textContent = needle ? `${shown.length} of ${models.length} models` : `${models.length} model${models.length === 1 ? '' : 's'}`;
-    empty.hidden = models.length > 0;
-    empty.textContent = 'No models yet: upload a mesh to start.';
-    if (models.length > 0 && shown.length === 0) {
-      empty.hidden = false;
-      empty.textContent = `No model name contains “${filter.value.trim()}”.`;
-    }
-  };
+  // The library in pages, oldest first: `loaded` are the pages read so far, `next` the link to the
+  // one after them (null once every model is here). While some are not, a filter asks the server
+  // for the names (`found`); once all are, it filters what is here at once.
+  const more = el('button', { type: 'button', class: 'button library-more', id: 'library-more', hidden: true }, 'Show more');
+  let loaded = [];
+  let next = null;
+  let found = null;  // { needle, models, next }
+  const asked = { list: 0, found: 0 };  // the latest request of each kind; older answers are dropped
+  let timer = null;
   let disposed = false;
-  async function refresh() {
+  const needle_of = () => filter.value.trim().toLowerCase();
+  const named = (needle) => loaded.filter((m) => String(m.name).toLowerCase().includes(needle));
+  const page_url = (needle, limit = LIBRARY_PAGE) => `/api/models?limit=${limit}${needle ? `&name=${encodeURIComponent(needle)}` : ''}`;
+
+  async function load(kind, url, apply) {
+    const mine = ++asked[kind];
     try {
-      const fresh = await fetch_models();
-      if (disposed) return;
-      models = fresh;
+      const page = await get_json_page(url);
+      if (disposed || mine !== asked[kind]) return;
+      apply(page);
       render();
     } catch (err) {
       if (!disposed) show_error(err, 'Cannot list the models');
     }
   }
+  const search = (needle) => {
+    clearTimeout(timer);
+    timer = setTimeout(() => load('found', page_url(needle), (page) => { found = { needle, models: page.body, next: page.next }; }), 250);
+  };
 
-  filter.addEventListener('input', render);
+  const render = () => {
+    const needle = needle_of();
+    let shown = loaded;
+    let more_url = next;
+    if (needle && next === null) {
+      shown = named(needle);
+      more_url = null;
+    } else if (needle && found && found.needle === needle) {
+      shown = found.models;
+      more_url = found.next;
+    } else if (needle) {
+      shown = named(needle);  // until the server's answer
+      more_url = null;
+    }
+    grid.replaceChildren(...shown.map((m) => model_card(m, refresh)));
+    more.hidden = !more_url;
+    more.dataset.url = more_url || '';
+    const total = `${loaded.length}${next ? '+' : ''}`;
+    count.textContent = needle ? `${shown.length}${more_url ? '+' : ''} of ${total} models` : `${total} model${total === '1' ? '' : 's'}`;
+    empty.hidden = loaded.length > 0;
+    empty.textContent = 'No models yet: upload a mesh to start.';
+    const answered = next === null || (found && found.needle === needle);
+    if (needle && loaded.length > 0 && shown.length === 0 && answered) {
+      empty.hidden = false;
+      empty.textContent = `No model name contains “${filter.value.trim()}”.`;
+    }
+  };
+  // After an upload or a delete: the models shown so far read again (at least a page).
+  function refresh() {
+    found = null;
+    const limit = Math.min(10000, Math.max(LIBRARY_PAGE, loaded.length));
+    return load('list', page_url('', limit), (page) => { loaded = page.body; next = page.next; });
+  }
+
+  more.addEventListener('click', () => {
+    const needle = needle_of();
+    const url = more.dataset.url;
+    if (!url) return;
+    more.disabled = true;
+    const of_found = Boolean(needle && found && found.needle === needle);
+    load(of_found ? 'found' : 'list', url, (page) => {
+      if (of_found) {
+        found = { needle, models: [...found.models, ...page.body], next: page.next };
+      } else {
+        loaded = [...loaded, ...page.body];
+        next = page.next;
+      }
+    }).finally(() => { more.disabled = false; });
+  });
+  filter.addEventListener('input', () => {
+    const needle = needle_of();
+    if (needle && next !== null && !(found && found.needle === needle)) search(needle);
+    render();
+  });
   picker.addEventListener('change', () => {
     const files = [...picker.files];
     picker.value = '';
@@ -179,7 +240,7 @@ export function show_library() {
     el('section', { class: 'upload-section', 'aria-label': 'Upload' }, drop, queue.root),
     el('section', { 'aria-label': 'Models' },
       el('div', { class: 'toolbar' }, filter, count),
-      empty, grid));
+      empty, grid, more));
   const unsubscribe = upload_queue.subscribe(queue.draw);
   const unsubscribe_stored = upload_queue.on_stored(() => refresh());
   up_select.value = upload_queue.default_up || '';
@@ -187,6 +248,7 @@ export function show_library() {
   refresh();
   return () => {
     disposed = true;
+    clearTimeout(timer);
     unsubscribe();
     unsubscribe_stored();
   };
