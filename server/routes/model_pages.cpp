@@ -12,14 +12,20 @@ constexpr long kMaxPage = 10000;
 constexpr std::size_t kMaxNameBytes = 200;
 constexpr std::size_t kMaxCursorPart = 64;
 
-bool is_hex(char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); }
+bool is_hex(char c) {
+  return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+}
 
 // Printable ASCII without '.', the separator (store timestamps are ISO 8601 text).
-bool is_timestamp_char(char c) { return c > ' ' && c < 127 && c != '.'; }
+bool is_timestamp_char(char c) {
+  return c > ' ' && c < 127 && c != '.';
+}
 
 }  // namespace
 
-std::string model_cursor(const ModelRecord& last) { return last.created_at + "." + last.id; }
+std::string model_cursor(const ModelRecord& last) {
+  return last.created_at + "." + last.id;
+}
 
 std::optional<ModelCursor> parse_model_cursor(const std::string& text) {
   const auto dot = text.rfind('.');

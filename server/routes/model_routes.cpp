@@ -201,9 +201,16 @@ Response list_models(const RouteCall& call, Services& services) {
   const ModelListing listing = model_listing(call.target);
   std::vector<ModelRecord> page = services.store.list_models(listing);
   const std::optional<std::string> next = next_page_link(listing, page);
-  nlohmann::json models = nlohmann::json::array();
-  for (const ModelRecord& model : page) models.push_back(model_json(model));
-  Response response = json_response(200, models);
+  // The array written one model at a time: a JSON value per model of the whole list (no limit)
+  // held ~24 KiB each, 2.4 GiB at 100 000 models; the text is ~0.8 KiB each.
+  Response response;
+  response.status = 200;
+  response.body = "[";
+  for (std::size_t i = 0; i < page.size(); ++i) {
+    if (i > 0) response.body += ',';
+    response.body += json_text(model_json(page[i]));
+  }
+  response.body += ']';
   if (next) response.headers.emplace_back("Link", *next);
   return response;
 }

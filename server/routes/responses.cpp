@@ -2,11 +2,14 @@
 
 namespace vp::server {
 
+std::string json_text(const nlohmann::json& value) {
+  return value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 Response json_response(int status, const nlohmann::json& body) {
   Response response;
   response.status = status;
-  // Replace invalid UTF-8 (e.g. from a stored name) rather than throw while answering.
-  response.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  response.body = json_text(body);
   return response;
 }
 

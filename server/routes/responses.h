@@ -9,6 +9,8 @@
 
 namespace vp::server {
 
+/// The text of `value`, invalid UTF-8 (e.g. from a stored name) replaced rather than thrown.
+std::string json_text(const nlohmann::json& value);
 Response json_response(int status, const nlohmann::json& body);
 /// 400 invalid_argument, bad_input, bad_request; 401 unauthorized; 404 not_found; 405
 /// method_not_allowed; 409 conflict; 413 too_large; 415 unsupported_format; 431

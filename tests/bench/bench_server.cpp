@@ -198,7 +198,7 @@ void bench_scale(const Options& options) {
   std::vector<std::vector<std::string>> answers;
   std::vector<double> latencies;
   for (std::size_t q = 0; q < ids.size() + 3; ++q) {
-    const std::string& id = ids[q < 3 ? q : q - 3];
+    const std::string& id = ids[q < 3 ? q % ids.size() : q - 3];  // fewer than 3 queries: repeat
     const double t = bench::now_seconds();
     const auto reply = server.get("/api/models/" + id + "/similar?k=10");
     const double seconds = bench::now_seconds() - t;

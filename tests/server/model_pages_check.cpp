@@ -83,10 +83,10 @@ void expect_pages_cover_the_models(Store& store, std::size_t count) {
   const ModelAnalysis analysis = small_analysis(12);
   std::vector<NewModel> models;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::string name = i % 3 == 0 ? "Chair " + std::to_string(i) : "model-" + std::to_string(i);
-    models.push_back({model_record(model_id(i), name, "hash" + std::to_string(i), 0, analysis),
-                      &analysis,
-                      {}});
+    const std::string name =
+        i % 3 == 0 ? "Chair " + std::to_string(i) : "model-" + std::to_string(i);
+    models.push_back(
+        {model_record(model_id(i), name, "hash" + std::to_string(i), 0, analysis), &analysis, {}});
   }
   store.insert_models(models, "key");
 
@@ -99,7 +99,8 @@ void expect_pages_cover_the_models(Store& store, std::size_t count) {
   const std::vector<std::string> every = ids_of(all);
 
   // Pages of any size, one after another, are the listing.
-  for (const std::size_t size : {std::size_t{1}, std::size_t{2}, std::size_t{7}, count, count + 3}) {
+  for (const std::size_t size :
+       {std::size_t{1}, std::size_t{2}, std::size_t{7}, count, count + 3}) {
     ModelListing listing;
     listing.limit = size;
     EXPECT_EQ(paged(store, listing), every) << "pages of " << size;

@@ -660,6 +660,9 @@ TEST(Routes, ModelsArePagedThroughTheLinkHeader) {
   EXPECT_EQ(header(whole, "Link"), "");
   const std::vector<std::string> every = ids_in(body(whole));
   ASSERT_EQ(every.size(), names.size());
+  for (const json& m : body(whole)) {  // written model by model: each as GET of the one model
+    EXPECT_EQ(m, body(server.request("GET", "/api/models/" + m["id"].get<std::string>())));
+  }
   for (const std::size_t page : {1u, 4u, 9u, 10u}) {
     EXPECT_EQ(follow_links(server, "/api/models?limit=" + std::to_string(page), page), every)
         << page;
