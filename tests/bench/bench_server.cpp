@@ -192,8 +192,10 @@ void bench_scale(const Options& options) {
 
   // Queries: stored models spread over the collection, one at a time; three first to warm up.
   std::vector<std::string> ids;
+  std::vector<std::size_t> models;
   for (std::size_t q = 0; q < options.queries; ++q) {
-    ids.push_back(collection.id((q * (n / options.queries) + q % 7) % n));
+    models.push_back((q * (n / options.queries) + q % 7) % n);
+    ids.push_back(collection.id(models.back()));
   }
   std::vector<std::vector<std::string>> answers;
   std::vector<double> latencies;
@@ -214,6 +216,20 @@ void bench_scale(const Options& options) {
       found.push_back(match.at("id"));
     }
     answers.push_back(std::move(found));
+  }
+  // The mission's first test at this scale: a query whose model has a rotated copy in the store
+  // finds it first after itself (and at least among its 10).
+  std::size_t twins = 0, twin_first = 0, twin_in_10 = 0;
+  for (std::size_t q = 0; q < answers.size(); ++q) {
+    const auto twin = collection.rotated_twin(models[q]);
+    if (!twin || *twin >= n) continue;
+    ++twins;
+    const std::string twin_id = collection.id(*twin);
+    // The query itself (D = 0) comes first; the first other answer should be the copy.
+    const auto other = std::find_if(answers[q].begin(), answers[q].end(),
+                                    [&](const std::string& id) { return id != ids[q]; });
+    twin_first += other != answers[q].end() && *other == twin_id;
+    twin_in_10 += std::count(answers[q].begin(), answers[q].end(), twin_id);
   }
   const double rss = process_memory_mib(server.pid(), "VmRSS");
   const double peak = process_memory_mib(server.pid(), "VmHWM");
@@ -247,12 +263,13 @@ void bench_scale(const Options& options) {
         "scale    models=%zu: similar?k=10 over HTTP p50 %.1f ms, p99 %.1f ms (%zu queries); "
         "recall@10 %.3f (%zu queries, exact answers %.1f s and %zu registrations each); start-up "
         "%.1f s (then the background check %s %.1f s); server RSS %.0f MiB (peak %.0f MiB); store "
-        "%.1f GiB\n",
+        "%.1f GiB; rotated copy found first after the query %zu of %zu, among the 10 %zu\n",
         n, p50, p99, latencies.size(), recall, recall_queries,
         truth_seconds / static_cast<double>(std::max<std::size_t>(recall_queries, 1)),
         registered / std::max<std::size_t>(recall_queries, 1), startup,
         options.during_check ? "running through the queries, not waited for:" : "waited for",
-        check_seconds, rss, peak, static_cast<double>(stored_bytes) / (1 << 30));
+        check_seconds, rss, peak, static_cast<double>(stored_bytes) / (1 << 30), twin_first, twins,
+        twin_in_10);
   }
   if (temporary) std::filesystem::remove_all(dir);
   if (options.json) {

@@ -89,7 +89,19 @@ Matrix3 random_rotation(std::uint64_t stream) {
   return rotation_from_quaternion(normal(random), normal(random), normal(random), normal(random));
 }
 
+/// Whether the class's `member` copies the member before it.
+bool is_copy(const SyntheticSettings& s, std::size_t member) {
+  return s.copy_every > 0 && member % s.copy_every == s.copy_every - 1;
+}
+
 }  // namespace
+
+std::optional<std::size_t> SyntheticCollection::rotated_twin(std::size_t i) const {
+  const std::size_t member = i % settings_.class_size;
+  if (is_copy(settings_, member)) return i - 1;
+  if (member + 1 < settings_.class_size && is_copy(settings_, member + 1)) return i + 1;
+  return std::nullopt;
+}
 
 SyntheticCollection::SyntheticCollection(SyntheticSettings settings)
     : settings_(settings), sphere_(make_viewpoint_sphere(settings.level)) {}
@@ -99,7 +111,7 @@ Descriptor SyntheticCollection::descriptor(std::size_t i,
   const SyntheticSettings& s = settings_;
   const std::size_t cls = i / s.class_size, member = i % s.class_size;
   // A copy shares the deformation of the member before it; its pose and noise are its own.
-  const bool copy = s.copy_every > 0 && member % s.copy_every == s.copy_every - 1;
+  const bool copy = is_copy(s, member);
   const std::size_t shape = copy ? i - 1 : i;
   const Matrix3 pose = random_rotation(mix(s.seed, 1, i));
   std::mt19937_64 noise_random(mix(s.seed, 2, i));

@@ -9,6 +9,7 @@
 // within a class against between classes matches a real labelled set (bench_server --calibrate).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -44,6 +45,9 @@ class SyntheticCollection {
   Descriptor descriptor(std::size_t i, std::span<const SphereKind> compared) const;
   /// Its class, "class-<n>".
   std::string label(std::size_t i) const;
+  /// The model that is model `i` in another pose (a rotated copy, or the model it copies), if
+  /// any; it may lie beyond a collection cut short.
+  std::optional<std::size_t> rotated_twin(std::size_t i) const;
   /// A model id as the server makes them: 16 hex digits.
   std::string id(std::size_t i) const;
 
