@@ -29,6 +29,22 @@ async function shoot(page, name, full_page = false) {
   await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: full_page });
 }
 
+/// Rewrites the page's listings of `limit` models into listings of `small` (a library of a few
+/// models then spans several); returns what undoes it.
+async function shrink_listings(page, limit, small) {
+  const pattern = '**/api/models?limit=*';
+  await page.route(pattern, async (route) => {
+    const url = new URL(route.request().url());
+    if (route.request().method() === 'GET' && url.searchParams.get('limit') === String(limit)) {
+      url.searchParams.set('limit', String(small));
+      await route.continue({ url: url.toString() });
+    } else {
+      await route.continue();
+    }
+  });
+  return () => page.unroute(pattern);
+}
+
 test('the web client drives the server end to end', { timeout: 900000 }, async (t) => {
   fs.mkdirSync(ARTIFACTS, { recursive: true });
   const meshes = make_meshes(SOURCE, MODULES);
@@ -178,15 +194,7 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
 
   await t.test('library: a library larger than a page comes in pages, and a filter then asks the server', async () => {
     // Pages of 3 instead of the page's 120 (its requests rewritten): the 8 models take three pages.
-    await page.route('**/api/models?limit=*', async (route) => {
-      const url = new URL(route.request().url());
-      if (route.request().method() === 'GET' && url.searchParams.get('limit') === '120') {
-        url.searchParams.set('limit', '3');
-        await route.continue({ url: url.toString() });
-      } else {
-        await route.continue();
-      }
-    });
+    const restore = await shrink_listings(page, 120, 3);
     const cards = () => page.evaluate(() => [...document.querySelectorAll('#library-grid li')].map((li) => li.dataset.modelId));
     try {
       await page.goto(`${base}/#/library`);
@@ -217,7 +225,66 @@ test('the web client drives the server end to end', { timeout: 900000 }, async (
       assert.match(await page.locator('.empty').innerText(), /No model name contains/);
       await page.fill('#library-filter', '');
     } finally {
-      await page.unroute('**/api/models?limit=*');  // the later tests see pages of 120 again
+      await restore();  // the later tests see pages of 120 again
+    }
+  });
+
+  await t.test('pickers: beyond a page of models, search and reports list one page and find the rest by name', async () => {
+    // Pickers of 3 instead of 500 (their requests rewritten): the 8 models do not fit.
+    const restore = await shrink_listings(page, 500, 3);
+    const options = () => page.evaluate(() => [...document.querySelectorAll('#search-stored option')].map((o) => o.textContent).filter((t) => !t.startsWith('Choose')));
+    const boxes = () => page.evaluate(() => [...document.querySelectorAll('#report-models input[type=checkbox]')].map((b) => [b.parentElement.textContent.trim(), b.checked]));
+    try {
+      const every = (await (await api('/api/models')).json());
+      const turned = every.filter((m) => m.name.endsWith('_turned'));
+      assert.equal(turned.length, 2);
+      assert.ok(!every.slice(0, 3).some((m) => m.name.endsWith('_turned')), 'the turned models are not on the first page');
+
+      // Search: the first page, a filter that asks the server, a choice from it that searches.
+      await page.goto(`${base}/#/search`);
+      await page.reload();
+      await page.locator('#search-stored-filter').waitFor();
+      assert.deepEqual(await options(), every.slice(0, 3).map((m) => m.name));
+      await page.fill('#search-stored-filter', 'TURNED');
+      await page.waitForFunction(() => [...document.querySelectorAll('#search-stored option')].filter((o) => o.value).length === 2);
+      assert.deepEqual((await options()).sort(), ['bunny_turned', 'chair_turned']);
+      await shoot(page, '07-search-picker-filter');
+      const bunny_turned = turned.find((m) => m.name === 'bunny_turned');
+      await page.selectOption('#search-stored', bunny_turned.id);
+      await page.locator(`#search-results tbody tr[data-model-id="${bunny_turned.id}"]`).first().waitFor({ timeout: 60000 });
+      // A link to a model beyond the first page: it is the choice, and its search runs.
+      await page.goto(`${base}/#/search/${encodeURIComponent(bunny_turned.id)}?k=3`);
+      await page.reload();
+      await page.locator('#search-results[data-k="3"]').waitFor({ timeout: 60000 });
+      assert.equal(await page.inputValue('#search-stored'), bunny_turned.id);
+      assert.equal(await page.locator('#search-error').count(), 0);
+
+      // Reports: nothing ticked beyond a page; what is ticked stays while the filter looks elsewhere.
+      await page.goto(`${base}/#/reports`);
+      await page.locator('#report-filter').waitFor();
+      await page.locator('#report-models input[type=checkbox]').first().waitFor();
+      assert.deepEqual(await boxes(), every.slice(0, 3).map((m) => [m.name, false]));
+      await page.locator('#report-models input[type=checkbox]').first().check();
+      await page.fill('#report-filter', 'turned');
+      await page.locator('#report-models label', { hasText: 'chair_turned' }).waitFor();
+      assert.deepEqual(await boxes(), [[every[0].name, true], ...turned.map((m) => [m.name, false])]);
+      await shoot(page, '10-report-picker-filter');
+      await page.click('#report-all');
+      await page.click('#report-make');
+      await page.locator('#heatmap').waitFor({ timeout: 120000 });
+      assert.equal(await page.locator('#heatmap rect.heatmap-cell').count(), 9);
+      // A filter that lists nothing keeps the ticked models; with none ticked it says so.
+      await page.fill('#report-filter', 'no such model');
+      await page.waitForFunction(() => document.querySelectorAll('#report-models input[type=checkbox]').length === 3 &&
+        document.querySelectorAll('#report-models input[type=checkbox]:not(:checked)').length === 0);
+      assert.deepEqual(await boxes(), [every[0], ...turned].map((m) => [m.name, true]));
+      await page.click('#report-none');
+      await page.fill('#report-filter', 'no such model!');
+      await page.locator('#report-models .empty', { hasText: 'no such model!' }).waitFor();
+      assert.match(await page.locator('#report-models .empty').innerText(), /No model name contains “no such model!”/);
+      assert.equal(await page.locator('#report-models input[type=checkbox]').count(), 0);
+    } finally {
+      await restore();  // the later tests see pickers of 500 again
     }
   });
 

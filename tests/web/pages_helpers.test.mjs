@@ -7,6 +7,7 @@ import { MEASURES, lower_is_better, measure_label } from '../../client/web/js/me
 import { project_viewpoints } from '../../client/web/js/sphere_plot.js';
 import { sphere_names, largest_differences, norm } from '../../client/web/js/comparison.js';
 import { next_link } from '../../client/web/js/api.js';
+import { choices_url, PICKER_PAGE } from '../../client/web/js/model_choices.js';
 
 test('the hash holds a path and parameters, and round-trips', () => {
   assert.deepEqual(parse_hash('#/model/abc?view=12'), { path: '/model/abc', params: { view: '12' } });
@@ -55,4 +56,11 @@ test('the next page is the Link header\'s rel="next" target, among other links o
   assert.equal(next_link('</p>; rel="nextish"'), null);
   assert.equal(next_link(''), null);
   assert.equal(next_link(null), null);
+});
+
+test('a picker asks for one page of models, by name when there is a filter (percent-encoded)', () => {
+  assert.equal(choices_url(), `/api/models?limit=${PICKER_PAGE}`);
+  assert.equal(choices_url(''), `/api/models?limit=${PICKER_PAGE}`);
+  assert.equal(choices_url('ü & co', 3), '/api/models?limit=3&name=%C3%BC%20%26%20co');
+  assert.ok(PICKER_PAGE >= 1 && PICKER_PAGE <= 10000, 'within the server\'s limits of a page');
 });

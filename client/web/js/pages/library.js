@@ -1,18 +1,12 @@
 // Library: the stored models as a grid of thumbnails, a name filter, the upload queue (files picked
 // here or dropped anywhere on the page), delete.
-import { get_json, get_json_page, delete_resource, model_url } from '../api.js';
+import { get_json_page, delete_resource, model_url } from '../api.js';
 import { el, set_page, show_error, show_message, format_date, format_count, breakable } from '../ui.js';
 import { upload_queue, summarize, MESH_EXTENSIONS, ACTIVE_STATES } from '../upload_queue.js';
 import { UP_AXES } from '../up_axis.js';
 
 /// Models a page of the library loads at a time (a library of a million models is never read whole).
 export const LIBRARY_PAGE = 120;
-
-/// Every model from GET /api/models (the pickers of the reports and search pages).
-export async function fetch_models() {
-  const doc = await get_json('/api/models');
-  return Array.isArray(doc) ? doc : doc.models || [];
-}
 
 /// The thumbnail URL of a model; the up axis in it makes a change of axis a new picture at once.
 export const thumbnail_url = (model) => `${model_url(model.id, 'thumbnail.png')}${model.up ? `?up=${encodeURIComponent(model.up)}` : ''}`;

@@ -5,7 +5,7 @@
 import { get_json } from '../api.js';
 import { el, set_page, show_error, show_message } from '../ui.js';
 import { heat_map, svg_blob, png_blob, html_blob, save_blob } from '../heatmap.js';
-import { fetch_models } from './library.js';
+import { model_choices, choice_filter } from '../model_choices.js';
 import { upload_queue } from '../upload_queue.js';
 import { MEASURES, report_url, report_matrices } from '../report_data.js';
 import { clustered_order, reorder } from '../clustering.js';
@@ -24,6 +24,8 @@ export function show_reports() {
   const downloads = el('p', { class: 'downloads', id: 'report-downloads' });
   const output = el('div', { id: 'report-output' });
   const measure_info = el('span', { class: 'measure-info' });
+  let refill = () => {};
+  const filter = choice_filter('report-filter', () => refill());
   let report = null;
   let report_ids = [];
 
@@ -107,24 +109,36 @@ export function show_reports() {
 
   set_page('Reports',
     el('div', { class: 'report-controls' },
-      list,
+      list, filter.root,
       el('div', { class: 'button-row' }, all_button, none_button),
       el('div', { class: 'button-row' }, el('label', { for: 'report-measure' }, 'Measure'), measure_select, measure_info,
         el('label', { for: 'report-order' }, 'Order'), order_select, make_button)),
     downloads, output);
 
   let disposed = false;
-  /// The choice of models; new ones (stored while the page is open) join it ticked.
+  let asked = 0;  // the latest listing asked for; older answers are dropped
+  const seen = new Map();  // id -> model, of every model listed here
+  /// The choice of models: the first page of those whose names contain the filter's text, after
+  /// the ticked ones it no longer lists. While the library fits in the page, every model starts
+  /// ticked, and new ones (stored while the page is open) join it ticked; beyond, none does.
   const fill_models = async () => {
-    const models = await fetch_models();
-    if (disposed) return;
+    const mine = ++asked;
+    const { models, more } = await model_choices(filter.needle());
+    if (disposed || mine !== asked) return;
     const known = new Map([...list.querySelectorAll('input[type=checkbox]')].map((box) => [box.value, box.checked]));
+    for (const m of models) seen.set(m.id, m);
+    const listed = new Set(models.map((m) => m.id));
+    const kept = [...known].filter(([id, checked]) => checked && !listed.has(id)).map(([id]) => seen.get(id));
+    const whole = !more && !filter.needle();
     list.replaceChildren(el('legend', {}, 'Models'),
-      models.length === 0 ? el('p', { class: 'empty' }, 'No models stored yet.') : '',
-      ...models.map((m) => el('label', { class: 'inline' },
-        el('input', { type: 'checkbox', value: m.id, checked: known.has(m.id) ? known.get(m.id) : true }), ` ${m.name}`)));
+      models.length === 0 && kept.length === 0
+        ? el('p', { class: 'empty' }, filter.needle() ? `No model name contains “${filter.needle()}”.` : 'No models stored yet.') : '',
+      ...[...kept, ...models].map((m) => el('label', { class: 'inline' },
+        el('input', { type: 'checkbox', value: m.id, checked: known.has(m.id) ? known.get(m.id) : whole }), ` ${m.name}`)));
+    filter.show(more);
   };
-  fill_models().catch((err) => show_error(err, 'Cannot list the models'));
+  refill = () => { fill_models().catch((err) => show_error(err, 'Cannot list the models')); };
+  refill();
   const unsubscribe = upload_queue.on_stored(() => { fill_models().catch(() => {}); });
   return () => {
     disposed = true;

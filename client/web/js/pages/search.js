@@ -3,7 +3,8 @@
 // reads the same after a reload or from a link.
 import { get_json, post_with_progress, model_url } from '../api.js';
 import { el, set_page, progress_bar, format_number, describe_error } from '../ui.js';
-import { fetch_models, thumbnail_url } from './library.js';
+import { thumbnail_url } from './library.js';
+import { model_choices, choice_filter } from '../model_choices.js';
 import { check_file, extension_of, MESH_EXTENSIONS, upload_queue, plain_reason } from '../upload_queue.js';
 import { info_button } from '../popover.js';
 import { format_hash } from '../hash_route.js';
@@ -53,6 +54,7 @@ export function show_search(stored_id, params = {}) {
   const file_input = el('input', { type: 'file', id: 'search-file', accept: MESH_EXTENSIONS.map((e) => '.' + e).join(',') });
   const progress_box = el('div', { class: 'search-progress' });
   const output = el('div', { id: 'search-output', 'aria-live': 'polite' });
+  const filter = choice_filter('search-stored-filter', () => refill());
   const k = () => parse_k(k_input.value);
   let last_file = null;
   let search_number = 0;
@@ -143,34 +145,46 @@ export function show_search(stored_id, params = {}) {
     el('div', { class: 'search-forms' },
       el('section', { class: 'panel', 'aria-labelledby': 'search-stored-title' },
         el('h2', { id: 'search-stored-title' }, 'By a stored model'),
-        el('label', { for: 'search-stored' }, 'Query model'), stored_select, stored_button),
+        el('label', { for: 'search-stored' }, 'Query model'), stored_select, stored_button, filter.root),
       el('section', { class: 'panel', 'aria-labelledby': 'search-upload-title' },
         el('h2', { id: 'search-upload-title' }, 'By a mesh file'),
         el('label', { for: 'search-file' }, 'Query mesh (not stored)'), file_input, progress_box)),
     output);
 
   let disposed = false;
+  let chosen_model = null;  // the stored query shown, kept as a choice whatever the filter lists
+  let asked = 0;  // the latest listing asked for; older answers are dropped
+  /// The choice: the first page of the models whose names contain the filter's text, and the
+  /// chosen model whether or not it is among them.
   const fill_models = async () => {
-    const models = await fetch_models();
-    if (disposed) return;
+    const mine = ++asked;
+    const { models, more } = await model_choices(filter.needle());
+    if (disposed || mine !== asked) return;
     const chosen = stored_select.value || stored_id || '';
+    const listed = chosen_model && chosen_model.id === chosen && !models.some((m) => m.id === chosen)
+      ? [chosen_model, ...models] : models;
     stored_select.replaceChildren(el('option', { value: '' }, 'Choose a stored model…'),
-      ...models.map((m) => el('option', { value: m.id }, m.name)));
-    stored_select.value = models.some((m) => m.id === chosen) ? chosen : '';
-    return models;
+      ...listed.map((m) => el('option', { value: m.id }, m.name)));
+    stored_select.value = listed.some((m) => m.id === chosen) ? chosen : '';
+    filter.show(more);
   };
+  const refill = () => { fill_models().catch((err) => show_failure('Cannot list the models', err)); };
   // New models (uploads finishing anywhere) join the choice without a reload.
   const unsubscribe = upload_queue.on_stored(() => { fill_models().catch(() => {}); });
   (async () => {
     try {
-      const models = await fill_models();
       if (stored_id) {
-        if (!models.some((m) => m.id === stored_id)) {
+        try {
+          chosen_model = await get_json(model_url(stored_id));
+        } catch (err) {
+          if (err.status !== 404) throw err;
           output.replaceChildren(el('p', { class: 'search-error', role: 'alert', id: 'search-error' }, `There is no stored model ${stored_id}.`));
+          await fill_models();
           return;
         }
-        run_stored(stored_id);
       }
+      await fill_models();
+      if (stored_id) run_stored(stored_id);
     } catch (err) {
       show_failure('Cannot list the models', err);
     }
