@@ -36,7 +36,7 @@ struct QueryDescriptor {
 
 /// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
 struct SearchBudget {
-  std::size_t candidates = 32;  ///< most models registered on all bands (at least k)
+  std::size_t candidates = 64;  ///< most models registered on all bands (at least k)
   std::size_t bounds = 1024;    ///< most models given the low-band bound (at least candidates)
 };
 
