@@ -58,6 +58,7 @@ export function show_search(stored_id, params = {}) {
   const k = () => parse_k(k_input.value);
   let last_file = null;
   let search_number = 0;
+  let chosen_model = null;  // the stored query shown, kept as a choice whatever the filter lists
 
   /// Shows one error in the results area (and nowhere else).
   const show_failure = (prefix, err) => {
@@ -121,6 +122,8 @@ export function show_search(stored_id, params = {}) {
 
   const go_stored = () => {
     if (!stored_select.value) return;
+    // The choice stays listed whatever the filter shows next.
+    chosen_model = { id: stored_select.value, name: stored_select.selectedOptions[0].textContent };
     const target = format_hash(`/search/${encodeURIComponent(stored_select.value)}`, { k: k() });
     if (location.hash === target) run_stored(stored_select.value);
     else location.hash = target;
@@ -152,7 +155,6 @@ export function show_search(stored_id, params = {}) {
     output);
 
   let disposed = false;
-  let chosen_model = null;  // the stored query shown, kept as a choice whatever the filter lists
   let asked = 0;  // the latest listing asked for; older answers are dropped
   /// The choice: the first page of the models whose names contain the filter's text, and the
   /// chosen model whether or not it is among them.
