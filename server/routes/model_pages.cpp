@@ -55,7 +55,8 @@ ModelListing model_listing(const Target& target) {
   }
   if (const auto name = target.query.find("name"); name != target.query.end()) {
     if (name->second.size() > kMaxNameBytes) {
-      throw Error(ErrorCode::invalid_argument, "name must be at most 200 bytes");
+      throw Error(ErrorCode::invalid_argument,
+                  "name must be at most " + std::to_string(kMaxNameBytes) + " bytes");
     }
     listing.name = name->second;
   }

@@ -57,6 +57,10 @@ export function next_link(header) {
   return null;
 }
 
+/// The URL of the first `limit` models (oldest first) whose names contain `needle` (all when empty).
+export const models_page_url = (limit, needle = '') =>
+  `/api/models?limit=${limit}${needle ? `&name=${encodeURIComponent(needle)}` : ''}`;
+
 /// GET of one page of a paged listing: its JSON and the URL of the page after it (null: the last).
 export async function get_json_page(url) {
   const response = await request('GET', url);

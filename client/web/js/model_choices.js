@@ -1,15 +1,14 @@
 // The models a picker (search's query model, the report's models) offers: one page of the server's
 // listing, oldest first, and a name filter that asks the server once the library is larger than
 // that page, so a library of a million models is never listed whole.
-import { get_json_page } from './api.js';
+import { get_json_page, models_page_url } from './api.js';
 import { el } from './ui.js';
 
 /// Models a picker offers at once.
 export const PICKER_PAGE = 500;
 
 /// The URL of the first PICKER_PAGE models whose names contain `needle` (all when empty).
-export const choices_url = (needle = '', limit = PICKER_PAGE) =>
-  `/api/models?limit=${limit}${needle ? `&name=${encodeURIComponent(needle)}` : ''}`;
+export const choices_url = (needle = '', limit = PICKER_PAGE) => models_page_url(limit, needle);
 
 /// { models, more }: the choices for `needle`, and whether the server holds others beyond them.
 export async function model_choices(needle = '') {

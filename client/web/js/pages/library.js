@@ -1,6 +1,6 @@
 // Library: the stored models as a grid of thumbnails, a name filter, the upload queue (files picked
 // here or dropped anywhere on the page), delete.
-import { get_json_page, delete_resource, model_url } from '../api.js';
+import { get_json_page, models_page_url, delete_resource, model_url } from '../api.js';
 import { el, set_page, show_error, show_message, format_date, format_count, breakable } from '../ui.js';
 import { upload_queue, summarize, MESH_EXTENSIONS, ACTIVE_STATES } from '../upload_queue.js';
 import { UP_AXES } from '../up_axis.js';
@@ -148,7 +148,6 @@ export function show_library() {
   let disposed = false;
   const needle_of = () => filter.value.trim().toLowerCase();
   const named = (needle) => loaded.filter((m) => String(m.name).toLowerCase().includes(needle));
-  const page_url = (needle, limit = LIBRARY_PAGE) => `/api/models?limit=${limit}${needle ? `&name=${encodeURIComponent(needle)}` : ''}`;
 
   async function load(kind, url, apply) {
     const mine = ++asked[kind];
@@ -163,7 +162,7 @@ export function show_library() {
   }
   const search = (needle) => {
     clearTimeout(timer);
-    timer = setTimeout(() => load('found', page_url(needle), (page) => { found = { needle, models: page.body, next: page.next }; }), 250);
+    timer = setTimeout(() => load('found', models_page_url(LIBRARY_PAGE, needle), (page) => { found = { needle, models: page.body, next: page.next }; }), 250);
   };
 
   const render = () => {
@@ -197,7 +196,7 @@ export function show_library() {
   function refresh() {
     found = null;
     const limit = Math.min(10000, Math.max(LIBRARY_PAGE, loaded.length));
-    return load('list', page_url('', limit), (page) => { loaded = page.body; next = page.next; });
+    return load('list', models_page_url(limit), (page) => { loaded = page.body; next = page.next; });
   }
 
   more.addEventListener('click', () => {

@@ -117,7 +117,6 @@ export function show_reports() {
 
   let disposed = false;
   let asked = 0;  // the latest listing asked for; older answers are dropped
-  const seen = new Map();  // id -> model, of every model listed here
   /// The choice of models: the first page of those whose names contain the filter's text, after
   /// the ticked ones it no longer lists. While the library fits in the page, every model starts
   /// ticked, and new ones (stored while the page is open) join it ticked; beyond, none does.
@@ -125,15 +124,16 @@ export function show_reports() {
     const mine = ++asked;
     const { models, more } = await model_choices(filter.needle());
     if (disposed || mine !== asked) return;
-    const known = new Map([...list.querySelectorAll('input[type=checkbox]')].map((box) => [box.value, box.checked]));
-    for (const m of models) seen.set(m.id, m);
+    const boxes = [...list.querySelectorAll('input[type=checkbox]')];
+    const known = new Map(boxes.map((box) => [box.value, box.checked]));
     const listed = new Set(models.map((m) => m.id));
-    const kept = [...known].filter(([id, checked]) => checked && !listed.has(id)).map(([id]) => seen.get(id));
+    const kept = boxes.filter((box) => box.checked && !listed.has(box.value)).map((box) => box.parentElement);
     const whole = !more && !filter.needle();
     list.replaceChildren(el('legend', {}, 'Models'),
       models.length === 0 && kept.length === 0
         ? el('p', { class: 'empty' }, filter.needle() ? `No model name contains “${filter.needle()}”.` : 'No models stored yet.') : '',
-      ...[...kept, ...models].map((m) => el('label', { class: 'inline' },
+      ...kept,
+      ...models.map((m) => el('label', { class: 'inline' },
         el('input', { type: 'checkbox', value: m.id, checked: known.has(m.id) ? known.get(m.id) : whole }), ` ${m.name}`)));
     filter.show(more);
   };
