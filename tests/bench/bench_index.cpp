@@ -6,7 +6,11 @@
 // budget against exhaustive registration; and how far apart same-class descriptors are (what
 // bench_server's synthetic descriptors are made to match). Usage: bench_index [--weights W]
 // [DIR [CACHE]]... (DIR holds labels.tsv, relpath and class columns; descriptors at the defaults,
-// cached in the descriptor cache file CACHE when given).
+// cached in the descriptor cache file CACHE when given). With --synthetic N (N > 1000), on N
+// synthetic models instead: how much of the exact 10 best the first M by features and by the
+// low-band bound hold; with --graph LINKS BREADTH as well, what a graph on the bound reaches.
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +22,7 @@
 #include <array>
 #include <limits>
 #include "bench_support.h"
+#include "bound_graph.h"
 #include "collection_figures.h"
 #include "index/model_index.h"
 #include "query/best_matches.h"
@@ -157,8 +162,16 @@ void server_search_figures(const Comparer& comparer, const std::vector<HarmonicS
 
 // The features' order at scale: for each query, the share of the exact 10 best (the multi-step
 // search without a budget) among the first M models by features (what the search bounds next).
-void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
-                       std::size_t queries) {
+// The stored model that is query q of a figure (spread over the collection).
+std::size_t query_model(std::size_t q, std::size_t models) {
+  return (q * 7919) % models;
+}
+
+// The exact 10 best of each of `queries` stored models (the multi-step search without a budget
+// on an index of every model in float32), by model number.
+std::vector<std::vector<std::size_t>> exact_answers(const Comparer& comparer,
+                                                    const std::vector<HarmonicSignature>& full,
+                                                    std::size_t queries) {
   server::ModelIndex index(comparer, server::CoefficientPrecision::float32);
   std::vector<server::IndexedModel> models;
   for (std::size_t i = 0; i < full.size(); ++i) {
@@ -166,16 +179,38 @@ void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSigna
   }
   index.insert(std::move(models));
   const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
+  constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
+  std::vector<std::vector<std::size_t>> answers;
+  for (std::size_t q = 0; q < queries; ++q) {
+    const auto query = search.stored(std::to_string(query_model(q, full.size())));
+    answers.emplace_back();
+    for (const auto& m : search.search(*query, 10, server::SearchBudget{unlimited, unlimited})) {
+      answers.back().push_back(std::stoul(m.id));
+    }
+  }
+  return answers;
+}
+
+void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                       std::size_t queries) {
+  const std::vector<std::vector<std::size_t>> truths = exact_answers(comparer, full, queries);
   std::vector<std::vector<float>> features;
   for (const auto& s : full) features.push_back(comparer.features(s));
   std::vector<std::size_t> tops;
   for (std::size_t m = 100; m < full.size(); m *= 3) tops.push_back(m);
   std::vector<double> by_features(tops.size(), 0.0);
-  constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
+  // The low-band bound of every model at several settings (bands registered, grid): how much of
+  // the exact 10 best a first step as tight as each would reach, and at what cost.
+  const std::vector<std::array<int, 3>> settings = {
+      {4, 12, 6}, {4, 8, 4}, {3, 8, 4}, {2, 6, 3}, {1, 2, 2}};
+  std::vector<server::LowBandBound> low_bands;
+  for (const auto& s : settings) low_bands.emplace_back(comparer, s[0], s[1], s[2]);
+  std::vector<std::vector<double>> by_low_band(settings.size(),
+                                               std::vector<double>(tops.size(), 0.0));
+  std::vector<double> low_band_seconds(settings.size(), 0.0);
   for (std::size_t q = 0; q < queries; ++q) {
-    const std::size_t at = (q * 7919) % full.size();
-    const auto query = search.stored(std::to_string(at));
-    const auto truth = search.search(*query, 10, server::SearchBudget{unlimited, unlimited});
+    const std::size_t at = query_model(q, full.size());
+    const std::vector<std::size_t>& truth = truths[q];
     std::vector<double> df(full.size());
     for (std::size_t i = 0; i < full.size(); ++i)
       df[i] = feature_distance(features[at], features[i]);
@@ -186,11 +221,20 @@ void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSigna
         std::nth_element(sorted.begin(), sorted.begin() + (m - 1), sorted.end());
         const double cut = sorted[m - 1];
         std::size_t hits = 0;
-        for (const auto& match : truth) hits += order_by[std::stoul(match.id)] <= cut;
+        for (const std::size_t model : truth) hits += order_by[model] <= cut;
         out[t] += static_cast<double>(hits) / static_cast<double>(truth.size());
       }
     };
     share(df, by_features);
+    std::vector<double> dl(full.size());
+    for (std::size_t v = 0; v < low_bands.size(); ++v) {
+      const server::LowBandBound::Query prepared = low_bands[v].prepare(full[at]);
+      const double start = bench::now_seconds();
+      tbb::parallel_for(std::size_t{0}, full.size(),
+                        [&](std::size_t i) { dl[i] = low_bands[v](prepared, full[i]); });
+      low_band_seconds[v] += bench::now_seconds() - start;
+      share(dl, by_low_band[v]);
+    }
   }
   std::printf("synthetic, %zu models: the exact 10 best among the first M by features:",
               full.size());
@@ -198,6 +242,17 @@ void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSigna
     std::printf(" M=%zu %.3f", tops[t], by_features[t] / double(queries));
   }
   std::printf(" (%zu queries)\n", queries);
+  for (std::size_t v = 0; v < settings.size(); ++v) {
+    std::printf(
+        "  by the low-band bound of bands 0..%d on a grid %d x %d x %d (%.1f us a bound, all "
+        "cores):",
+        settings[v][0], settings[v][1], settings[v][2], settings[v][1],
+        1e6 * low_band_seconds[v] / double(queries) / double(full.size()));
+    for (std::size_t t = 0; t < tops.size(); ++t) {
+      std::printf(" M=%zu %.3f", tops[t], by_low_band[v][t] / double(queries));
+    }
+    std::printf("\n");
+  }
 }
 
 void bench_set(const std::string& name, const std::vector<Descriptor>& descriptors,
@@ -274,16 +329,60 @@ void bench_set(const std::string& name, const std::vector<Descriptor>& descripto
       apart.within, apart.between, apart.ratio(), apart.nearest);
 }
 
+// A graph on the low-band bound (bound_graph.h) as the first step instead of the features: for
+// each query, how many bounds a walk of each breadth takes and the share of the exact 10 best
+// among the first 64 it finds (what the search would register) and among all it finds.
+void graph_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                   std::size_t queries, std::size_t links, std::size_t breadth) {
+  const server::LowBandBound bound(comparer);
+  bench::BoundGraph graph(bound, full, links);
+  const double start = bench::now_seconds();
+  graph.build(breadth);
+  std::printf(
+      "graph on the low-band bound, %zu synthetic models, %zu links, breadth %zu: built in "
+      "%.1f s, %.0f bounds an insert\n",
+      full.size(), links, breadth, bench::now_seconds() - start,
+      static_cast<double>(graph.bounds()) / static_cast<double>(full.size()));
+  const std::vector<std::vector<std::size_t>> truths = exact_answers(comparer, full, queries);
+  for (const std::size_t walk : {64, 128, 256, 512, 1024}) {
+    double first = 0, all = 0;
+    graph.reset_bounds();
+    for (std::size_t q = 0; q < queries; ++q) {
+      const auto found = graph.search(full[query_model(q, full.size())], walk,
+                                      static_cast<std::uint32_t>(977 * q + 13));
+      for (const std::size_t model : truths[q]) {
+        const auto it =
+            std::find_if(found.begin(), found.end(),
+                         [&](const bench::BoundGraph::Found& f) { return f.model == model; });
+        if (it == found.end()) continue;
+        all += 1;
+        first += it - found.begin() < 64;
+      }
+    }
+    const double n = 10.0 * static_cast<double>(queries);
+    std::printf(
+        "  walk of breadth %zu: %.0f bounds a query; the exact 10 best among its first 64 "
+        "%.3f, among all %.3f (%zu queries)\n",
+        walk, static_cast<double>(graph.bounds()) / static_cast<double>(queries), first / n,
+        all / n, queries);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::vector<std::pair<std::filesystem::path, std::optional<std::filesystem::path>>> sets;
   SimilaritySettings similarity;
-  std::size_t synthetic = 0;
+  std::size_t synthetic = 0, graph_links = 0, graph_breadth = 0;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--synthetic" && i + 1 < argc) {
       synthetic = std::stoul(argv[++i]);
+      continue;
+    }
+    if (std::string(argv[i]) == "--graph" && i + 2 < argc) {
+      graph_links = std::stoul(argv[++i]);
+      graph_breadth = std::stoul(argv[++i]);
       continue;
     }
     if (std::string(argv[i]) == "--weights" && i + 1 < argc) {
@@ -316,7 +415,11 @@ int main(int argc, char** argv) {
     if (synthetic > 1000) {
       std::vector<HarmonicSignature> signatures;
       for (const auto& d : descriptors) signatures.push_back(comparer.signature(d));
-      candidate_figures(comparer, signatures, 40);
+      if (graph_links > 0) {
+        graph_figures(comparer, signatures, 40, graph_links, graph_breadth);
+      } else {
+        candidate_figures(comparer, signatures, 40);
+      }
     } else {
       bench_set("synthetic", descriptors, labels, comparer);
     }

@@ -284,6 +284,17 @@ void bench_scale(const Options& options) {
   }
 }
 
+// How hard the nearest neighbours of a collection are to find (collection_figures.h).
+void print_hardness(const bench::Matrix& d, const std::vector<std::string>& labels) {
+  const bench::NeighbourHardness five = bench::neighbour_hardness(d, 5);
+  const bench::NeighbourHardness ten = bench::neighbour_hardness(d, 10);
+  const bench::NeighbourHardness apart = bench::neighbour_hardness(d, 5, &labels);
+  std::printf(
+      "  nearest 5 / 10: intrinsic dimension %.1f / %.1f, relative contrast %.3f / %.3f; "
+      "nearest 5 of other classes: %.1f, %.3f\n",
+      five.dimension, ten.dimension, five.contrast, ten.contrast, apart.dimension, apart.contrast);
+}
+
 // The synthetic collection's separation (mean D within a class against between classes) next to a
 // real labelled set's, and the deformation that would match it.
 void calibrate(const Options& options) {
@@ -310,6 +321,7 @@ void calibrate(const Options& options) {
     for (const std::string& line : bench::band_spectrum(signatures)) {
       std::printf("  band energy of %s\n", line.c_str());
     }
+    print_hardness(d, set.labels);
   }
   // 10 classes of 12, copies off (they are not what a class's spread is about).
   bench::SyntheticSettings base;
@@ -338,6 +350,7 @@ void calibrate(const Options& options) {
         std::printf("  band energy of %s\n", line.c_str());
       }
     }
+    print_hardness(d, labels);
     return apart.ratio();
   };
   measure(base.deformation, true);

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -96,6 +97,35 @@ Separation separation(const Matrix& d, const std::vector<std::string>& labels) {
     s.nearest = nearest[nearest.size() / 2];
   }
   return s;
+}
+
+NeighbourHardness neighbour_hardness(const Matrix& d, std::size_t k,
+                                     const std::vector<std::string>* labels) {
+  std::vector<double> dimension, contrast;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    std::vector<double> others;
+    double sum = 0;
+    for (std::size_t j = 0; j < d.size(); ++j) {
+      if (j == i || (labels && (*labels)[i] == (*labels)[j])) continue;
+      others.push_back(d[i][j]);
+      sum += d[i][j];
+    }
+    if (others.size() < k || k == 0) continue;
+    std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(k),
+                      others.end());
+    const double kth = others[k - 1];
+    if (others.front() <= 0 || kth <= 0) continue;  // duplicates: no dimension to estimate
+    double logs = 0;
+    for (std::size_t n = 0; n < k; ++n) logs += std::log(others[n] / kth);
+    if (logs < 0) dimension.push_back(-static_cast<double>(k) / logs);
+    contrast.push_back(sum / static_cast<double>(others.size()) / kth);
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  return {median(dimension), median(contrast)};
 }
 
 double feature_bound_share(const Comparer& comparer, const std::vector<HarmonicSignature>& s,

@@ -40,6 +40,20 @@ struct Separation {
 
 Separation separation(const Matrix& d, const std::vector<std::string>& labels);
 
+/// How hard a collection's nearest neighbours are to find, from every model's D to the others:
+/// the local intrinsic dimensionality of the k nearest (the maximum-likelihood estimate of Amsaleg
+/// et al., KDD 2015: -1 / mean_i ln(D_i / D_k)) and the relative contrast (He, Kumar and Chang,
+/// ICML 2012: the mean D over the k-th nearest D), each a median over models. A higher dimension
+/// or a contrast nearer 1 makes the k nearest near ties that no index tells apart cheaply.
+struct NeighbourHardness {
+  double dimension = 0;
+  double contrast = 0;
+};
+/// With `labels`, among the models of other classes only: how hard the classes themselves are to
+/// tell apart.
+NeighbourHardness neighbour_hardness(const Matrix& d, std::size_t k,
+                                     const std::vector<std::string>* labels = nullptr);
+
 /// The mean over pairs of the prefilter features' lower bound of D against D (the features' own
 /// ordering power: how much of D the band norms account for).
 double feature_bound_share(const Comparer& comparer,

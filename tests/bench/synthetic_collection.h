@@ -21,9 +21,11 @@ namespace vp::bench {
 struct SyntheticSettings {
   int level = 3;                ///< sphere level (642 viewpoints)
   std::size_t class_size = 20;  ///< models per class
-  /// A member's own field against its class's: 0.78 gives furniture's mean D within a class
-  /// against between classes (0.864; zeroad's 0.822 needs 0.71), by bench_server --calibrate.
-  double deformation = 0.78;
+  /// A member's own field against its class's: 0.638 gives furniture's mean D within a class
+  /// against between classes at the default descriptor (0.750), and its median nearest same-class
+  /// D against nearest other-class D (0.857 against 0.864), by bench_server --calibrate. (0.78
+  /// matched the 0.864 ratio of an earlier default descriptor.)
+  double deformation = 0.638;
   double noise = 0.02;         ///< per-viewpoint noise, against fields of amplitude ~1
   std::size_t copy_every = 5;  ///< every fifth member copies the one before (0: none)
   double bump_width = 0.15;    ///< Gaussian width (squared chord): the spectrum's decay
