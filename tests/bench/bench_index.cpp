@@ -100,11 +100,11 @@ void prefilter_figures(const Matrix& d, const Matrix& bound, std::size_t k) {
   for (std::size_t budget : budgets) std::printf(" %zu", budget);
   std::printf(":");
   for (double r : recall) std::printf(" %.3f", r / double(m));
-  std::sort(needed.begin(), needed.end());
   std::printf(
       "\n    its exact stopping rule registers per query median %.0f, p90 %.0f, max %.0f (of "
       "%zu)\n",
-      needed[needed.size() / 2], needed[needed.size() * 9 / 10], needed.back(), m);
+      bench::percentile(needed, 0.5), bench::percentile(needed, 0.9),
+      *std::max_element(needed.begin(), needed.end()), m);
 }
 
 // A bound's figures over every ordered pair: how often it exceeds D, and its mean share of D.

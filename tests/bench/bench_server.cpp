@@ -61,12 +61,6 @@ struct Options {
   bool during_check = false;  ///< --during-check: query while the background check runs
 };
 
-double percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  const std::size_t i = std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()));
-  return values[i];
-}
-
 // Resident memory of a process, MiB, from /proc/PID/status ("VmRSS" or the peak "VmHWM").
 double process_memory_mib(pid_t pid, const char* field) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
@@ -257,7 +251,8 @@ void bench_scale(const Options& options) {
   }
   recall /= static_cast<double>(std::max<std::size_t>(recall_queries, 1));
 
-  const double p50 = 1000 * percentile(latencies, 0.5), p99 = 1000 * percentile(latencies, 0.99);
+  const double p50 = 1000 * bench::percentile(latencies, 0.5),
+               p99 = 1000 * bench::percentile(latencies, 0.99);
   if (!options.json) {
     std::printf(
         "scale    models=%zu: similar?k=10 over HTTP p50 %.1f ms, p99 %.1f ms (%zu queries); "

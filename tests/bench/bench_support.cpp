@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -38,6 +39,12 @@ bool reset_peak_memory() {
   if (!clear) return false;
   clear << "5";
   return static_cast<bool>(clear);
+}
+
+double percentile(std::vector<double> values, double q) {
+  const std::size_t i = std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(i), values.end());
+  return values[i];
 }
 
 std::optional<std::filesystem::path> shared_data(const std::string& relative) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vp::bench {
 
@@ -16,6 +17,9 @@ double peak_memory_mib();
 /// Resets the peak RSS counter where the kernel allows it (writes /proc/self/clear_refs); false if
 /// not.
 bool reset_peak_memory();
+/// The value below which a share q of `values` lies: the element at floor(q n) of them sorted
+/// (q = 0.5: the median, the upper one for an even count); `values` must not be empty.
+double percentile(std::vector<double> values, double q);
 /// ../shared/data/<relative> if present.
 std::optional<std::filesystem::path> shared_data(const std::string& relative);
 /// build/data/<name> (npm meshes) if present.

@@ -92,10 +92,7 @@ Separation separation(const Matrix& d, const std::vector<std::string>& labels) {
   Separation s;
   s.within = n_within ? within / static_cast<double>(n_within) : 0;
   s.between = n_between ? between / static_cast<double>(n_between) : 0;
-  if (!nearest.empty()) {
-    std::nth_element(nearest.begin(), nearest.begin() + nearest.size() / 2, nearest.end());
-    s.nearest = nearest[nearest.size() / 2];
-  }
+  if (!nearest.empty()) s.nearest = percentile(nearest, 0.5);
   return s;
 }
 
@@ -120,11 +117,7 @@ NeighbourHardness neighbour_hardness(const Matrix& d, std::size_t k,
     if (logs < 0) dimension.push_back(-static_cast<double>(k) / logs);
     contrast.push_back(sum / static_cast<double>(others.size()) / kth);
   }
-  auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
+  auto median = [](const std::vector<double>& v) { return v.empty() ? 0.0 : percentile(v, 0.5); };
   return {median(dimension), median(contrast)};
 }
 
