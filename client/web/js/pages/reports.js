@@ -24,7 +24,6 @@ export function show_reports() {
   const downloads = el('p', { class: 'downloads', id: 'report-downloads' });
   const output = el('div', { id: 'report-output' });
   const measure_info = el('span', { class: 'measure-info' });
-  let refill = () => {};
   const filter = choice_filter('report-filter', () => refill());
   let report = null;
   let report_ids = [];
@@ -137,7 +136,7 @@ export function show_reports() {
         el('input', { type: 'checkbox', value: m.id, checked: known.has(m.id) ? known.get(m.id) : whole }), ` ${m.name}`)));
     filter.show(more);
   };
-  refill = () => { fill_models().catch((err) => show_error(err, 'Cannot list the models')); };
+  const refill = () => { fill_models().catch((err) => show_error(err, 'Cannot list the models')); };
   refill();
   const unsubscribe = upload_queue.on_stored(() => { fill_models().catch(() => {}); });
   return () => {
