@@ -1,5 +1,7 @@
 #include "store/postgres_connection.h"
 
+#include <poll.h>
+
 #include "common/error.h"
 
 namespace vp::server {
@@ -11,6 +13,18 @@ namespace {
 bool transient_state(const std::string& state) {
   return state.starts_with("08") || state.starts_with("57") || state.starts_with("53") ||
          state == "40001" || state == "40P01";
+}
+
+/// Whether an idle connection can be lent again: open, and nothing to read on its socket. An idle
+/// pooled connection receives nothing (it listens to no channel) unless its server is closing it:
+/// a server shutting down sends the termination notice and closes the socket. So anything to read
+/// or a hang-up means the connection is dead, found by one poll and no round trip; a connection
+/// lent without this check would fail its next operation as unavailable although the server is
+/// back.
+bool still_connected(const pqxx::connection& connection) {
+  if (!connection.is_open() || connection.sock() < 0) return false;
+  pollfd socket{connection.sock(), POLLIN, 0};
+  return ::poll(&socket, 1, 0) == 0;
 }
 
 }  // namespace
@@ -65,7 +79,7 @@ std::unique_ptr<pqxx::connection> PostgresPool::borrow() {
     while (!idle_.empty()) {
       auto connection = std::move(idle_.back());
       idle_.pop_back();
-      if (connection->is_open()) return connection;
+      if (still_connected(*connection)) return connection;
     }
   }
   try {

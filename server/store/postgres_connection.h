@@ -1,9 +1,10 @@
 #pragma once
 // Connections to a PostgreSQL server (libpqxx), pooled: each operation borrows one, and a
 // connection that broke (the server restarted, the network dropped) is thrown away and the next
-// operation connects again, so nodes recover without a restart. Every libpqxx failure leaves here
-// as vp::Error: a lost or refused connection (or a server shutting down) is unavailable (503), a
-// unique violation a conflict (409), anything else internal (500).
+// operation connects again, so nodes recover without a restart; an idle one its server closed
+// meanwhile is found before it is lent, so no operation fails on it once the server is back. Every
+// libpqxx failure leaves here as vp::Error: a lost or refused connection (or a server shutting
+// down) is unavailable (503), a unique violation a conflict (409), anything else internal (500).
 #include <condition_variable>
 #include <functional>
 #include <memory>

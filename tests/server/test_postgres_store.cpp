@@ -128,5 +128,24 @@ TEST_F(PostgresStoreTest, AStoppedServerIsUnavailableAndHealsWithoutReopening) {
   EXPECT_GT(store.error_counts().io + store.error_counts().busy, 0u);
 }
 
+TEST_F(PostgresStoreTest, AfterARestartNoOperationFailsOnAConnectionTheOldServerClosed) {
+  PostgresStore store(url_);
+  const auto id = store.create_job("m1", "one", "hash1", "obj", bytes("x")).id;
+  // Several connections left idle in the pool (operations at once each borrow one).
+  std::vector<std::thread> at_once;
+  for (int i = 0; i < 4; ++i) at_once.emplace_back([&] { EXPECT_TRUE(store.find_job(id)); });
+  for (auto& t : at_once) t.join();
+  cluster_->stop();  // nothing asks while it is down: no operation finds the idle ones broken
+  cluster_->start();
+  ASSERT_TRUE(cluster_->unavailable().empty()) << cluster_->unavailable();
+  for (int i = 0; i < 8; ++i) {
+    try {
+      EXPECT_TRUE(store.find_job(id));
+    } catch (const Error& e) {
+      ADD_FAILURE() << "operation " << i << " after the restart: " << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vp::server::test
