@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -323,14 +322,6 @@ void local_maxima(const std::vector<float>& values, std::size_t betas, std::size
       flag(steps - 1, steps - 2, 0);
       const std::size_t alphas[3] = {a == 0 ? steps - 1 : a - 1, a, a + 1 == steps ? 0 : a + 1};
       for (std::size_t c = 0; c < steps; ++c) {
-        if (c % 8 == 0) {  // eight flags at once (local maxima are few)
-          std::uint64_t eight[4];
-          std::memcpy(eight, f + c, sizeof eight);
-          if ((eight[0] | eight[1] | eight[2] | eight[3]) == 0) {
-            c += 7;
-            continue;
-          }
-        }
         if (f[c] == 0) continue;
         const std::size_t left = c == 0 ? steps - 1 : c - 1, right = c + 1 == steps ? 0 : c + 1;
         auto highest = [&] {
