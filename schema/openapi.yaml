@@ -542,8 +542,10 @@ paths:
                   features:
                     type: array
                     description: >-
-                      the prefilter's rotation-invariant features; their Euclidean distance bounds D
-                      from below
+                      the prefilter's rotation-invariant features, one equal block per weighted
+                      sphere; their Euclidean distance bounds D from below, and with each sphere
+                      on its own rotation (the default) so does the sum of the blocks' Euclidean
+                      distances, the tighter bound the prefilter ranks by
                     items:
                       type: number
                   unstability:

@@ -424,6 +424,10 @@ std::vector<float> Comparer::features(const HarmonicSignature& signature) const 
   return out;
 }
 
+std::size_t Comparer::feature_block() const {
+  return settings_.shared_rotation || bands_ == 0 ? 0 : band_invariant_count(bands_);
+}
+
 const DistanceMatrix& DissimilarityMatrices::sphere(SphereKind kind) const {
   for (const auto& [k, m] : spheres) {
     if (k == kind) return m;

@@ -109,9 +109,15 @@ class Comparer {
                                               const SphereFloors& floors) const;
 
   /// Rotation-invariant features (weighted band norms, band 2 by its tensor's eigenvalues:
-  /// band_invariants.h) with ||features(a) - features(b)|| <=
-  /// D(a, b) for the SO(3) search: a lower bound, so a prefilter can prune candidates exactly.
+  /// band_invariants.h), one block per weighted sphere, with ||features(a) - features(b)|| <=
+  /// D(a, b) for the SO(3) search (and the tighter bound of feature_block): a lower bound, so a
+  /// prefilter can prune candidates exactly.
   std::vector<float> features(const HarmonicSignature& signature) const;
+  /// Floats per sphere of `features` when each sphere takes its own rotation: D = sum_s w_s D_s
+  /// is then at least the sum over those blocks of their Euclidean distances, a tighter bound than
+  /// the rows' (the prefilter's distance, index/feature_distance.h). 0 with a shared rotation,
+  /// whose bound is the rows' Euclidean distance (one block).
+  std::size_t feature_block() const;
 
  private:
   Dissimilarity compare_on_grid(const Descriptor& fixed, const Descriptor& floating) const;

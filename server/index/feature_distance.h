@@ -1,65 +1,45 @@
 #pragma once
-// The prefilter's distance: FLANN's Distance concept (its L2: squared Euclidean, the same
-// ordering) with the sum over a row's floats in eight lanes at once, AVX2 when the CPU has it.
-// FLANN's own L2 sums four terms at a time in one scalar chain, which made the linear scan of a
-// million 44-float rows twice as slow as this (README). The scan itself reads the rows in binary16
-// (HalfL2: half the bytes of a memory-bound pass, F16C's conversions when the CPU has them).
+// The prefilter's distance: the sum over a feature row's equal blocks, one per sphere of a
+// comparer whose spheres each take their own rotation (Comparer::feature_block), of their
+// Euclidean distances, as D sums the spheres' D_s (a tighter lower bound of D than the rows' L2;
+// one block: the Euclidean distance). Each block is summed in eight lanes at once, AVX2 when the
+// CPU has it: FLANN's own L2 sums four terms at a time in one scalar chain, which made the linear
+// scan of a million 44-float rows twice as slow (README). The scan itself reads the rows in
+// binary16 (InterleavedL2: half the bytes of a memory-bound pass, F16C's conversions when the CPU
+// has them), interleaved (entry j of block b at j * blocks + b, blocks 1, 2, 4 or 8), so that each
+// lane of the sum stays in one block and the blocks cost one sqrt each beyond the L2.
 #include <cstddef>
 #include <cstdint>
-#include <type_traits>
 
 namespace vp::server {
 
-/// sum_j (a_j - b_j)^2 over `size` floats (the lanes' partial sums added at the end).
-using SquaredDistance = float (*)(const float* a, const float* b, std::size_t size);
-/// The kernel for this CPU (chosen once: the scan calls it for every row).
-SquaredDistance squared_distance_kernel();
+/// sum over the blocks of `block` floats (of `size`, a multiple; 0: one block) of their Euclidean
+/// distances, by the kernel for this CPU.
+float block_distance(const float* a, const float* b, std::size_t size, std::size_t block);
+/// The block distance over binary16 values (index/half_float.h), summed in float, of rows of
+/// `blocks` interleaved blocks (2, 4 or 8; `size` a multiple); for one block the squared
+/// Euclidean distance, the same order without a square root per row.
+using InterleavedDistance = float (*)(const std::uint16_t* a, const std::uint16_t* b,
+                                      std::size_t size, std::size_t blocks);
+InterleavedDistance interleaved_distance_kernel();
 
-struct FeatureL2 {
-  typedef bool is_kdtree_distance;
-  typedef float ElementType;
-  typedef float ResultType;
-
-  /// The squared distance (FLANN's early stop at `worst` is not taken: the row is summed whole).
-  template <typename A, typename B>
-  ResultType operator()(A a, B b, std::size_t size, ResultType /*worst*/ = -1) const {
-    if constexpr (std::is_convertible_v<A, const float*> &&
-                  std::is_convertible_v<B, const float*>) {
-      return kernel_(a, b, size);
-    } else {  // FLANN's trees instantiate it on their double centres too
-      ResultType sum = 0;
-      for (std::size_t j = 0; j < size; ++j) sum += (a[j] - b[j]) * (a[j] - b[j]);
-      return sum;
-    }
-  }
-  /// One dimension's part (what FLANN's k-d trees ask for).
-  template <typename U, typename V>
-  ResultType accum_dist(const U& a, const V& b, int) const {
-    return (a - b) * (a - b);
-  }
-
- private:
-  SquaredDistance kernel_ = squared_distance_kernel();
-};
-
-/// The same over `size` binary16 values (index/half_float.h), summed in float.
-using HalfSquaredDistance = float (*)(const std::uint16_t* a, const std::uint16_t* b,
-                                      std::size_t size);
-HalfSquaredDistance half_squared_distance_kernel();
-
-/// FLANN's Distance concept on binary16 rows, for its linear index only (no tree asks for it).
-struct HalfL2 {
+/// The block distance on interleaved binary16 rows of `blocks` blocks, for FLANN's linear index
+/// (one block: the squared Euclidean distance).
+class InterleavedL2 {
+ public:
   typedef bool is_kdtree_distance;
   typedef std::uint16_t ElementType;
   typedef float ResultType;
 
+  explicit InterleavedL2(std::size_t blocks = 1) : blocks_(blocks) {}
   ResultType operator()(const std::uint16_t* a, const std::uint16_t* b, std::size_t size,
                         ResultType /*worst*/ = -1) const {
-    return kernel_(a, b, size);
+    return kernel_(a, b, size, blocks_);
   }
 
  private:
-  HalfSquaredDistance kernel_ = half_squared_distance_kernel();
+  std::size_t blocks_;
+  InterleavedDistance kernel_ = interleaved_distance_kernel();
 };
 
 }  // namespace vp::server

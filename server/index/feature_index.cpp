@@ -21,26 +21,42 @@ namespace {
 constexpr std::size_t kShards = 4;
 
 struct Shard {
-  flann::LinearIndex<HalfL2> index{flann::LinearIndexParams()};
+  explicit Shard(std::size_t blocks) : index(flann::LinearIndexParams(), InterleavedL2(blocks)) {}
+  flann::LinearIndex<InterleavedL2> index;
   bool built = false;
   std::size_t size = 0;  // live points
 };
 
-// The binary16 copy of `count` rows of `dimension` floats into `out`; returns the largest
-// ||half(x) - x|| of a row (the rounding the scan's distances can be off by, per side).
-double to_half(const float* rows, std::size_t count, std::size_t dimension, std::uint16_t* out) {
+// The blocks of a row as the scan interleaves them: the fewest of 1, 2, 4 or 8 that hold them
+// (absent ones zero).
+std::size_t interleaved_blocks(std::size_t blocks) {
+  for (std::size_t lanes : {1, 2, 4, 8}) {
+    if (blocks <= lanes) return lanes;
+  }
+  throw Error(ErrorCode::internal, "feature rows of " + std::to_string(blocks) + " blocks");
+}
+
+// The binary16 copy of `count` rows of `dimension` floats in blocks of `block` into `out`,
+// interleaved in `lanes` blocks (entry j of block b at j * lanes + b, rows of block * lanes);
+// returns the largest ||half(x) - x|| of a row. The scan's block distances are off by at most
+// sqrt(blocks) times that per side (the sum of the blocks' roundings, by Cauchy-Schwarz).
+double to_half(const float* rows, std::size_t count, std::size_t dimension, std::size_t block,
+               std::size_t lanes, std::uint16_t* out) {
   double worst = 0;
+  const std::size_t stride = block * lanes;
   for (std::size_t i = 0; i < count; ++i) {
     double error = 0;
-    for (std::size_t j = 0; j < dimension; ++j) {
-      const float x = rows[i * dimension + j];
+    std::uint16_t* row = out + i * stride;
+    std::fill(row, row + stride, float_to_half(0.0f));
+    for (std::size_t k = 0; k < dimension; ++k) {
+      const float x = rows[i * dimension + k];
       const std::uint16_t h = float_to_half(x);
-      out[i * dimension + j] = h;
+      row[k % block * lanes + k / block] = h;
       const double gap = static_cast<double>(half_to_float(h)) - x;
       error += gap * gap;
     }
-    const double row = std::sqrt(error);
-    if (!(row <= worst)) worst = row;  // a NaN row gives NaN: nothing is proven then
+    const double rounding = std::sqrt(error);
+    if (!(rounding <= worst)) worst = rounding;  // a NaN row gives NaN: nothing is proven then
   }
   return worst;
 }
@@ -48,14 +64,22 @@ double to_half(const float* rows, std::size_t count, std::size_t dimension, std:
 }  // namespace
 
 struct FeatureIndex::Shards {
+  explicit Shards(std::size_t lanes)
+      : shard{Shard(lanes), Shard(lanes), Shard(lanes), Shard(lanes)} {}
   std::array<Shard, kShards> shard;
   std::vector<std::unique_ptr<std::uint16_t[]>> runs;  // the rows in binary16, as added
 };
 
-FeatureIndex::FeatureIndex(std::size_t dimension, std::size_t chunk)
-    : dimension_(dimension), chunk_(chunk), shards_(std::make_unique<Shards>()) {
+FeatureIndex::FeatureIndex(std::size_t dimension, std::size_t chunk, std::size_t block)
+    : dimension_(dimension), chunk_(chunk), block_(block == 0 ? dimension : block) {
   if (dimension == 0) throw Error(ErrorCode::internal, "feature index of dimension 0");
   if (chunk == 0) throw Error(ErrorCode::internal, "feature index of chunk 0");
+  if (dimension % block_ != 0) {
+    throw Error(ErrorCode::internal, "feature blocks of " + std::to_string(block_) +
+                                         " do not divide rows of " + std::to_string(dimension));
+  }
+  lanes_ = interleaved_blocks(dimension / block_);
+  shards_ = std::make_unique<Shards>(lanes_);
 }
 
 // Points c chunk .. (c + 1) chunk - 1 go to shard c mod kShards, which numbers its own in order.
@@ -80,13 +104,14 @@ void FeatureIndex::add(const float* rows, std::size_t count) {
     const std::size_t point = added_ + done;
     const std::size_t run = std::min(count - done, chunk_ - point % chunk_);
     const float* first = rows + done * dimension_;
-    auto& halves = shards_->runs.emplace_back(std::make_unique<std::uint16_t[]>(run * dimension_));
-    const double rounding = to_half(first, run, dimension_, halves.get());
+    const std::size_t stride = block_ * lanes_;
+    auto& halves = shards_->runs.emplace_back(std::make_unique<std::uint16_t[]>(run * stride));
+    const double rounding = to_half(first, run, dimension_, block_, lanes_, halves.get());
     if (!(rounding <= rounding_)) {
       rounding_ = std::isnan(rounding) ? std::numeric_limits<double>::infinity() : rounding;
     }
     for (std::size_t i = 0; i < run; ++i) rows_.push_back(first + i * dimension_);
-    const flann::Matrix<std::uint16_t> points(halves.get(), run, dimension_);
+    const flann::Matrix<std::uint16_t> points(halves.get(), run, stride);
     Shard& shard = shards_->shard[shard_of(point)];
     if (!shard.built) {
       shard.index.buildIndex(points);
@@ -116,9 +141,10 @@ void FeatureIndex::rebuild() {
 
 std::vector<std::pair<float, std::size_t>> FeatureIndex::scan(
     const std::vector<std::uint16_t>& query, std::size_t count) const {
-  const flann::Matrix<std::uint16_t> asked(const_cast<std::uint16_t*>(query.data()), 1, dimension_);
-  // Each shard's `count` nearest (squared distances, point numbers), then the `count` nearest of
-  // all: the same as one scan.
+  const flann::Matrix<std::uint16_t> asked(const_cast<std::uint16_t*>(query.data()), 1,
+                                           query.size());
+  // Each shard's `count` nearest (distances, point numbers), then the `count` nearest of all: the
+  // same as one scan.
   std::array<std::vector<std::pair<float, std::size_t>>, kShards> found;
   tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t s) {
     const Shard& shard = shards_->shard[s];
@@ -129,7 +155,9 @@ std::vector<std::pair<float, std::size_t>> FeatureIndex::scan(
     shard.index.knnSearch(asked, points, distances, std::min(count, shard.size),
                           flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
     for (std::size_t i = 0; i < points[0].size(); ++i) {
-      found[s].emplace_back(distances[0][i], point_of(s, points[0][i]));
+      // One block: the kernel's squared distance.
+      const float d = lanes_ == 1 ? std::sqrt(distances[0][i]) : distances[0][i];
+      found[s].emplace_back(d, point_of(s, points[0][i]));
     }
   });
   std::vector<std::pair<float, std::size_t>> all;
@@ -148,9 +176,9 @@ std::vector<std::pair<std::size_t, double>> FeatureIndex::nearest(std::span<cons
   }
   count = std::min(count, size_);
   if (count == 0) return {};
-  std::vector<std::uint16_t> asked(dimension_);
-  const double query_rounding = to_half(query.data(), 1, dimension_, asked.data());
-  const FeatureL2 l2;
+  std::vector<std::uint16_t> asked(block_ * lanes_);
+  const double query_rounding = to_half(query.data(), 1, dimension_, block_, lanes_, asked.data());
+  const double blocks_root = std::sqrt(static_cast<double>(dimension_ / block_));
   // The scan ranks by binary16 distances; the nearest of them are scored again on the float rows,
   // a margin more than asked. Every point the scan left out is at least its last distance less
   // both roundings (and the float sums' error) away: once that exceeds the count-th float
@@ -161,23 +189,21 @@ std::vector<std::pair<std::size_t, double>> FeatureIndex::nearest(std::span<cons
     const std::vector<std::pair<float, std::size_t>> ranked = scan(asked, fetch);
     exact.clear();
     for (const auto& [half_distance, point] : ranked) {
-      exact.emplace_back(l2(rows_[point], query.data(), dimension_), point);
+      exact.emplace_back(block_distance(rows_[point], query.data(), dimension_, block_), point);
     }
     const std::size_t kept = std::min(count, exact.size());
     std::partial_sort(exact.begin(), exact.begin() + static_cast<std::ptrdiff_t>(kept),
                       exact.end());
     exact.resize(kept);
     if (ranked.size() < fetch || fetch >= size_ || kept == 0) break;  // every live point seen
-    const double last = std::sqrt(static_cast<double>(ranked.back().first));
-    const double unseen = last - (rounding_ + query_rounding + 1e-5 * last + 1e-6);
-    if (unseen > std::sqrt(static_cast<double>(exact.back().first))) break;
+    const double last = ranked.back().first;
+    const double unseen = last - (blocks_root * (rounding_ + query_rounding) + 1e-5 * last + 1e-6);
+    if (unseen > static_cast<double>(exact.back().first)) break;
     fetch = std::min(size_, fetch * 4);
   }
   std::vector<std::pair<std::size_t, double>> out;
   out.reserve(exact.size());
-  for (const auto& [squared, point] : exact) {
-    out.emplace_back(point, std::sqrt(static_cast<double>(squared)));
-  }
+  for (const auto& [d, point] : exact) out.emplace_back(point, static_cast<double>(d));
   return out;
 }
 

@@ -36,7 +36,8 @@ ModelIndex::ModelIndex(const Comparer& comparer, CoefficientPrecision precision)
   probe.kinds = kinds_;
   probe.coefficients.assign(coefficient_count_, 0.0f);
   dimension_ = comparer.features(probe).size();
-  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots);
+  sphere_features_ = comparer.feature_block();
+  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots, sphere_features_);
 }
 
 ModelIndex::~ModelIndex() = default;
@@ -163,7 +164,7 @@ void ModelIndex::compact_locked() {
   feature_blocks_.clear();
   slot_of_.clear();
   removed_ = 0;
-  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots);
+  prefilter_ = std::make_unique<FeatureIndex>(dimension_, kBlockSlots, sphere_features_);
   for (std::size_t old = 0; old < slots.size(); ++old) {
     if (slots[old].id.empty()) continue;
     const std::size_t slot = slots_.size();

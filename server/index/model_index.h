@@ -39,7 +39,7 @@ struct IndexedModel {
 struct Candidate {
   std::string id;
   std::string name;
-  double bound = 0;  ///< ||features - query features||, a lower bound of D
+  double bound = 0;  ///< the features' distance to the query's (feature_distance.h), <= D
   HarmonicSignature signature;
 };
 
@@ -101,6 +101,7 @@ class ModelIndex {
   std::vector<SphereKind> kinds_;
   std::size_t coefficient_count_ = 0;
   std::size_t dimension_ = 0;
+  std::size_t sphere_features_ = 0;  // Comparer::feature_block: the prefilter distance's blocks
   CoefficientPrecision precision_;
   std::size_t coefficient_bytes_ = 0;  // per slot
 

@@ -24,6 +24,7 @@
 #include "bench_support.h"
 #include "bound_graph.h"
 #include "collection_figures.h"
+#include "index/feature_distance.h"
 #include "index/model_index.h"
 #include "query/best_matches.h"
 #include "query/low_band_bound.h"
@@ -38,10 +39,10 @@ namespace {
 using namespace vp;
 using bench::Matrix;
 
-double feature_distance(const std::vector<float>& a, const std::vector<float>& b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += (double(a[i]) - b[i]) * (double(a[i]) - b[i]);
-  return std::sqrt(sum);
+// The prefilter's distance of two feature rows of blocks of `block` (Comparer::feature_block).
+double feature_distance(const std::vector<float>& a, const std::vector<float>& b,
+                        std::size_t block) {
+  return server::block_distance(a.data(), b.data(), a.size(), block);
 }
 
 void print_scores(const char* what, const RetrievalScores& s) {
@@ -213,7 +214,7 @@ void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSigna
     const std::vector<std::size_t>& truth = truths[q];
     std::vector<double> df(full.size());
     for (std::size_t i = 0; i < full.size(); ++i)
-      df[i] = feature_distance(features[at], features[i]);
+      df[i] = feature_distance(features[at], features[i], comparer.feature_block());
     auto share = [&](const std::vector<double>& order_by, std::vector<double>& out) {
       for (std::size_t t = 0; t < tops.size(); ++t) {
         std::vector<double> sorted = order_by;
@@ -300,7 +301,7 @@ void bench_set(const std::string& name, const std::vector<Descriptor>& descripto
   Matrix by_features(d.size(), std::vector<double>(d.size(), 0.0));
   for (std::size_t i = 0; i < d.size(); ++i) {
     for (std::size_t j = 0; j < d.size(); ++j) {
-      by_features[i][j] = feature_distance(features[i], features[j]);
+      by_features[i][j] = feature_distance(features[i], features[j], comparer.feature_block());
     }
   }
   bound_figures("features' bound (band norms)", d, by_features);

@@ -32,6 +32,7 @@
 
 #include "bench_support.h"
 #include "collection_figures.h"
+#include "index/feature_distance.h"
 #include "index/model_index.h"
 #include "index/prepare_index.h"
 #include "mesh/procedural.h"
@@ -279,6 +280,26 @@ void bench_scale(const Options& options) {
   }
 }
 
+// The mean over pairs of the prefilter's lower bound of D (its features' distance,
+// index/feature_distance.h) against D: how much of D the band norms account for.
+double feature_bound_share(const Comparer& comparer, const std::vector<HarmonicSignature>& s,
+                           const bench::Matrix& d) {
+  std::vector<std::vector<float>> features;
+  for (const auto& x : s) features.push_back(comparer.features(x));
+  double share = 0;
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      if (i == j || d[i][j] <= 0) continue;
+      share += server::block_distance(features[i].data(), features[j].data(), features[i].size(),
+                                      comparer.feature_block()) /
+               d[i][j];
+      ++pairs;
+    }
+  }
+  return pairs ? share / static_cast<double>(pairs) : 0;
+}
+
 // How hard the nearest neighbours of a collection are to find (collection_figures.h).
 void print_hardness(const bench::Matrix& d, const std::vector<std::string>& labels) {
   const bench::NeighbourHardness five = bench::neighbour_hardness(d, 5);
@@ -312,7 +333,7 @@ void calibrate(const Options& options) {
         "real %s (%zu models): within %.2f, between %.2f, ratio %.3f, nearest %.3f; features' "
         "bound %.3f of D\n",
         set.name.c_str(), signatures.size(), real->within, real->between, real->ratio(),
-        real->nearest, bench::feature_bound_share(comparer, signatures, d));
+        real->nearest, feature_bound_share(comparer, signatures, d));
     for (const std::string& line : bench::band_spectrum(signatures)) {
       std::printf("  band energy of %s\n", line.c_str());
     }
@@ -339,7 +360,7 @@ void calibrate(const Options& options) {
         "synthetic deformation %.3f: within %.2f, between %.2f, ratio %.3f, nearest %.3f; "
         "features' bound %.3f of D\n",
         deformation, apart.within, apart.between, apart.ratio(), apart.nearest,
-        bench::feature_bound_share(comparer, signatures, d));
+        feature_bound_share(comparer, signatures, d));
     if (print) {
       for (const std::string& line : bench::band_spectrum(signatures)) {
         std::printf("  band energy of %s\n", line.c_str());

@@ -121,27 +121,6 @@ NeighbourHardness neighbour_hardness(const Matrix& d, std::size_t k,
   return {median(dimension), median(contrast)};
 }
 
-double feature_bound_share(const Comparer& comparer, const std::vector<HarmonicSignature>& s,
-                           const Matrix& d) {
-  std::vector<std::vector<float>> features;
-  for (const auto& x : s) features.push_back(comparer.features(x));
-  double share = 0;
-  std::size_t pairs = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    for (std::size_t j = 0; j < s.size(); ++j) {
-      if (i == j || d[i][j] <= 0) continue;
-      double sum = 0;
-      for (std::size_t k = 0; k < features[i].size(); ++k) {
-        const double x = double{features[i][k]} - features[j][k];
-        sum += x * x;
-      }
-      share += std::sqrt(sum) / d[i][j];
-      ++pairs;
-    }
-  }
-  return pairs ? share / static_cast<double>(pairs) : 0;
-}
-
 std::vector<std::string> band_spectrum(const std::vector<HarmonicSignature>& signatures) {
   std::vector<std::string> lines;
   if (signatures.empty()) return lines;

@@ -54,11 +54,6 @@ struct NeighbourHardness {
 NeighbourHardness neighbour_hardness(const Matrix& d, std::size_t k,
                                      const std::vector<std::string>* labels = nullptr);
 
-/// The mean over pairs of the prefilter features' lower bound of D against D (the features' own
-/// ordering power: how much of D the band norms account for).
-double feature_bound_share(const Comparer& comparer,
-                           const std::vector<HarmonicSignature>& signatures, const Matrix& d);
-
 /// The mean share of each band 0..L in each sphere's energy, "vmi 0.000 0.069 ..." per sphere.
 std::vector<std::string> band_spectrum(const std::vector<HarmonicSignature>& signatures);
 

@@ -41,13 +41,23 @@ double distance(const float* a, const float* b, std::size_t dimension) {
   return std::sqrt(sum);
 }
 
+// The sum of the Euclidean distances of blocks of `block` entries (0: one block).
+double summed_distance(const float* a, const float* b, std::size_t dimension, std::size_t block) {
+  if (block == 0) return distance(a, b, dimension);
+  double total = 0;
+  for (std::size_t at = 0; at < dimension; at += block) total += distance(a + at, b + at, block);
+  return total;
+}
+
 // The k nearest live points by brute force, nearest first (ties by point number).
 std::vector<std::size_t> brute_force(const std::vector<float>& rows, std::size_t dimension,
                                      const std::set<std::size_t>& removed, const float* query,
-                                     std::size_t k) {
+                                     std::size_t k, std::size_t block = 0) {
   std::vector<std::pair<double, std::size_t>> scored;
   for (std::size_t p = 0; p < rows.size() / dimension; ++p) {
-    if (!removed.count(p)) scored.emplace_back(distance(&rows[p * dimension], query, dimension), p);
+    if (!removed.count(p)) {
+      scored.emplace_back(summed_distance(&rows[p * dimension], query, dimension, block), p);
+    }
   }
   std::sort(scored.begin(), scored.end());
   std::vector<std::size_t> out;
@@ -61,26 +71,27 @@ std::vector<std::size_t> points_of(const std::vector<std::pair<std::size_t, doub
   return out;
 }
 
-// The prefilter's distance is the squared Euclidean distance for every length (the lanes, the
-// four-wide step and the scalar tail), on floats through the vector kernel and on FLANN's double
-// centres through the plain loop. Run again on the scalar twin (VP_SCALAR_KERNELS, CMakeLists).
-TEST(FeatureDistance, IsTheSquaredEuclideanDistanceAtEveryLength) {
-  const FeatureL2 l2;
+// The prefilter's distance of one block is the Euclidean distance for every length (the lanes, the
+// four-wide step and the scalar tail) through the vector kernel. Run again on the scalar twin
+// (VP_SCALAR_KERNELS, CMakeLists).
+TEST(FeatureDistance, OneBlockIsTheEuclideanDistanceAtEveryLength) {
   for (std::size_t size = 0; size <= 50; ++size) {
     const std::vector<float> a = random_rows(1, size, 7 + static_cast<unsigned>(size));
     const std::vector<float> b = random_rows(1, size, 1000 + static_cast<unsigned>(size));
-    const double expected = size == 0 ? 0.0 : std::pow(distance(a.data(), b.data(), size), 2);
-    EXPECT_NEAR(l2(a.data(), b.data(), size), expected, 1e-5 * (1 + expected)) << size;
-    const std::vector<double> centre(b.begin(), b.end());
-    EXPECT_NEAR(l2(a.data(), centre.data(), size), expected, 1e-5 * (1 + expected)) << size;
-    EXPECT_EQ(l2(a.data(), a.data(), size), 0.0f) << size;
+    const double expected = size == 0 ? 0.0 : distance(a.data(), b.data(), size);
+    EXPECT_NEAR(block_distance(a.data(), b.data(), size, 0), expected, 1e-5 * (1 + expected))
+        << size;
+    EXPECT_NEAR(block_distance(a.data(), b.data(), size, size), expected, 1e-5 * (1 + expected))
+        << size;
+    EXPECT_EQ(block_distance(a.data(), a.data(), size, 0), 0.0f) << size;
   }
 }
 
-// The scan's binary16 distance is the squared Euclidean distance of the rounded rows, at every
-// length (the F16C lanes, the four-wide step, the scalar tail; the scalar twin again).
+// The scan's binary16 distance of rows of one block is the squared Euclidean distance of the
+// rounded rows, at every length (the F16C lanes, the four-wide step, the scalar tail; the scalar
+// twin again).
 TEST(FeatureDistance, HalfIsTheSquaredDistanceOfTheRoundedRows) {
-  const HalfL2 l2;
+  const InterleavedL2 l2(1);
   for (std::size_t size = 0; size <= 50; ++size) {
     const std::vector<float> a = random_rows(1, size, 70 + static_cast<unsigned>(size));
     const std::vector<float> b = random_rows(1, size, 900 + static_cast<unsigned>(size));
@@ -110,6 +121,94 @@ TEST(FeatureDistance, HalfIsTheSquaredDistanceOfTheRoundedRows) {
           << x << " at " << at;
     }
   }
+}
+
+// The block distance (a comparer's spheres, each on its own rotation) is the sum of the blocks'
+// Euclidean distances for every block length and count, on floats, and on binary16 rows
+// interleaved as the scan reads them (the rounded rows' distance); one block of the whole row is
+// the Euclidean distance.
+TEST(FeatureDistance, BlockDistanceSumsTheBlocksEuclideanDistances) {
+  for (std::size_t block = 1; block <= 17; ++block) {
+    for (std::size_t blocks : {1, 2, 4, 8}) {
+      const std::size_t size = block * blocks;
+      const std::vector<float> a = random_rows(1, size, 31 + static_cast<unsigned>(size));
+      const std::vector<float> b = random_rows(1, size, 530 + static_cast<unsigned>(size));
+      const double expected = summed_distance(a.data(), b.data(), size, block);
+      EXPECT_NEAR(block_distance(a.data(), b.data(), size, block), expected, 1e-5 * (1 + expected))
+          << block << " x " << blocks;
+      EXPECT_EQ(block_distance(a.data(), a.data(), size, block), 0.0f);
+      std::vector<std::uint16_t> ha(size), hb(size);  // interleaved: (j, k) at j * blocks + k
+      std::vector<float> ra(size), rb(size);          // the rounded rows, by blocks
+      for (std::size_t i = 0; i < size; ++i) {
+        const std::size_t at = i % block * blocks + i / block;
+        ha[at] = float_to_half(a[i]);
+        hb[at] = float_to_half(b[i]);
+        ra[i] = half_to_float(ha[at]);
+        rb[i] = half_to_float(hb[at]);
+      }
+      // (One block: its square, the same order.)
+      const double rounded = summed_distance(ra.data(), rb.data(), size, block);
+      const double scanned = blocks == 1 ? rounded * rounded : rounded;
+      EXPECT_NEAR(InterleavedL2(blocks)(ha.data(), hb.data(), size), scanned, 1e-5 * (1 + scanned))
+          << block << " x " << blocks;
+      EXPECT_EQ(InterleavedL2(blocks)(ha.data(), ha.data(), size), 0.0f);
+      if (blocks > 1) {
+        EXPECT_GT(rounded, distance(ra.data(), rb.data(), size));  // above the whole row's L2
+      }
+    }
+  }
+}
+
+// Rows of blocks: the index ranks by the blocks' summed distances, exactly as brute force, for rows
+// far apart and for rows binary16 cannot tell apart (its widening margin covers every block's
+// rounding).
+void rows_of_blocks_rank_by_their_distances(std::size_t dimension, std::size_t block) {
+  std::vector<float> rows = random_rows(700, dimension, 21);
+  std::vector<float> close = rows;  // rows 1000 + 0.01 x: binary16 steps are 0.5 there
+  for (float& x : close) x = 1000 + 0.01f * x;
+  for (const std::vector<float>* set : {&rows, &close}) {
+    FeatureIndex index(dimension, 64, block);
+    index.add(set->data(), 300);
+    index.add(set->data() + 300 * dimension, 400);
+    std::set<std::size_t> removed{3, 64, 65, 400};
+    for (std::size_t p : removed) index.remove(p);
+    const auto queries = random_rows(8, dimension, 22);
+    for (std::size_t q = 0; q < 8; ++q) {
+      std::vector<float> query(queries.begin() + static_cast<std::ptrdiff_t>(q * dimension),
+                               queries.begin() + static_cast<std::ptrdiff_t>((q + 1) * dimension));
+      if (set == &close) {  // every row's binary16 gap 0.5, its true gap ~0.45: ties to widen
+        for (float& x : query) x = 1000.45f + 0.01f * x;
+      }
+      for (std::size_t k : {1, 10, 100}) {
+        const auto found = index.nearest(query, k);
+        // Brute force's order, up to ties within float rounding: the i-th found is as near as
+        // brute force's i-th, and at its own distance.
+        const auto expected = brute_force(*set, dimension, removed, query.data(), k, block);
+        ASSERT_EQ(found.size(), expected.size());
+        for (std::size_t i = 0; i < found.size(); ++i) {
+          const double own =
+              summed_distance(&(*set)[found[i].first * dimension], query.data(), dimension, block);
+          const double theirs =
+              summed_distance(&(*set)[expected[i] * dimension], query.data(), dimension, block);
+          EXPECT_NEAR(own, theirs, 1e-6 * theirs) << k << " at " << i;
+          EXPECT_NEAR(found[i].second, own, 1e-5 * own);
+          EXPECT_EQ(removed.count(found[i].first), 0u);
+        }
+      }
+    }
+  }
+}
+
+TEST(FeatureIndex, RowsOfBlocksRankByTheBlocksSummedDistances) {
+  // Four blocks (the default descriptor's), three (interleaved as four, one of zeros), seven (as
+  // eight) and one (the Euclidean distance).
+  for (const auto& [block, blocks] :
+       std::vector<std::pair<std::size_t, std::size_t>>{{11, 4}, {5, 3}, {3, 7}, {13, 1}}) {
+    SCOPED_TRACE(std::to_string(block) + " x " + std::to_string(blocks));
+    const std::size_t dimension = blocks * block;
+    rows_of_blocks_rank_by_their_distances(dimension, block == dimension ? 0 : block);
+  }
+  EXPECT_THROW(FeatureIndex(10, 64, 4), Error);  // blocks must divide the rows
 }
 
 // Rows apart by less than binary16 can tell (around 1000 its step is 0.5): the scan ranks them
@@ -317,7 +416,12 @@ TEST(ModelIndex, NearestAreSortedByTheirFeatureDistance) {
   EXPECT_NEAR(near.front().bound, 0, 1e-6);
   for (std::size_t i = 0; i < near.size(); ++i) {
     const auto held = m.features(static_cast<unsigned>(std::stoi(near[i].id.substr(1))));
-    EXPECT_NEAR(near[i].bound, distance(held.data(), query_features.data(), held.size()), 1e-4);
+    // The features' distance: one block per sphere when each takes its own rotation (the default).
+    ASSERT_GT(m.comparer.feature_block(), 0u);
+    EXPECT_NEAR(near[i].bound,
+                summed_distance(held.data(), query_features.data(), held.size(),
+                                m.comparer.feature_block()),
+                1e-4);
     if (i > 0) {
       EXPECT_LE(near[i - 1].bound, near[i].bound);
     }

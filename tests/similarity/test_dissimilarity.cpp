@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "common/error.h"
+#include "similarity/band_invariants.h"
 #include "similarity/dissimilarity.h"
 #include "synthetic_spheres.h"
 
@@ -17,10 +18,17 @@ std::vector<SphereWeight> three_spheres() {
   return {{SphereKind::vmi, 0.5, 1}, {SphereKind::kullback, 0.3, 1}, {SphereKind::area, 0.2, 1}};
 }
 
-double feature_distance(const std::vector<float>& a, const std::vector<float>& b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(sum);
+// The sum over blocks of `block` entries (0: one block) of their Euclidean distances.
+double feature_distance(const std::vector<float>& a, const std::vector<float>& b,
+                        std::size_t block = 0) {
+  if (block == 0) block = a.size();
+  double total = 0;
+  for (std::size_t at = 0; at < a.size(); at += block) {
+    double sum = 0;
+    for (std::size_t i = at; i < at + block; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+    total += std::sqrt(sum);
+  }
+  return total;
 }
 
 TEST(Dissimilarity, CollectionMatricesEqualPairwiseComparisons) {
@@ -215,18 +223,29 @@ TEST(So3Dissimilarity, FeaturesBoundTheDissimilarityFromBelow) {
     settings.weights = three_spheres();
     settings.shared_rotation = shared;
     const Comparer comparer(2, settings);
-    int informative = 0;
+    // Each sphere on its own rotation: one block per weighted sphere, summed as D sums D_s.
+    const std::size_t block = comparer.feature_block();
+    EXPECT_EQ(block, shared ? 0 : band_invariant_count(comparer.bands()));
+    int informative = 0, tighter = 0;
     for (unsigned seed = 0; seed < 8; ++seed) {
       const Descriptor a = test::synthetic_descriptor(sphere, seed);
       const Descriptor b =
           test::synthetic_descriptor(sphere, seed + 70, test::random_rotation(seed));
       const auto sa = comparer.signature(a), sb = comparer.signature(b);
-      const double bound = feature_distance(comparer.features(sa), comparer.features(sb));
+      const auto fa = comparer.features(sa), fb = comparer.features(sb);
+      if (!shared) {
+        EXPECT_EQ(fa.size(), 3 * block);
+      }
+      const double bound = feature_distance(fa, fb, block);
       const double d = comparer.compare(sa, sb).d;
       EXPECT_LE(bound, d * (1 + 1e-6)) << seed;
       if (bound > 0.3 * d) ++informative;
+      if (bound > feature_distance(fa, fb) * (1 + 1e-3)) ++tighter;
     }
     EXPECT_GE(informative, 4);  // a bound that is not trivially zero
+    if (!shared) {
+      EXPECT_GE(tighter, 6);  // the blocks' sum is above the rows' L2
+    }
   }
   // Invariance: a rotated copy has (nearly) the features of the original.
   SimilaritySettings settings;
