@@ -35,7 +35,7 @@ add_library(vp_server STATIC
   index/feature_distance.cpp index/feature_index.cpp index/model_index.cpp index/prepare_index.cpp index/index_follower.cpp
   jobs/worker_pool.cpp jobs/ingestion_job.cpp jobs/geometry_ply.cpp jobs/thumbnail_job.cpp
   jobs/job_claimer.cpp jobs/parsed_uploads.cpp
-  query/similarity_search.cpp query/low_band_bound.cpp
+  query/similarity_search.cpp query/low_band_bound.cpp query/grid_screen.cpp
   ops/metrics.cpp ops/access_log.cpp)
 target_include_directories(vp_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(vp_server SYSTEM PRIVATE ${VP_FLANN_INCLUDE})

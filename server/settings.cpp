@@ -160,16 +160,23 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "models registered on all bands per query, at most (default 64)",
+       "models registered on all bands per query, at most (default 96)",
        [](S& s, V v) {
          s.service.search.candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
        }},
       {"--prefilter-bounds", nullptr, true,
-       "models given the low-band bound per query, at most (default 1024)",
+       "models given the low-band bound per query, at most (default 512)",
        [](S& s, V v) {
          s.service.search.bounds =
              static_cast<std::size_t>(integer("--prefilter-bounds", v, 1, 10000000));
+       }},
+      {"--prefilter-screen", nullptr, true,
+       "feature neighbours screened by the coarse grid of their low bands for those bounds, at "
+       "most (default 8192; at most --prefilter-bounds: none)",
+       [](S& s, V v) {
+         s.service.search.screened =
+             static_cast<std::size_t>(integer("--prefilter-screen", v, 0, 10000000));
        }},
       {"--index-precision", nullptr, true,
        "how the in-memory index holds signatures: half (default) or float32",

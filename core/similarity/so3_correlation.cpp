@@ -501,6 +501,16 @@ CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
   return best;
 }
 
+void So3Correlation::coarse_values(const CrossPower& k, std::vector<float>& values) const {
+  VP_CHECK(k.max_band() == max_band_);
+  grid_values(k, coarse_tables_, coarse_grid_, &coarse_d_, values);
+}
+
+std::size_t So3Correlation::coarse_points() const {
+  const auto steps = static_cast<std::size_t>(coarse_grid_.angle_steps);
+  return coarse_grid_.betas.size() * steps * steps;
+}
+
 CorrelationMaximum So3Correlation::maximize_exhaustively(const CrossPower& k, int angle_steps,
                                                          int beta_steps, std::size_t starts) const {
   VP_CHECK(k.max_band() == max_band_ && angle_steps > 2 * max_band_ && beta_steps > 1);

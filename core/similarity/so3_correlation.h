@@ -89,6 +89,13 @@ class So3Correlation {
   CorrelationMaximum maximize_exhaustively(const CrossPower& k, int angle_steps, int beta_steps,
                                            std::size_t starts) const;
 
+  /// C on the coarse grid (bands 0..coarse_band), beta-major then alpha then gamma, into `values`
+  /// (its buffer reused): what the search's first step sees. Linear in the cross power, and no
+  /// value exceeds the maximum.
+  void coarse_values(const CrossPower& k, std::vector<float>& values) const;
+  /// Points of the coarse grid.
+  std::size_t coarse_points() const;
+
   /// C(R) of each cross power at the angles (all bands).
   std::vector<double> correlations(std::span<const CrossPower* const> powers,
                                    const EulerZyz& angles) const;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <mutex>
+#include <numeric>
 
 #include "common/error.h"
 #include "index/half_float.h"
@@ -229,6 +231,77 @@ std::vector<Candidate> ModelIndex::nearest(std::span<const float> features,
   tbb::parallel_for(std::size_t{0}, found.size(), [&](std::size_t i) {
     const auto [slot, distance] = found[i];
     out[i] = {slots_[slot].id, slots_[slot].name, distance, signature_of(slot)};
+  });
+  return out;
+}
+
+ScreenedCandidates ModelIndex::screened(std::span<const float> features, std::size_t count,
+                                        std::size_t keep, const CandidateScreen& screen) const {
+  std::vector<std::size_t> positions;
+  for (const SphereKind kind : screen.spheres) {
+    const auto at = std::find(kinds_.begin(), kinds_.end(), kind);
+    if (at == kinds_.end()) {
+      throw Error(ErrorCode::invalid_argument,
+                  std::string("the index holds no ") + sphere_name(kind) + " sphere");
+    }
+    positions.push_back(static_cast<std::size_t>(at - kinds_.begin()));
+  }
+  const std::size_t stride = harmonic_count(bands_);
+  VP_CHECK(screen.terms <= stride);
+  std::shared_lock lock(mutex_);
+  const std::vector<std::pair<std::size_t, double>> found = prefilter_->nearest(features, count);
+  ScreenedCandidates out;
+  out.rest = found.size() < slot_of_.size() && !found.empty()
+                 ? found.back().second
+                 : std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> order(found.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (found.size() > keep) {
+    std::vector<double> value(found.size());
+    const std::size_t batch = std::max<std::size_t>(screen.batch, 1);
+    const std::size_t per = positions.size() * screen.terms;
+    const std::size_t batches = (found.size() + batch - 1) / batch;
+    tbb::parallel_for(std::size_t{0}, batches, [&](std::size_t n) {
+      thread_local std::vector<float> low;
+      thread_local std::vector<const float*> rows;
+      const std::size_t first = n * batch, taken = std::min(batch, found.size() - first);
+      low.resize(taken * per);
+      rows.resize(taken);
+      for (std::size_t c = 0; c < taken; ++c) {
+        const std::size_t slot = found[first + c].first;
+        rows[c] = features_of(slot);
+        const std::byte* at = coefficients_of(slot);
+        for (std::size_t p = 0; p < positions.size(); ++p) {
+          const std::size_t from = positions[p] * stride;
+          float* to = low.data() + c * per + p * screen.terms;
+          if (precision_ == CoefficientPrecision::half) {
+            for (std::size_t t = 0; t < screen.terms; ++t) {
+              std::uint16_t h;
+              std::memcpy(&h, at + (from + t) * sizeof h, sizeof h);
+              to[t] = half_to_float(h);
+            }
+          } else {
+            std::memcpy(to, at + from * sizeof(float), screen.terms * sizeof(float));
+          }
+        }
+      }
+      screen.value(rows, low, std::span<double>(value).subspan(first, taken));
+    });
+    auto before = [&](std::size_t a, std::size_t b) {
+      return value[a] != value[b] ? value[a] < value[b] : a < b;
+    };
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end(),
+                     before);
+    for (std::size_t i = keep; i < order.size(); ++i) {
+      out.rest = std::min(out.rest, found[order[i]].second);
+    }
+    order.resize(keep);
+    std::sort(order.begin(), order.end(), before);
+  }
+  out.kept.resize(order.size());
+  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t i) {
+    const auto [slot, distance] = found[order[i]];
+    out.kept[i] = {slots_[slot].id, slots_[slot].name, distance, signature_of(slot)};
   });
   return out;
 }

@@ -11,6 +11,7 @@
 // prefilter points into.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <shared_mutex>
@@ -41,6 +42,24 @@ struct Candidate {
   std::string name;
   double bound = 0;  ///< the features' distance to the query's (feature_distance.h), <= D
   HarmonicSignature signature;
+};
+
+/// A second order on the prefilter's nearest models (e.g. query/grid_screen.h): values, smaller
+/// first, of 1..`batch` models at once from their features rows and, one model after the other,
+/// the first `terms` coefficients of each of `spheres`. Called from several threads at once.
+struct CandidateScreen {
+  std::vector<SphereKind> spheres;
+  std::size_t terms = 0;
+  std::size_t batch = 1;
+  std::function<void(std::span<const float* const> features, std::span<const float> low,
+                     std::span<double> values)>
+      value;
+};
+
+/// What ModelIndex::screened keeps, and what the features say of every model it does not.
+struct ScreenedCandidates {
+  std::vector<Candidate> kept;  ///< smallest screen value first (nearest by features if none)
+  double rest = 0;              ///< the least feature distance of a model not kept (inf: none)
 };
 
 class ModelIndex {
@@ -75,6 +94,11 @@ class ModelIndex {
   std::optional<IndexedModel> find(const std::string& id) const;
   /// The `count` models with the nearest features, nearest first, with their signatures.
   std::vector<Candidate> nearest(std::span<const float> features, std::size_t count) const;
+  /// The `count` models with the nearest features and, of those, the `keep` with the smallest
+  /// screen value, smallest first (ties to the nearer by features); all of them, nearest by
+  /// features first, when there are no more than `keep`.
+  ScreenedCandidates screened(std::span<const float> features, std::size_t count, std::size_t keep,
+                              const CandidateScreen& screen) const;
   /// Every model's id.
   std::vector<std::string> ids() const;
 

@@ -77,7 +77,11 @@ std::size_t register_in_order(const Comparer& comparer, const HarmonicSignature&
 }  // namespace
 
 SimilaritySearch::SimilaritySearch(const Comparer& comparer, SearchBudget budget, ModelIndex& index)
-    : comparer_(comparer), low_band_bound_(comparer), budget_(budget), index_(index) {}
+    : comparer_(comparer),
+      low_band_bound_(comparer),
+      grid_screen_(comparer),
+      budget_(budget),
+      index_(index) {}
 
 QueryDescriptor SimilaritySearch::from_signature(HarmonicSignature signature) const {
   QueryDescriptor query;
@@ -114,19 +118,51 @@ std::vector<Match> SimilaritySearch::register_all(const QueryDescriptor& query,
   return std::move(best).take();
 }
 
+// The models nearest by features (or the best screened of more of them, best first), and
+// `beyond`: what the features say of every model not among the first `bounds` of them (the one
+// after the last to be bounded, the least of those screened out; infinity when none is left).
+std::pair<std::vector<Candidate>, double> SimilaritySearch::first_step(const QueryDescriptor& query,
+                                                                       std::size_t bounds,
+                                                                       std::size_t screened,
+                                                                       SearchReport& done) const {
+  if (bounds != std::numeric_limits<std::size_t>::max() && screened > bounds + 1 &&
+      index_.size() > bounds + 1) {
+    const GridScreen::Query screen_query = grid_screen_.prepare(query.signature, query.features);
+    const CandidateScreen screen{
+        grid_screen_.spheres(), grid_screen_.terms(), kGridBatch,
+        [&](std::span<const float* const> rows, std::span<const float> low,
+            std::span<double> values) { grid_screen_(screen_query, rows, low, values); }};
+    ScreenedCandidates found = index_.screened(query.features, screened, bounds, screen);
+    done.screened = std::min(screened, index_.size());
+    return {std::move(found.kept), found.rest};
+  }
+  const std::size_t fetch = bounds == std::numeric_limits<std::size_t>::max()
+                                ? index_.size()
+                                : std::min(index_.size(), bounds + 1);
+  std::vector<Candidate> ranked = index_.nearest(query.features, fetch);
+  const bool fetched_all = ranked.size() < fetch || fetch >= index_.size();
+  double beyond = infinity;
+  if (ranked.size() > bounds) {
+    beyond = ranked[bounds].bound;
+  } else if (!fetched_all && !ranked.empty()) {
+    beyond = ranked.back().bound;
+  }
+  return {std::move(ranked), beyond};
+}
+
 std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::size_t k,
                                             SearchBudget budget, SearchReport* report) const {
   SearchReport done;
   const std::size_t candidates = std::max(budget.candidates, k);
   const std::size_t bounds = std::max(budget.bounds, candidates);
-  // 1. The models nearest by features; the one after the last to be bounded gives the bound of
-  // every model not fetched.
-  const std::size_t fetch = bounds == std::numeric_limits<std::size_t>::max()
-                                ? index_.size()
-                                : std::min(index_.size(), bounds + 1);
-  const std::vector<Candidate> ranked = index_.nearest(query.features, fetch);
-  const bool fetched_all = ranked.size() < fetch || fetch >= index_.size();
+  // 1. The models to bound, and what the features say of every model not among them.
+  auto [ranked, beyond] = first_step(query, bounds, budget.screened, done);
   const std::size_t bounded_limit = std::min(ranked.size(), bounds);
+  // What the features say of the candidates from i on (screened ones are not in feature order).
+  std::vector<double> unbounded(bounded_limit + 1, beyond);
+  for (std::size_t i = bounded_limit; i-- > 0;) {
+    unbounded[i] = std::min(unbounded[i + 1], ranked[i].bound);
+  }
   std::vector<double> tight(ranked.size(), 0.0);
   std::vector<LowBandBound::Detail> detail(bounded_limit);  // each sphere's bound, for step 3
   const LowBandBound::Query bound_query = low_band_bound_.prepare(query.signature);
@@ -141,11 +177,8 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   std::priority_queue<double> smallest;
   std::size_t next = 0;  // the next ranked candidate to bound
   for (;;) {
-    // What every model not yet bounded is at least: the next one's feature distance.
-    const double rest = next < bounded_limit            ? ranked[next].bound
-                        : bounded_limit < ranked.size() ? ranked[bounded_limit].bound
-                        : fetched_all                   ? infinity
-                                                        : ranked.back().bound;
+    // What every model not yet bounded is at least by its features.
+    const double rest = unbounded[next];
     const double lowest_waiting = waiting.empty() ? infinity : tight[waiting.top()];
     if (best.proves_exact(std::min(rest, lowest_waiting))) {
       done.exact = true;
@@ -166,7 +199,7 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
       continue;
     }
     if (next >= bounded_limit) {  // nothing left to bound or register
-      done.exact = fetched_all && bounded_limit == ranked.size();
+      done.exact = beyond == infinity;
       break;
     }
     // 2. Bound the next candidates by their low bands.

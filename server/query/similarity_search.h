@@ -2,7 +2,9 @@
 // Answering "which stored models look like this one?" from memory alone (ModelIndex: no store, no
 // store lock), by a multi-step search on bounds of D (Seidl and Kriegel, "Optimal multi-step
 // k-nearest neighbor search", SIGMOD 1998):
-//   1. the `bounds` nearest models by their features (band norms: a lower bound of D, FLANN);
+//   1. the `bounds` nearest models by their features (band norms: a lower bound of D, FLANN),
+//      or, with `screened` larger, the `screened` nearest by features and of those the `bounds`
+//      best by the coarse grid of their low bands (query/grid_screen.h: a tenth of a bound each);
 //   2. for those, the low-band bound (query/low_band_bound.h: ~0.9 D, a twelfth of the cost);
 //   3. registration over SO(3) on the whole signature (thesis 7.2 generalized) in order of that
 //      bound, until the k-th best D is at most the next bound (then no model left can enter the k
@@ -12,9 +14,11 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "index/model_index.h"
+#include "query/grid_screen.h"
 #include "query/low_band_bound.h"
 #include "similarity/dissimilarity.h"
 
@@ -36,12 +40,15 @@ struct QueryDescriptor {
 
 /// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
 struct SearchBudget {
-  std::size_t candidates = 64;  ///< most models registered on all bands (at least k)
-  std::size_t bounds = 1024;    ///< most models given the low-band bound (at least candidates)
+  std::size_t candidates = 96;  ///< most models registered on all bands (at least k)
+  std::size_t bounds = 512;     ///< most models given the low-band bound (at least candidates)
+  /// Feature neighbours screened for those bounds (query/grid_screen.h); at most `bounds`: none.
+  std::size_t screened = 8192;
 };
 
 /// What a query did (for figures and tests).
 struct SearchReport {
+  std::size_t screened = 0;        ///< models screened by the coarse grid
   std::size_t bounded = 0;         ///< low-band bounds computed
   std::size_t bound_searches = 0;  ///< their small SO(3) searches (per sphere, some cut short)
   std::size_t registered = 0;      ///< full registrations
@@ -68,9 +75,13 @@ class SimilaritySearch {
 
  private:
   std::vector<Match> register_all(const QueryDescriptor& query, std::size_t k) const;
+  std::pair<std::vector<Candidate>, double> first_step(const QueryDescriptor& query,
+                                                       std::size_t bounds, std::size_t screened,
+                                                       SearchReport& done) const;
 
   Comparer comparer_;
   LowBandBound low_band_bound_;
+  GridScreen grid_screen_;
   SearchBudget budget_;
   ModelIndex& index_;
 };

@@ -8,7 +8,8 @@
 // [DIR [CACHE]]... (DIR holds labels.tsv, relpath and class columns; descriptors at the defaults,
 // cached in the descriptor cache file CACHE when given). With --synthetic N (N > 1000), on N
 // synthetic models instead: how much of the exact 10 best the first M by features and by the
-// low-band bound hold; with --graph LINKS BREADTH as well, what a graph on the bound reaches.
+// low-band bound hold; with --graph LINKS BREADTH as well, what a graph on the bound reaches; with
+// --budgets instead, recall@10 and time of several search budgets side by side.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -190,6 +191,52 @@ std::vector<std::vector<std::size_t>> exact_answers(const Comparer& comparer,
     }
   }
   return answers;
+}
+
+// Budgets side by side on one index as the server holds it (binary16): recall@10 against the
+// exact 10 best and the wall time of a query on every core, the budgets taken in turn query by
+// query so that each sees the machine at the same speed.
+void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                    std::size_t queries) {
+  const std::vector<std::vector<std::size_t>> truths = exact_answers(comparer, full, queries);
+  server::ModelIndex index(comparer, server::CoefficientPrecision::half);
+  std::vector<server::IndexedModel> models;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    models.push_back({std::to_string(i), std::to_string(i), full[i]});
+  }
+  index.insert(std::move(models));
+  const std::vector<server::SearchBudget> budgets = {
+      {64, 1024, 0},    {128, 512, 8192}, {96, 512, 8192}, {128, 384, 8192},
+      {128, 512, 6144}, {160, 512, 8192}, {128, 768, 8192}};
+  const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
+  std::vector<std::vector<double>> seconds(budgets.size());
+  std::vector<double> recall(budgets.size(), 0.0), bounded(budgets.size(), 0.0),
+      registered(budgets.size(), 0.0);
+  for (std::size_t q = 0; q < queries; ++q) {
+    const auto query = search.stored(std::to_string(query_model(q, full.size())));
+    for (std::size_t b = 0; b < budgets.size(); ++b) {
+      server::SearchReport report;
+      const double start = bench::now_seconds();
+      const auto found = search.search(*query, 10, budgets[b], &report);
+      seconds[b].push_back(bench::now_seconds() - start);
+      for (const auto& m : found) {
+        recall[b] += std::count(truths[q].begin(), truths[q].end(), std::stoul(m.id)) / 10.0;
+      }
+      bounded[b] += static_cast<double>(report.bounded);
+      registered[b] += static_cast<double>(report.registered);
+    }
+  }
+  const double n = static_cast<double>(queries);
+  std::printf("budgets at %zu synthetic models, %zu queries, each query on every core:\n",
+              full.size(), queries);
+  for (std::size_t b = 0; b < budgets.size(); ++b) {
+    std::printf(
+        "  --prefilter %zu --prefilter-bounds %zu --prefilter-screen %zu: recall@10 %.3f, p50 "
+        "%.1f ms, p90 %.1f ms; %.0f bounded, %.1f registered a query\n",
+        budgets[b].candidates, budgets[b].bounds, budgets[b].screened, recall[b] / n,
+        1e3 * bench::percentile(seconds[b], 0.5), 1e3 * bench::percentile(seconds[b], 0.9),
+        bounded[b] / n, registered[b] / n);
+  }
 }
 
 void candidate_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
@@ -376,6 +423,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::filesystem::path, std::optional<std::filesystem::path>>> sets;
   SimilaritySettings similarity;
   std::size_t synthetic = 0, graph_links = 0, graph_breadth = 0;
+  bool budgets = false;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--synthetic" && i + 1 < argc) {
       synthetic = std::stoul(argv[++i]);
@@ -384,6 +432,10 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--graph" && i + 2 < argc) {
       graph_links = std::stoul(argv[++i]);
       graph_breadth = std::stoul(argv[++i]);
+      continue;
+    }
+    if (std::string(argv[i]) == "--budgets") {
+      budgets = true;
       continue;
     }
     if (std::string(argv[i]) == "--weights" && i + 1 < argc) {
@@ -418,6 +470,8 @@ int main(int argc, char** argv) {
       for (const auto& d : descriptors) signatures.push_back(comparer.signature(d));
       if (graph_links > 0) {
         graph_figures(comparer, signatures, 40, graph_links, graph_breadth);
+      } else if (budgets) {
+        budget_figures(comparer, signatures, 40);
       } else {
         candidate_figures(comparer, signatures, 40);
       }

@@ -10,11 +10,11 @@ target_link_libraries(vp_server_test_support PUBLIC vp_server vp_http_client vp_
                       GTest::gtest PRIVATE vp_warnings)
 
 vp_test(test_server_store SOURCES test_store.cpp LIBS vp_server_test_support LABELS unit)
-vp_test(test_server_index SOURCES test_feature_index.cpp test_similarity_search.cpp
+vp_test(test_server_index SOURCES test_feature_index.cpp test_similarity_search.cpp test_grid_screen.cpp
         LIBS vp_server_test_support LABELS unit)
-# The prefilter through the scalar twin of its distance kernel.
+# The prefilter and the grid screen through the scalar twins of their kernels.
 add_test(NAME test_server_index_scalar
-         COMMAND test_server_index --gtest_filter=FeatureDistance.*:FeatureIndex.*)
+         COMMAND test_server_index --gtest_filter=FeatureDistance.*:FeatureIndex.*:GridScreen.LargestGridValues*)
 set_tests_properties(test_server_index_scalar PROPERTIES ENVIRONMENT VP_SCALAR_KERNELS=1
                      LABELS unit)
 vp_test(test_server_routes SOURCES test_routes.cpp test_parsed_uploads.cpp

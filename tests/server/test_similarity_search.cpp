@@ -12,11 +12,12 @@
 #include "query/best_matches.h"
 #include "query/low_band_bound.h"
 #include "query/similarity_search.h"
-#include "similarity/synthetic_spheres.h"
+#include "signature_collection.h"
 
 namespace vp::server {
 namespace {
 
+using vp::test::Collection;
 using vp::test::named;
 
 TEST(BestMatches, KeepsTheKBestWithTiesInOrder) {
@@ -35,29 +36,6 @@ TEST(BestMatches, KeepsTheKBestWithTiesInOrder) {
   EXPECT_TRUE(none.proves_exact(0));
   EXPECT_TRUE(std::move(none).take().empty());
 }
-
-// Descriptors in classes: each member its class's spheres turned by a random rotation, plus a
-// smooth deformation of its own.
-struct Collection {
-  Comparer comparer;
-  ViewpointSphere sphere;
-
-  explicit Collection(const SimilaritySettings& settings = {})
-      : comparer(2, settings), sphere(make_viewpoint_sphere(2)) {}
-
-  HarmonicSignature member(unsigned cls, unsigned seed) const {
-    const Matrix3 r = test::random_rotation(seed + 77);
-    Descriptor base = test::synthetic_descriptor(sphere, 1000 * cls, r);
-    const Descriptor wobble = test::synthetic_descriptor(sphere, seed + 5, r);
-    for (SphereKind kind : all_sphere_kinds) {
-      std::vector<float> v(base.sphere(kind).begin(), base.sphere(kind).end());
-      const auto w = wobble.sphere(kind);
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] += 0.4f * w[i];
-      base.set(kind, std::move(v));
-    }
-    return comparer.signature(base);
-  }
-};
 
 TEST(LowBandBound, LiesBetweenTheFeatureBoundAndD) {
   for (bool shared : {true, false}) {
@@ -130,7 +108,7 @@ TEST(SimilaritySearch, CuttingLosersShortKeepsTheBudgetedAnswer) {
   for (unsigned i = 0; i < 80; ++i) {
     index.insert({named("m", i), "n", c.member(i % 8, 3 * i)});
   }
-  const SearchBudget budget{8, 30};
+  const SearchBudget budget{8, 30, 0};  // features straight to the bounds
   const SimilaritySearch search(c.comparer, budget, index);
   const LowBandBound bound(c.comparer);
   for (unsigned q = 0; q < 5; ++q) {
