@@ -156,7 +156,11 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   const std::size_t candidates = std::max(budget.candidates, k);
   const std::size_t bounds = std::max(budget.bounds, candidates);
   // 1. The models to bound, and what the features say of every model not among them.
-  auto [ranked, beyond] = first_step(query, bounds, budget.screened, done);
+  // (Named, not a structured binding: the lambdas below capture them.)
+  std::pair<std::vector<Candidate>, double> first =
+      first_step(query, bounds, budget.screened, done);
+  const std::vector<Candidate>& ranked = first.first;
+  const double beyond = first.second;
   const std::size_t bounded_limit = std::min(ranked.size(), bounds);
   // What the features say of the candidates from i on (screened ones are not in feature order).
   std::vector<double> unbounded(bounded_limit + 1, beyond);
