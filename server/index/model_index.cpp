@@ -68,17 +68,22 @@ HarmonicSignature ModelIndex::signature_of(std::size_t slot) const {
   s.normalization = normalization_;
   s.kinds = kinds_;
   s.coefficients.resize(coefficient_count_);
+  copy_coefficients(slot, 0, coefficient_count_, s.coefficients.data());
+  return s;
+}
+
+void ModelIndex::copy_coefficients(std::size_t slot, std::size_t from, std::size_t count,
+                                   float* to) const {
   const std::byte* at = coefficients_of(slot);
   if (precision_ == CoefficientPrecision::half) {
-    for (std::size_t i = 0; i < coefficient_count_; ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       std::uint16_t h;
-      std::memcpy(&h, at + i * sizeof h, sizeof h);
-      s.coefficients[i] = half_to_float(h);
+      std::memcpy(&h, at + (from + i) * sizeof h, sizeof h);
+      to[i] = half_to_float(h);
     }
   } else {
-    std::memcpy(s.coefficients.data(), at, coefficient_bytes_);
+    std::memcpy(to, at + from * sizeof(float), count * sizeof(float));
   }
-  return s;
 }
 
 HarmonicSignature ModelIndex::as_held(HarmonicSignature signature) const {
@@ -270,19 +275,9 @@ ScreenedCandidates ModelIndex::screened(std::span<const float> features, std::si
       for (std::size_t c = 0; c < taken; ++c) {
         const std::size_t slot = found[first + c].first;
         rows[c] = features_of(slot);
-        const std::byte* at = coefficients_of(slot);
         for (std::size_t p = 0; p < positions.size(); ++p) {
-          const std::size_t from = positions[p] * stride;
-          float* to = low.data() + c * per + p * screen.terms;
-          if (precision_ == CoefficientPrecision::half) {
-            for (std::size_t t = 0; t < screen.terms; ++t) {
-              std::uint16_t h;
-              std::memcpy(&h, at + (from + t) * sizeof h, sizeof h);
-              to[t] = half_to_float(h);
-            }
-          } else {
-            std::memcpy(to, at + from * sizeof(float), screen.terms * sizeof(float));
-          }
+          copy_coefficients(slot, positions[p] * stride, screen.terms,
+                            low.data() + c * per + p * screen.terms);
         }
       }
       screen.value(rows, low, std::span<double>(value).subspan(first, taken));

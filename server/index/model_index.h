@@ -115,6 +115,8 @@ class ModelIndex {
   std::byte* coefficients_of(std::size_t slot) const;
   float* features_of(std::size_t slot) const;
   HarmonicSignature signature_of(std::size_t slot) const;
+  // Coefficients [from, from + count) of a slot as floats (widened when compact).
+  void copy_coefficients(std::size_t slot, std::size_t from, std::size_t count, float* to) const;
   void check(const IndexedModel& model) const;
 
   Comparer comparer_;  // the features
