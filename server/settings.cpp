@@ -160,13 +160,13 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "models registered on all bands per query, at most (default 96)",
+       "models registered on all bands per query, at most (default 32)",
        [](S& s, V v) {
          s.service.search.candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
        }},
       {"--prefilter-bounds", nullptr, true,
-       "models given the low-band bound per query, at most (default 512)",
+       "models given the low-band bound per query, at most (default 768)",
        [](S& s, V v) {
          s.service.search.bounds =
              static_cast<std::size_t>(integer("--prefilter-bounds", v, 1, 10000000));
@@ -177,6 +177,13 @@ std::vector<Option> options() {
        [](S& s, V v) {
          s.service.search.screened =
              static_cast<std::size_t>(integer("--prefilter-screen", v, 0, 10000000));
+       }},
+      {"--prefilter-refine", nullptr, true,
+       "bounded models registered by Newton's method from their low bands' rotations, to choose "
+       "the --prefilter registered whole, at most (default 768; at most --prefilter: none)",
+       [](S& s, V v) {
+         s.service.search.refined =
+             static_cast<std::size_t>(integer("--prefilter-refine", v, 0, 10000000));
        }},
       {"--index-precision", nullptr, true,
        "how the in-memory index holds signatures: half (default) or float32",

@@ -215,24 +215,36 @@ Dissimilarity Comparer::compare(const Descriptor& fixed, const Descriptor& float
 
 Dissimilarity Comparer::compare(const HarmonicSignature& a, const HarmonicSignature& b,
                                 bool exhaustive) const {
-  return *compare_signatures(a, b, exhaustive, std::numeric_limits<double>::infinity(), nullptr);
+  return *compare_signatures(a, b, exhaustive ? Search::exhaustive : Search::fast,
+                             std::numeric_limits<double>::infinity(), nullptr);
 }
 
 std::optional<Dissimilarity> Comparer::compare_unless(const HarmonicSignature& fixed,
                                                       const HarmonicSignature& floating,
                                                       double enough,
                                                       const SphereFloors& floors) const {
-  return compare_signatures(fixed, floating, false, enough, &floors);
+  return compare_signatures(fixed, floating, Search::fast, enough, &floors);
+}
+
+std::optional<double> Comparer::refine_unless(const HarmonicSignature& fixed,
+                                              const HarmonicSignature& floating,
+                                              const SphereStarts& starts, double enough,
+                                              const SphereFloors& floors) const {
+  const auto r = compare_signatures(fixed, floating, Search::from_starts, enough, &floors, &starts);
+  return r ? std::optional(r->d) : std::nullopt;
 }
 
 std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignature& a,
-                                                          const HarmonicSignature& b,
-                                                          bool exhaustive, double enough,
-                                                          const SphereFloors* floors) const {
+                                                          const HarmonicSignature& b, Search search,
+                                                          double enough, const SphereFloors* floors,
+                                                          const SphereStarts* starts) const {
   check_signature(a);
   check_signature(b);
+  VP_CHECK((search == Search::from_starts) == (starts != nullptr));
   // The canonical order makes D(a, b) and D(b, a) one computation: symmetric to the last bit.
-  const bool swapped = std::lexicographical_compare(b.coefficients.begin(), b.coefficients.end(),
+  // Starts are rotations of the order given.
+  const bool swapped = starts == nullptr &&
+                       std::lexicographical_compare(b.coefficients.begin(), b.coefficients.end(),
                                                     a.coefficients.begin(), a.coefficients.end());
   const HarmonicSignature& fixed = swapped ? b : a;
   const HarmonicSignature& floating = swapped ? a : b;
@@ -243,22 +255,44 @@ std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignatur
     return same;
   }
 
-  std::vector<CrossPower> powers;
-  std::vector<double> energy_f, energy_g;
-  for (SphereKind kind : kinds_) {
-    const Expanded f = expand(fixed, kind), g = expand(floating, kind);
-    powers.emplace_back(bands_);
-    powers.back().add(f.coefficients, g.coefficients, 1.0);
-    energy_f.push_back(f.energy);
-    energy_g.push_back(g.energy);
-  }
+  // Each sphere's cross power and energies, made when first needed (a comparison stopped early,
+  // or an estimate, needs only some).
+  std::vector<std::optional<CrossPower>> powers(kinds_.size());
+  std::vector<double> energy_f(kinds_.size()), energy_g(kinds_.size());
+  auto power = [&](std::size_t i) -> const CrossPower& {
+    if (!powers[i]) {
+      const Expanded f = expand(fixed, kinds_[i]), g = expand(floating, kinds_[i]);
+      powers[i].emplace(bands_);
+      powers[i]->add(f.coefficients, g.coefficients, 1.0);
+      energy_f[i] = f.energy;
+      energy_g[i] = g.energy;
+    }
+    return *powers[i];
+  };
   // The best of the rotations and, with --mirror, the mirrored rotations of one cross power.
   // The reference grid: 4L alpha and gamma steps, 2L beta steps, Newton from its 32 best maxima.
   auto maximize = [&](const CrossPower& k) {
-    return exhaustive ? correlation_->maximize_exhaustively(k, 4 * bands_ + 4, 2 * bands_ + 2, 32)
-                      : correlation_->maximize(k);
+    return search == Search::exhaustive
+               ? correlation_->maximize_exhaustively(k, 4 * bands_ + 4, 2 * bands_ + 2, 32)
+               : correlation_->maximize(k);
   };
-  auto best_of = [&](const CrossPower& k) {
+  // The start of sphere kinds_[i]: its own, else the heaviest sphere's that is known.
+  auto start_of = [&](std::size_t i) -> const RotationStart* {
+    if (starts == nullptr) return nullptr;
+    const RotationStart& own = (*starts)[static_cast<std::size_t>(kinds_[i])];
+    if (own.known) return &own;
+    for (const std::size_t j : heaviest_first_) {
+      const RotationStart& other = (*starts)[static_cast<std::size_t>(kinds_[j])];
+      if (other.known) return &other;
+    }
+    return nullptr;
+  };
+  auto best_of = [&](const CrossPower& k, const RotationStart* start = nullptr) {
+    if (start != nullptr) {
+      const EulerZyz at[] = {start->angles};
+      return std::pair{correlation_->maximize_from(start->mirrored ? k.mirrored() : k, at),
+                       start->mirrored};
+    }
     CorrelationMaximum best = maximize(k);
     bool mirrored = false;
     if (mirror) {
@@ -274,12 +308,15 @@ std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignatur
     for (std::size_t i = 0; i < kinds_.size(); ++i) {
       const double w = weight_of(settings_.weights, kinds_[i]);
       const double s = scale_of(settings_.weights, kinds_[i]);
-      if (w > 0) combined.add(powers[i], w / (s * s));
+      if (w > 0) combined.add(power(i), w / (s * s));
     }
-    const auto [best, mirrored] = best_of(combined);
+    const auto [best, mirrored] =
+        best_of(combined, heaviest_first_.empty() ? nullptr : start_of(heaviest_first_.front()));
     std::vector<CrossPower> at_best;
     std::vector<const CrossPower*> pointers;
-    for (auto& k : powers) at_best.push_back(mirrored ? k.mirrored() : k);
+    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+      at_best.push_back(mirrored ? power(i).mirrored() : power(i));
+    }
     for (auto& k : at_best) pointers.push_back(&k);
     const std::vector<double> correlations = correlation_->correlations(pointers, best.angles);
     result.rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
@@ -318,7 +355,7 @@ std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignatur
         }
         if (reach > enough) return std::nullopt;
       }
-      const auto [best, mirrored] = best_of(powers[i]);
+      const auto [best, mirrored] = best_of(power(i), start_of(i));
       sd.distance = registered_distance(energy_f[i], energy_g[i], best.value, viewpoints_);
       const Matrix3 rotation = maybe_mirrored(rotation_from_euler(best.angles), mirrored);
       sd.registration = {sd.distance, rotation, {rotation}};
@@ -330,10 +367,11 @@ std::optional<Dissimilarity> Comparer::compare_signatures(const HarmonicSignatur
         main_mirrored = mirrored;
       }
     }
-    for (std::size_t i = 0; i < kinds_.size(); ++i) {
+    // The unweighted spheres, reported only: not for an estimate.
+    for (std::size_t i = 0; i < kinds_.size() && search != Search::from_starts; ++i) {
       SphereDistance& sd = result.spheres[i];
       if (weight_of(settings_.weights, sd.kind) > 0) continue;
-      const CrossPower at_main = main_mirrored ? powers[i].mirrored() : powers[i];
+      const CrossPower at_main = main_mirrored ? power(i).mirrored() : power(i);
       const CrossPower* one[] = {&at_main};
       const double c = correlation_->correlations(one, main_angles).front();
       sd.distance = registered_distance(energy_f[i], energy_g[i], c, viewpoints_);

@@ -20,10 +20,9 @@
 #include "similarity/harmonic_signature.h"
 #include "similarity/registration.h"
 #include "similarity/scale_normalization.h"
+#include "similarity/so3_correlation.h"
 
 namespace vp {
-
-class So3Correlation;
 
 struct SphereWeight {
   SphereKind kind = SphereKind::vmi;
@@ -73,6 +72,16 @@ struct Dissimilarity {
 /// e.g. from a prefilter, for a comparison allowed to stop once D is out of reach.
 using SphereFloors = std::array<double, all_sphere_kinds.size()>;
 
+/// Where a sphere's registration may start instead of searching all of SO(3): the rotation a
+/// cheaper search found (e.g. the maximum of the low bands alone), of the mirrored floating
+/// sphere or not. By SphereKind, as SphereFloors; `known` false where none was found.
+struct RotationStart {
+  EulerZyz angles;
+  bool mirrored = false;
+  bool known = false;
+};
+using SphereStarts = std::array<RotationStart, all_sphere_kinds.size()>;
+
 /// Compares descriptors with plans built once; immutable, cheap to copy, safe from many threads.
 class Comparer {
  public:
@@ -108,6 +117,17 @@ class Comparer {
                                               const HarmonicSignature& floating, double enough,
                                               const SphereFloors& floors) const;
 
+  /// As compare_unless, but each sphere's rotation is Newton's method on all bands from its start
+  /// (a sphere without one from the heaviest sphere's; the grid search when none is known; the
+  /// heaviest sphere's start for a shared rotation), in the order given (fixed, floating): no
+  /// grid, a fraction of the cost. D of the rotations reached, so at least what compare finds
+  /// when it finds the global maximum, and equal when the starts lie in the basins compare finds:
+  /// an estimate to rank candidates by before registering the best of them (D alone: the
+  /// unweighted spheres are not registered).
+  std::optional<double> refine_unless(const HarmonicSignature& fixed,
+                                      const HarmonicSignature& floating, const SphereStarts& starts,
+                                      double enough, const SphereFloors& floors) const;
+
   /// Rotation-invariant features (weighted band norms, band 2 by its tensor's eigenvalues:
   /// band_invariants.h), one block per weighted sphere, with ||features(a) - features(b)|| <=
   /// D(a, b) for the SO(3) search (and the tighter bound of feature_block): a lower bound, so a
@@ -122,9 +142,11 @@ class Comparer {
  private:
   Dissimilarity compare_on_grid(const Descriptor& fixed, const Descriptor& floating) const;
   void check_signature(const HarmonicSignature& signature) const;
+  enum class Search { fast, exhaustive, from_starts };
   std::optional<Dissimilarity> compare_signatures(const HarmonicSignature& a,
-                                                  const HarmonicSignature& b, bool exhaustive,
-                                                  double enough, const SphereFloors* floors) const;
+                                                  const HarmonicSignature& b, Search search,
+                                                  double enough, const SphereFloors* floors,
+                                                  const SphereStarts* starts = nullptr) const;
 
   SimilaritySettings settings_;
   int level_ = 0;

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "common/error.h"
 #include "similarity/correlation_grid_kernels.h"
@@ -291,51 +296,70 @@ struct GridPoint {
   std::size_t j, a, c;
 };
 
+// Sets bit c of `mask` (words of 64 bits, cleared first) for each point c of a row of the grid
+// that is at least its 6 neighbours along the axes: v[c -+ 1] (gamma, periodic), below[c] and
+// above[c] (alpha), lower[c] and upper[c] (beta). Four points a compare where SSE2 is (every
+// x86-64), the mask taken from the compare's sign bits without a round trip through memory.
+void axis_maxima(const float* v, const float* below, const float* above, const float* lower,
+                 const float* upper, std::size_t steps, std::uint64_t* mask) {
+  std::fill(mask, mask + (steps + 63) / 64, 0);
+  auto set = [mask](std::size_t c) { mask[c / 64] |= std::uint64_t{1} << (c % 64); };
+  auto test = [&](std::size_t c, std::size_t left, std::size_t right) {
+    const float highest =
+        std::max(std::max(std::max(v[left], v[right]), std::max(below[c], above[c])),
+                 std::max(lower[c], upper[c]));
+    if (v[c] >= highest) set(c);
+  };
+  std::size_t c = 1;
+#if defined(__SSE2__)
+  for (; c + 4 < steps; c += 4) {  // c .. c + 3, none at an end of the row
+    __m128 highest = _mm_max_ps(_mm_loadu_ps(v + c - 1), _mm_loadu_ps(v + c + 1));
+    highest = _mm_max_ps(highest, _mm_max_ps(_mm_loadu_ps(below + c), _mm_loadu_ps(above + c)));
+    highest = _mm_max_ps(highest, _mm_max_ps(_mm_loadu_ps(lower + c), _mm_loadu_ps(upper + c)));
+    auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpge_ps(_mm_loadu_ps(v + c), highest)));
+    for (; bits != 0; bits &= bits - 1) set(c + static_cast<std::size_t>(std::countr_zero(bits)));
+  }
+#endif
+  for (; c + 1 < steps; ++c) test(c, c - 1, c + 1);
+  test(0, steps - 1, 1);
+  test(steps - 1, steps - 2, 0);
+}
+
 // The points of a beta-major grid (alpha and gamma periodic, beta clamped at the poles) that are
 // at least each of their 26 neighbours, in grid order, into `found`. Row by row (gamma is
-// contiguous): the 6 neighbours along the axes for every point of the row by compares the compiler
-// vectorizes, then the 20 diagonal ones for the few points that pass.
+// contiguous): the 6 neighbours along the axes for every point of the row (axis_maxima), then the
+// 20 diagonal ones for the few points that pass, found by the mask's set bits.
 void local_maxima(const std::vector<float>& values, std::size_t betas, std::size_t steps,
                   std::vector<GridPoint>& found) {
-  thread_local std::vector<std::uint32_t> flags;
-  flags.resize(steps + 8);  // the 8 past the end stay 0
-  std::fill(flags.begin() + static_cast<std::ptrdiff_t>(steps), flags.end(), 0);
+  thread_local std::vector<std::uint64_t> mask;
+  mask.resize((steps + 63) / 64);
   found.clear();
   const std::size_t slice = steps * steps;
   auto row = [&](std::size_t j, std::size_t a) { return values.data() + (j * steps + a) * steps; };
   for (std::size_t j = 0; j < betas; ++j) {
     for (std::size_t a = 0; a < steps; ++a) {
-      const float* __restrict v = row(j, a);
-      const float* __restrict below = row(j, a == 0 ? steps - 1 : a - 1);
-      const float* __restrict above = row(j, a + 1 == steps ? 0 : a + 1);
-      const float* __restrict lower = j > 0 ? v - slice : v;  // at a pole: itself
-      const float* __restrict upper = j + 1 < betas ? v + slice : v;
-      std::uint32_t* __restrict f = flags.data();
-      auto flag = [&](std::size_t c, std::size_t left, std::size_t right) {
-        const float highest =
-            std::max(std::max(std::max(v[left], v[right]), std::max(below[c], above[c])),
-                     std::max(lower[c], upper[c]));
-        f[c] = v[c] >= highest ? 1u : 0u;
-      };
-      for (std::size_t c = 1; c + 1 < steps; ++c) flag(c, c - 1, c + 1);
-      flag(0, steps - 1, 1);
-      flag(steps - 1, steps - 2, 0);
+      const float* v = row(j, a);
+      axis_maxima(v, row(j, a == 0 ? steps - 1 : a - 1), row(j, a + 1 == steps ? 0 : a + 1),
+                  j > 0 ? v - slice : v, j + 1 < betas ? v + slice : v,  // at a pole: itself
+                  steps, mask.data());
       const std::size_t alphas[3] = {a == 0 ? steps - 1 : a - 1, a, a + 1 == steps ? 0 : a + 1};
-      for (std::size_t c = 0; c < steps; ++c) {
-        if (f[c] == 0) continue;
-        const std::size_t left = c == 0 ? steps - 1 : c - 1, right = c + 1 == steps ? 0 : c + 1;
-        auto highest = [&] {
-          for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(j + 1, betas - 1); ++jj) {
-            for (const std::size_t aa : alphas) {
-              // Off the point's own row both gamma neighbours; (jj, aa, c) off both axes.
-              const float* r = row(jj, aa);
-              if ((jj != j || aa != a) && !(v[c] >= r[left] && v[c] >= r[right])) return false;
-              if (jj != j && aa != a && !(v[c] >= r[c])) return false;
+      for (std::size_t word = 0; word < mask.size(); ++word) {
+        for (std::uint64_t bits = mask[word]; bits != 0; bits &= bits - 1) {
+          const std::size_t c = 64 * word + static_cast<std::size_t>(std::countr_zero(bits));
+          const std::size_t left = c == 0 ? steps - 1 : c - 1, right = c + 1 == steps ? 0 : c + 1;
+          auto highest = [&] {
+            for (std::size_t jj = j == 0 ? 0 : j - 1; jj <= std::min(j + 1, betas - 1); ++jj) {
+              for (const std::size_t aa : alphas) {
+                // Off the point's own row both gamma neighbours; (jj, aa, c) off both axes.
+                const float* r = row(jj, aa);
+                if ((jj != j || aa != a) && !(v[c] >= r[left] && v[c] >= r[right])) return false;
+                if (jj != j && aa != a && !(v[c] >= r[c])) return false;
+              }
             }
-          }
-          return true;
-        };
-        if (highest()) found.push_back({j, a, c});
+            return true;
+          };
+          if (highest()) found.push_back({j, a, c});
+        }
       }
     }
   }
@@ -450,13 +474,13 @@ So3Correlation::Start So3Correlation::start_at(const CrossPower& k, const EulerZ
   return start;
 }
 
-CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& start) const {
+CorrelationMaximum So3Correlation::newton(const CrossPower& k, const Start& start,
+                                          int max_steps) const {
   thread_local WignerD d_next;  // buffers reused: no allocation per step or call
   EulerZyz x = start.angles;
   Local here = start.local;
   double mu = 0;
-  constexpr int max_iterations = 30;
-  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+  for (int iteration = 0; iteration < max_steps; ++iteration) {
     const NewtonStep s = newton_step(here, mu);
     const auto& step = s.step;
     const double length = std::sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]);
@@ -496,6 +520,19 @@ CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
   best.value = -std::numeric_limits<double>::infinity();
   for (const Start& start : starts) {
     const CorrelationMaximum refined = newton(k, start);
+    if (refined.value > best.value) best = refined;
+  }
+  return best;
+}
+
+CorrelationMaximum So3Correlation::maximize_from(const CrossPower& k,
+                                                 std::span<const EulerZyz> starts,
+                                                 int steps) const {
+  VP_CHECK(k.max_band() == max_band_ && !starts.empty() && steps >= 0);
+  CorrelationMaximum best;
+  best.value = -std::numeric_limits<double>::infinity();
+  for (const EulerZyz& at : starts) {
+    const CorrelationMaximum refined = newton(k, start_at(k, at), steps);
     if (refined.value > best.value) best = refined;
   }
   return best;

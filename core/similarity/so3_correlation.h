@@ -84,6 +84,14 @@ class So3Correlation {
   /// from the best `peaks` local maxima.
   CorrelationMaximum maximize(const CrossPower& k) const;
 
+  /// The best maximum Newton's method reaches on all bands from each of `starts` (no grid): a
+  /// local maximum of C, the one `maximize` finds when a start lies in its basin (e.g. the maximum
+  /// of the low bands alone), at most C's global maximum. `starts` is not empty.
+  /// At most `steps` Newton steps from each start: fewer give a lower value (a rotation less
+  /// well refined), never a higher one.
+  CorrelationMaximum maximize_from(const CrossPower& k, std::span<const EulerZyz> starts,
+                                   int steps = 30) const;
+
   /// The same by brute force (a dense grid of all bands, Newton from the `starts` best grid
   /// points): the reference the fast search is checked against. Slow.
   CorrelationMaximum maximize_exhaustively(const CrossPower& k, int angle_steps, int beta_steps,
@@ -123,7 +131,7 @@ class So3Correlation {
     double predicted = 0;
   };
   Start start_at(const CrossPower& k, const EulerZyz& at) const;
-  CorrelationMaximum newton(const CrossPower& k, const Start& start) const;
+  CorrelationMaximum newton(const CrossPower& k, const Start& start, int max_steps = 30) const;
 
   int max_band_ = 0;
   So3SearchSettings settings_;

@@ -84,11 +84,14 @@ LowBandBound::Query LowBandBound::prepare(const HarmonicSignature& query) const 
   return out;
 }
 
-// The largest correlation over the rotations and, with --mirror, the mirrored ones.
-double LowBandBound::best_correlation(const CrossPower& k) const {
-  double value = search_->maximize(k).value;
-  if (mirror_) value = std::max(value, search_->maximize(k.mirrored()).value);
-  return value;
+std::pair<double, RotationStart> LowBandBound::best_correlation(const CrossPower& k) const {
+  CorrelationMaximum best = search_->maximize(k);
+  bool mirrored = false;
+  if (mirror_) {
+    const CorrelationMaximum m = search_->maximize(k.mirrored());
+    if (m.value > best.value) best = m, mirrored = true;
+  }
+  return {best.value, RotationStart{best.angles, mirrored, true}};
 }
 
 double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, double enough,
@@ -110,8 +113,14 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
       energies += spheres_[i].weight * (f.low_energy + g.low_energy);
       high += spheres_[i].weight * squared_norm_gap(f, g);
     }
-    const double low = std::max(0.0, energies - 2 * best_correlation(*power));
-    if (detail != nullptr) ++detail->searches;
+    const auto [correlation, start] = best_correlation(*power);
+    const double low = std::max(0.0, energies - 2 * correlation);
+    if (detail != nullptr) {
+      ++detail->searches;
+      for (const Sphere& sphere : spheres_) {
+        detail->starts[static_cast<std::size_t>(sphere.kind)] = start;
+      }
+    }
     return std::sqrt(scale_ * (low + high));
   }
   // Each sphere's bound by invariants first (no search), then the searches, heaviest sphere first,
@@ -129,11 +138,15 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
     const Split &f = query.spheres[i], &g = splits[i];
     power->clear();
     power->add(f.low, g.low, 1.0);
-    const double low = std::max(0.0, f.low_energy + g.low_energy - 2 * best_correlation(*power));
+    const auto [correlation, start] = best_correlation(*power);
+    const double low = std::max(0.0, f.low_energy + g.low_energy - 2 * correlation);
     const double registered = std::sqrt(scale_ * (low + squared_norm_gap(f, g)));
     sum += spheres_[i].weight * std::max(0.0, registered - by_norms[i]);
     by_norms[i] = std::max(registered, by_norms[i]);
-    if (detail != nullptr) ++detail->searches;
+    if (detail != nullptr) {
+      ++detail->searches;
+      detail->starts[static_cast<std::size_t>(spheres_[i].kind)] = start;
+    }
   }
   if (detail != nullptr) {
     for (std::size_t i = 0; i < spheres_.size(); ++i) {

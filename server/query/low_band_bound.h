@@ -54,6 +54,9 @@ class LowBandBound {
   struct Detail {
     std::size_t searches = 0;  ///< small SO(3) searches made
     SphereFloors floors{};     ///< each sphere's own bound of D_s (each on its own rotation)
+    /// The low bands' best rotation of each sphere searched (every weighted sphere's, the one
+    /// search's, with a shared rotation): where a registration can start (Comparer::refine_unless).
+    SphereStarts starts{};
   };
   /// A lower bound of comparer.compare(query, b).d (signatures of the comparer). With each sphere
   /// on its own rotation the spheres' searches are made heaviest first and stop once the bound
@@ -71,7 +74,8 @@ class LowBandBound {
     SphereKind kind;
     double weight;  // w_s / scale_s^2 (shared rotation) or w_s / scale_s (each its own)
   };
-  double best_correlation(const CrossPower& k) const;
+  // The largest correlation over the rotations and, with --mirror, the mirrored ones.
+  std::pair<double, RotationStart> best_correlation(const CrossPower& k) const;
 
   std::vector<Sphere> spheres_;  // the weighted spheres, heaviest first
   bool shared_rotation_ = true;

@@ -5,6 +5,7 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <mutex>
 #include <queue>
@@ -19,6 +20,9 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // Bounds handed to the cores at once: enough to keep them busy, few enough that the threshold a
 // bound may stop at (the `candidates`-th smallest so far) tightens as the search goes.
 constexpr std::size_t kBoundBatch = 32;
+// With step 3a, the candidates bounded (times those registered whole) before the best of them are
+// estimated out of order to set a threshold for the rest.
+constexpr std::size_t kWarmUp = 2;
 
 struct ById {
   bool operator()(const Match& a, const Match& b) const { return a.id < b.id; }
@@ -28,22 +32,22 @@ Match match_of(const Candidate& c, const Dissimilarity& r) {
   return {c.id, c.name, r.d, r.d_vmi, r.d_saliency, r.rotation};
 }
 
-// Registers `order` (candidates by increasing low-band bound) from its start on every core, each
+// A candidate's D, or an estimate of it, unless it is at least `worst` (nullopt).
+using Score = std::function<std::optional<double>(std::size_t candidate, double worst)>;
+// Candidates (indices into the ranked ones) in order of their scores, equal scores by model id.
+using BestCandidates = BestMatches<std::size_t, std::function<bool(std::size_t, std::size_t)>>;
+
+// Scores `order` (candidates by increasing low-band bound) from its start on every core, each
 // worker taking the next candidate as soon as it is free (no batches waiting for their slowest),
-// until `budget` are registered or the k best are proven (the k-th best D at most the next bound
-// and `rest`, what every model not bounded is at least). Each registration stops once it cannot
-// enter the k best as they stand when it starts (its spheres not yet registered counted at their
-// low-band bounds): the same k best, less work; those that finish are offered. Returns how many
-// of `order` were taken. Which candidates are registered does not depend on timing except that a
-// proof may come a registration or two later; the k best are the k best of those registered.
-std::size_t register_in_order(const Comparer& comparer, const HarmonicSignature& query,
-                              const std::vector<Candidate>& ranked,
-                              const std::vector<double>& tight,
-                              const std::vector<LowBandBound::Detail>& detail,
-                              const std::vector<std::size_t>& order, double rest,
-                              std::size_t budget, BestMatches<Match, ById>& best,
-                              SearchReport& done) {
-  std::mutex mutex;  // guards best, done and taken
+// until `budget` are scored (`scored` counts them) or the best are proven (the worst kept at most
+// the next bound and `rest`, what every model not bounded is at least). Each score stops once it
+// cannot enter the best as they stand when it starts; those that finish are offered. Returns how
+// many of `order` were taken. Which candidates are scored does not depend on timing except that a
+// proof may come a score or two later.
+std::size_t score_in_order(const Score& score, const std::vector<double>& tight,
+                           const std::vector<std::size_t>& order, double rest, std::size_t budget,
+                           BestCandidates& best, std::size_t& scored, bool& proven) {
+  std::mutex mutex;  // guards best, scored, proven and taken
   std::size_t taken = 0;
   auto worker = [&] {
     for (;;) {
@@ -51,20 +55,19 @@ std::size_t register_in_order(const Comparer& comparer, const HarmonicSignature&
       double worst = 0;
       {
         const std::lock_guard lock(mutex);
-        if (taken == order.size() || done.registered >= budget || done.exact) return;
+        if (taken == order.size() || scored >= budget || proven) return;
         if (best.proves_exact(std::min(rest, tight[order[taken]]))) {
-          done.exact = true;
+          proven = true;
           return;
         }
         candidate = order[taken++];
-        ++done.registered;
+        ++scored;
         worst = best.worst();
       }
-      const std::optional<Dissimilarity> r = comparer.compare_unless(
-          query, ranked[candidate].signature, worst, detail[candidate].floors);
-      if (!r) continue;
+      const std::optional<double> d = score(candidate, worst);
+      if (!d) continue;
       const std::lock_guard lock(mutex);
-      best.offer(match_of(ranked[candidate], *r), r->d);
+      best.offer(candidate, *d);
     }
   };
   tbb::task_group workers;
@@ -155,6 +158,10 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   SearchReport done;
   const std::size_t candidates = std::max(budget.candidates, k);
   const std::size_t bounds = std::max(budget.bounds, candidates);
+  // Step 3a when asked for: the candidates are first scored by an estimate of D (at most those
+  // bounded).
+  const bool refine = std::min(budget.refined, bounds) > candidates;
+  const std::size_t scores = refine ? std::min(budget.refined, bounds) : candidates;
   // 1. The models to bound, and what the features say of every model not among them.
   // (Named, not a structured binding: the lambdas below capture them.)
   std::pair<std::vector<Candidate>, double> first =
@@ -171,45 +178,73 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   std::vector<LowBandBound::Detail> detail(bounded_limit);  // each sphere's bound, for step 3
   const LowBandBound::Query bound_query = low_band_bound_.prepare(query.signature);
 
-  // Candidates bounded but not registered, smallest low-band bound first.
+  // Step 3's score of a candidate: its D (registered on the grid), or with step 3a the estimate.
+  std::vector<std::optional<Dissimilarity>> registered(refine ? 0 : bounded_limit);
+  std::vector<char> estimated(refine ? bounded_limit : 0, 0);  // scored by step 3a
+  const Score score = [&](std::size_t c, double worst) -> std::optional<double> {
+    if (refine) {
+      estimated[c] = 1;
+      return comparer_.refine_unless(query.signature, ranked[c].signature, detail[c].starts, worst,
+                                     detail[c].floors);
+    }
+    registered[c] =
+        comparer_.compare_unless(query.signature, ranked[c].signature, worst, detail[c].floors);
+    return registered[c] ? std::optional(registered[c]->d) : std::nullopt;
+  };
+  const std::function<bool(std::size_t, std::size_t)> by_id = [&](std::size_t a, std::size_t b) {
+    return ranked[a].id < ranked[b].id;
+  };
+  // The k best D (or the `candidates` best estimates) so far.
+  BestCandidates best(refine ? candidates : k, by_id);
+  std::size_t& scored = refine ? done.refined : done.registered;
+  bool proven = false;
+
+  // Candidates bounded but not scored, smallest low-band bound first.
   auto later = [&](std::size_t a, std::size_t b) { return tight[a] > tight[b]; };
   std::priority_queue<std::size_t, std::vector<std::size_t>, decltype(later)> waiting(later);
-  BestMatches<Match, ById> best(k);
-  // The `candidates` smallest low-band bounds so far (a max-heap): a candidate bounded above the
-  // largest of them can never be registered (those below come first and use up the budget), nor
-  // can one above the k-th best D enter the k best, so its bound stops there (LowBandBound).
+  // The `scores` smallest low-band bounds so far (a max-heap): a candidate bounded above the
+  // largest of them can never be scored (those below come first and use up the budget), nor can
+  // one above the worst kept enter the best, so its bound stops there (LowBandBound).
   std::priority_queue<double> smallest;
   std::size_t next = 0;  // the next ranked candidate to bound
   for (;;) {
     // What every model not yet bounded is at least by its features.
     const double rest = unbounded[next];
     const double lowest_waiting = waiting.empty() ? infinity : tight[waiting.top()];
-    if (best.proves_exact(std::min(rest, lowest_waiting))) {
-      done.exact = true;
+    if (proven || best.proves_exact(std::min(rest, lowest_waiting))) {
+      proven = true;
       break;
     }
-    if (done.registered >= candidates) break;
-    if (!waiting.empty() && (lowest_waiting <= rest || next >= bounded_limit)) {
-      // 3. Register, in bound order on every core, the waiting candidates no unbounded model can
-      // undercut (all of them once every candidate is bounded).
+    if (scored >= scores) break;
+    // With step 3a, the best of the first candidates bounded are estimated at once, out of bound
+    // order: it is the best estimates that are kept, so the answer does not change, but the
+    // worst kept then stops the bounds of the others early.
+    const bool in_order = lowest_waiting <= rest || next >= bounded_limit;
+    const bool warm_up =
+        refine && best.size() < candidates && next >= std::min(bounded_limit, kWarmUp * candidates);
+    if (!waiting.empty() && (in_order || warm_up)) {
+      // 3. Score, in bound order on every core, the waiting candidates no unbounded model can
+      // undercut (all of them once every candidate is bounded), or those the warm-up takes.
       std::vector<std::size_t> order;
-      while (!waiting.empty() && (next >= bounded_limit || tight[waiting.top()] <= rest)) {
+      const std::size_t most = in_order ? waiting.size() : candidates - best.size();
+      while (!waiting.empty() && order.size() < most &&
+             (next >= bounded_limit || !in_order || tight[waiting.top()] <= rest)) {
         order.push_back(waiting.top());
         waiting.pop();
       }
-      const std::size_t taken = register_in_order(comparer_, query.signature, ranked, tight, detail,
-                                                  order, rest, candidates, best, done);
+      const std::size_t taken =
+          score_in_order(score, tight, order, rest, scores, best, scored, proven);
       for (std::size_t i = taken; i < order.size(); ++i) waiting.push(order[i]);
       continue;
     }
-    if (next >= bounded_limit) {  // nothing left to bound or register
-      done.exact = beyond == infinity;
+    if (next >= bounded_limit) {  // nothing left to bound or score
+      proven = beyond == infinity;
       break;
     }
     // 2. Bound the next candidates by their low bands.
     const std::size_t end = std::min(bounded_limit, next + kBoundBatch);
     const double enough =
-        std::min(best.worst(), smallest.size() == candidates ? smallest.top() : infinity);
+        std::min(best.worst(), smallest.size() == scores ? smallest.top() : infinity);
     tbb::parallel_for(next, end, [&](std::size_t i) {
       tight[i] = std::max(ranked[i].bound,
                           low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i]));
@@ -217,15 +252,49 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     for (std::size_t i = next; i < end; ++i) done.bound_searches += detail[i].searches;
     for (std::size_t i = next; i < end; ++i) {
       waiting.push(i);
-      if (candidates >= bounded_limit) continue;  // the budget prunes nothing
+      if (scores >= bounded_limit) continue;  // the budget prunes nothing
       smallest.push(tight[i]);
-      if (smallest.size() > candidates) smallest.pop();
+      if (smallest.size() > scores) smallest.pop();
     }
     done.bounded += end - next;
     next = end;
   }
+  std::vector<std::size_t> kept = std::move(best).take();
+  if (!refine) {
+    done.exact = proven;
+    std::vector<Match> out;
+    for (const std::size_t c : kept) out.push_back(match_of(ranked[c], *registered[c]));
+    if (report) *report = done;
+    return out;
+  }
+  // 3b. The best estimated registered on the grid, best estimate first, on every core.
+  std::vector<std::optional<Dissimilarity>> found(ranked.size());
+  const Score full = [&](std::size_t c, double worst) -> std::optional<double> {
+    found[c] =
+        comparer_.compare_unless(query.signature, ranked[c].signature, worst, detail[c].floors);
+    return found[c] ? std::optional(found[c]->d) : std::nullopt;
+  };
+  BestCandidates answer(k, by_id);
+  // Not in bound order: no bound may end it early (each taken as 0).
+  const std::vector<double> unproven(ranked.size(), 0.0);
+  bool unused = false;
+  score_in_order(full, unproven, kept, infinity, kept.size(), answer, done.registered, unused);
+  // Exact when no model left off the grid can undercut the k-th best D. The estimates are not
+  // bounds: what is left off is at least its low-band bound (those estimated and not kept), or
+  // what the models not estimated are at least (the next bound, the features of the rest).
+  double left_off = std::min(unbounded[next], waiting.empty() ? infinity : tight[waiting.top()]);
+  for (std::size_t c = 0; c < bounded_limit; ++c) {
+    if (estimated[c] && std::find(kept.begin(), kept.end(), c) == kept.end()) {
+      left_off = std::min(left_off, tight[c]);
+    }
+  }
+  done.exact = answer.proves_exact(left_off);
+  std::vector<Match> out;
+  for (const std::size_t c : std::move(answer).take()) {
+    out.push_back(match_of(ranked[c], *found[c]));
+  }
   if (report) *report = done;
-  return std::move(best).take();
+  return out;
 }
 
 }  // namespace vp::server

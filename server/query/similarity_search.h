@@ -8,7 +8,12 @@
 //   2. for those, the low-band bound (query/low_band_bound.h: ~0.9 D, a twelfth of the cost);
 //   3. registration over SO(3) on the whole signature (thesis 7.2 generalized) in order of that
 //      bound, until the k-th best D is at most the next bound (then no model left can enter the k
-//      best: exact) or `candidates` models are registered (near exact).
+//      best: exact) or `candidates` models are registered (near exact);
+//   or, with `refined` larger than `candidates`: 3a. in order of the bound, up to `refined`
+//      models registered by Newton's method alone from their low bands' best rotations
+//      (Comparer::refine_unless: no grid, a fraction of a registration), until the
+//      `candidates`-th best of those estimates is at most the next bound; 3b. the `candidates`
+//      best estimated registered on the grid, and the k best of those returned.
 // `exhaustive` registers every model instead (the reference the prefilter is measured against).
 #include <cstddef>
 #include <optional>
@@ -40,10 +45,14 @@ struct QueryDescriptor {
 
 /// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
 struct SearchBudget {
-  std::size_t candidates = 96;  ///< most models registered on all bands (at least k)
-  std::size_t bounds = 512;     ///< most models given the low-band bound (at least candidates)
+  std::size_t candidates = 32;  ///< most models registered on all bands (at least k)
+  std::size_t bounds = 768;     ///< most models given the low-band bound (at least candidates)
   /// Feature neighbours screened for those bounds (query/grid_screen.h); at most `bounds`: none.
   std::size_t screened = 8192;
+  /// Models registered from their low bands' rotations to choose the `candidates` registered on
+  /// the grid (step 3a), at most `bounds`; at most `candidates`: none (each bounded model goes to
+  /// the grid).
+  std::size_t refined = 768;
 };
 
 /// What a query did (for figures and tests).
@@ -51,6 +60,7 @@ struct SearchReport {
   std::size_t screened = 0;        ///< models screened by the coarse grid
   std::size_t bounded = 0;         ///< low-band bounds computed
   std::size_t bound_searches = 0;  ///< their small SO(3) searches (per sphere, some cut short)
+  std::size_t refined = 0;         ///< registrations from the low bands' rotations (step 3a)
   std::size_t registered = 0;      ///< full registrations
   bool exact = false;              ///< the k best are provably the k best (given the bounds)
 };

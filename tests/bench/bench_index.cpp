@@ -206,12 +206,12 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
   }
   index.insert(std::move(models));
   const std::vector<server::SearchBudget> budgets = {
-      {64, 1024, 0},    {128, 512, 8192}, {96, 512, 8192}, {128, 384, 8192},
-      {128, 512, 6144}, {160, 512, 8192}, {128, 768, 8192}};
+      {64, 1024, 0, 0},     {96, 512, 8192, 0},     {32, 512, 8192, 512},   {32, 768, 8192, 768},
+      {48, 768, 8192, 768}, {32, 1024, 8192, 1024}, {48, 1024, 16384, 1024}};
   const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
   std::vector<std::vector<double>> seconds(budgets.size());
   std::vector<double> recall(budgets.size(), 0.0), bounded(budgets.size(), 0.0),
-      registered(budgets.size(), 0.0);
+      registered(budgets.size(), 0.0), refined(budgets.size(), 0.0);
   for (std::size_t q = 0; q < queries; ++q) {
     const auto query = search.stored(std::to_string(query_model(q, full.size())));
     for (std::size_t b = 0; b < budgets.size(); ++b) {
@@ -224,6 +224,7 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
       }
       bounded[b] += static_cast<double>(report.bounded);
       registered[b] += static_cast<double>(report.registered);
+      refined[b] += static_cast<double>(report.refined);
     }
   }
   const double n = static_cast<double>(queries);
@@ -231,11 +232,13 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
               full.size(), queries);
   for (std::size_t b = 0; b < budgets.size(); ++b) {
     std::printf(
-        "  --prefilter %zu --prefilter-bounds %zu --prefilter-screen %zu: recall@10 %.3f, p50 "
-        "%.1f ms, p90 %.1f ms; %.0f bounded, %.1f registered a query\n",
-        budgets[b].candidates, budgets[b].bounds, budgets[b].screened, recall[b] / n,
-        1e3 * bench::percentile(seconds[b], 0.5), 1e3 * bench::percentile(seconds[b], 0.9),
-        bounded[b] / n, registered[b] / n);
+        "  --prefilter %zu --prefilter-bounds %zu --prefilter-screen %zu --prefilter-refine %zu: "
+        "recall@10 %.3f, p50 %.1f ms, p90 %.1f ms; %.0f bounded, %.1f refined, %.1f registered "
+        "a query\n",
+        budgets[b].candidates, budgets[b].bounds, budgets[b].screened, budgets[b].refined,
+        recall[b] / n, 1e3 * bench::percentile(seconds[b], 0.5),
+        1e3 * bench::percentile(seconds[b], 0.9), bounded[b] / n, refined[b] / n,
+        registered[b] / n);
   }
 }
 
@@ -459,19 +462,20 @@ int main(int argc, char** argv) {
   const Comparer comparer(level_for_viewpoint_count(channel.viewpoints), similarity);
   if (synthetic > 0) {
     const bench::SyntheticCollection collection{bench::SyntheticSettings{}};
-    std::vector<Descriptor> descriptors;
+    std::vector<Descriptor> descriptors(synthetic);
     std::vector<std::string> labels;
-    for (std::size_t i = 0; i < synthetic; ++i) {
-      descriptors.push_back(collection.descriptor(i, comparer.compared_kinds()));
-      labels.push_back(collection.label(i));
-    }
+    tbb::parallel_for(std::size_t{0}, synthetic, [&](std::size_t i) {
+      descriptors[i] = collection.descriptor(i, comparer.compared_kinds());
+    });
+    for (std::size_t i = 0; i < synthetic; ++i) labels.push_back(collection.label(i));
     if (synthetic > 1000) {
-      std::vector<HarmonicSignature> signatures;
-      for (const auto& d : descriptors) signatures.push_back(comparer.signature(d));
+      std::vector<HarmonicSignature> signatures(synthetic);
+      tbb::parallel_for(std::size_t{0}, synthetic,
+                        [&](std::size_t i) { signatures[i] = comparer.signature(descriptors[i]); });
       if (graph_links > 0) {
         graph_figures(comparer, signatures, 40, graph_links, graph_breadth);
       } else if (budgets) {
-        budget_figures(comparer, signatures, 40);
+        budget_figures(comparer, signatures, 100);
       } else {
         candidate_figures(comparer, signatures, 40);
       }

@@ -234,7 +234,7 @@ TEST(GridScreen, ScreenedSearchBoundsTheScreensBest) {
     const QueryDescriptor query = search.from_signature(c.member(q, 700 + q));
     // With 16 bounded of 120 screened, what is bounded is the screen's 16 best.
     SearchReport report;
-    const auto found = search.search(query, 5, SearchBudget{16, 16, 120}, &report);
+    const auto found = search.search(query, 5, SearchBudget{16, 16, 120, 0}, &report);
     EXPECT_EQ(report.screened, 120u);
     EXPECT_LE(report.bounded, 16u);
     const GridScreen::Query prepared = screen.prepare(query.signature, query.features);
@@ -258,8 +258,8 @@ TEST(GridScreen, ScreenedSearchBoundsTheScreensBest) {
     }
     // Screening every model into the bounds changes nothing.
     SearchReport plain_report, kept_report;
-    const auto plain = search.search(query, 5, SearchBudget{8, 120, 0}, &plain_report);
-    const auto kept = search.search(query, 5, SearchBudget{8, 120, 120}, &kept_report);
+    const auto plain = search.search(query, 5, SearchBudget{8, 120, 0, 0}, &plain_report);
+    const auto kept = search.search(query, 5, SearchBudget{8, 120, 120, 0}, &kept_report);
     EXPECT_EQ(kept_report.screened, 0u);
     ASSERT_EQ(plain.size(), kept.size());
     for (std::size_t r = 0; r < plain.size(); ++r) EXPECT_EQ(plain[r].id, kept[r].id);

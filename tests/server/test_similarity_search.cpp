@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include "index/feature_distance.h"
 #include "model_names.h"
 #include "query/best_matches.h"
 #include "query/low_band_bound.h"
@@ -19,6 +20,11 @@ namespace {
 
 using vp::test::Collection;
 using vp::test::named;
+
+// Eighty members of eight classes, "m0" to "m79".
+void insert_eighty(const Collection& c, ModelIndex& index) {
+  for (unsigned i = 0; i < 80; ++i) index.insert({named("m", i), "n", c.member(i % 8, 3 * i)});
+}
 
 TEST(BestMatches, KeepsTheKBestWithTiesInOrder) {
   BestMatches<int> best(3);
@@ -102,13 +108,50 @@ TEST(LowBandBound, StopsOnlyOnceItReachesWhatIsEnough) {
 // Within a budget the search registers the `candidates` best-bounded of the `bounds` nearest by
 // features and keeps the k best of them (or proves it has the k best): cutting the bounds and the
 // registrations of hopeless candidates short must not change that answer.
+// Newton's method from the low bands' rotations (Comparer::refine_unless): at least the
+// registration's D (a rotation's D, and the registration finds the best), equal to it for most
+// pairs; with no start known, the registration itself; stopped only once it is out of reach.
+TEST(LowBandBound, ItsRotationsStartRegistrationsInTheirBasins) {
+  for (bool shared : {false, true}) {
+    SimilaritySettings settings;
+    settings.shared_rotation = shared;
+    settings.weights = {
+        {SphereKind::vmi, 0.5, 1}, {SphereKind::kullback, 0.3, 1}, {SphereKind::area, 0.2, 2}};
+    const Collection c(settings);
+    const LowBandBound bound(c.comparer);
+    std::size_t same = 0, pairs = 0;
+    for (unsigned i = 0; i < 12; ++i) {
+      // Half the pairs of one class (the neighbours a search ranks), half of two.
+      const HarmonicSignature a = c.member(i % 4, i), b = c.member((i + i % 2) % 4, 300 + i);
+      const double d = c.comparer.compare(a, b).d;
+      LowBandBound::Detail detail;
+      bound(bound.prepare(a), b, std::numeric_limits<double>::infinity(), &detail);
+      for (const SphereWeight& w : settings.weights) {
+        EXPECT_TRUE(detail.starts[static_cast<std::size_t>(w.kind)].known);
+      }
+      constexpr double unlimited = std::numeric_limits<double>::infinity();
+      const auto refined = c.comparer.refine_unless(a, b, detail.starts, unlimited, detail.floors);
+      ASSERT_TRUE(refined);
+      EXPECT_GE(*refined, d * (1 - 1e-9)) << "pair " << i;
+      same += *refined <= d * (1 + 1e-9);
+      ++pairs;
+      const auto unknown = c.comparer.refine_unless(a, b, SphereStarts{}, unlimited, {});
+      ASSERT_TRUE(unknown);
+      EXPECT_NEAR(*unknown, d, 1e-9 * d) << "pair " << i;
+      if (!shared) {  // stops once the spheres registered reach what is enough
+        EXPECT_FALSE(c.comparer.refine_unless(a, b, detail.starts, 0.5 * *refined, {}));
+        EXPECT_TRUE(c.comparer.refine_unless(a, b, detail.starts, 2 * *refined, {}));
+      }
+    }
+    EXPECT_GE(same, pairs * 3 / 4) << "shared " << shared;
+  }
+}
+
 TEST(SimilaritySearch, CuttingLosersShortKeepsTheBudgetedAnswer) {
   const Collection c;
   ModelIndex index(c.comparer);
-  for (unsigned i = 0; i < 80; ++i) {
-    index.insert({named("m", i), "n", c.member(i % 8, 3 * i)});
-  }
-  const SearchBudget budget{8, 30, 0};  // features straight to the bounds
+  insert_eighty(c, index);
+  const SearchBudget budget{8, 30, 0, 0};  // features straight to the bounds, and to the grid
   const SimilaritySearch search(c.comparer, budget, index);
   const LowBandBound bound(c.comparer);
   for (unsigned q = 0; q < 5; ++q) {
@@ -167,6 +210,70 @@ TEST(SimilaritySearch, FinishedSearchIsExhaustiveRegistration) {
     registered += report.registered;
   }
   EXPECT_LT(registered, 6u * 96 / 2) << "the bounds should spare most registrations";
+}
+
+// With step 3a the estimates choose what is registered: the answer is the k best D of the
+// `candidates` best estimated among the bounded, registered whole (each d the registration's),
+// within the budgets; proven exact only when it is exhaustive registration's.
+TEST(SimilaritySearch, EstimatesChooseWhatIsRegistered) {
+  const Collection c;
+  const LowBandBound bound(c.comparer);
+  ModelIndex index(c.comparer);
+  insert_eighty(c, index);
+  const SearchBudget budget{6, 30, 0, 30};
+  const SimilaritySearch search(c.comparer, budget, index);
+  std::size_t proven = 0;
+  for (const unsigned q : {0u, 2u, 5u, 6u, 7u}) {
+    const QueryDescriptor query = search.from_signature(c.member(q, 950 + q));
+    SearchReport report;
+    const auto found = search.search(query, 5, budget, &report);
+    EXPECT_LE(report.refined, budget.refined);
+    EXPECT_LE(report.registered, budget.candidates);
+    EXPECT_GE(report.refined, report.registered);  // (fewer once the best estimates are proven)
+    // The reference: every one of the 30 bounded whole and estimated whole, the 6 best estimated
+    // registered.
+    const auto ranked = index.nearest(query.features, budget.bounds);
+    std::vector<std::pair<double, std::size_t>> estimates;
+    for (std::size_t i = 0; i < ranked.size(); ++i) {
+      LowBandBound::Detail detail;
+      bound(bound.prepare(query.signature), ranked[i].signature,
+            std::numeric_limits<double>::infinity(), &detail);
+      const auto r = c.comparer.refine_unless(query.signature, ranked[i].signature, detail.starts,
+                                              std::numeric_limits<double>::infinity(), {});
+      estimates.emplace_back(*r, i);
+    }
+    std::sort(estimates.begin(), estimates.end());
+    std::vector<double> reference;
+    for (std::size_t i = 0; i < budget.candidates; ++i) {
+      reference.push_back(
+          c.comparer.compare(query.signature, ranked[estimates[i].second].signature).d);
+    }
+    std::sort(reference.begin(), reference.end());
+    ASSERT_EQ(found.size(), 5u);
+    for (std::size_t r = 0; r < found.size(); ++r) {
+      EXPECT_DOUBLE_EQ(found[r].d, reference[r]) << "query " << q << " rank " << r;
+      const auto model = index.find(found[r].id);
+      ASSERT_TRUE(model);
+      EXPECT_DOUBLE_EQ(found[r].d, c.comparer.compare(query.signature, model->signature).d);
+    }
+    // Proven given the bounds: a model left out is worse, or bounded at least as far.
+    proven += report.exact;
+    if (report.exact) {
+      for (unsigned m = 0; m < 80; ++m) {
+        const auto model = index.find(named("m", m));
+        const auto in = [&](const Match& f) { return f.id == model->id; };
+        if (std::any_of(found.begin(), found.end(), in)) continue;
+        const auto features = c.comparer.features(model->signature);
+        const double by_features = block_distance(query.features.data(), features.data(),
+                                                  features.size(), c.comparer.feature_block());
+        const double d = c.comparer.compare(query.signature, model->signature).d;
+        const double bounded = std::max(by_features, bound(query.signature, model->signature));
+        // (the index scans binary16 features)
+        EXPECT_TRUE(d >= found.back().d || bounded >= found.back().d * (1 - 1e-3)) << model->id;
+      }
+    }
+  }
+  EXPECT_GE(proven, 1u) << "some answers should be proven";
 }
 
 TEST(SimilaritySearch, BudgetCapsTheWorkAndStoredModelsFindThemselves) {

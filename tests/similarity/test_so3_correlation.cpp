@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -193,6 +194,41 @@ TEST(So3Correlation, FastSearchFindsTheBruteForceMaximum) {
     ++pairs;
   }
   EXPECT_EQ(same, pairs);
+}
+
+// Newton's method alone from a start in the search's basin (its own maximum, or that turned by
+// a few degrees) reaches the search's maximum; from any start it stays a value of C, so at most
+// the brute-force maximum, and from several starts it is the best of them.
+TEST(So3Correlation, NewtonFromAStartInTheBasinReachesTheSearchsMaximum) {
+  const So3Correlation search(8);  // the registration's bands
+  const ViewpointSphere sphere = make_viewpoint_sphere(3);
+  const SphericalHarmonicFit fit(sphere, search.max_band());
+  auto coefficients = [&](unsigned seed, const Matrix3& rotation) {
+    const auto values = test::sample_sphere(sphere, test::random_bumps(seed, 5), rotation);
+    return complex_coefficients(fit.real_coefficients(values));
+  };
+  for (unsigned seed = 0; seed < 8; ++seed) {
+    CrossPower k(search.max_band());
+    k.add(coefficients(300 + seed, Matrix3{}),
+          coefficients(300 + seed, test::random_rotation(400 + seed)), 1.0);
+    const CorrelationMaximum best = search.maximize(k);
+    const double tolerance = 1e-9 * std::abs(best.value);
+    const EulerZyz own[] = {best.angles};
+    EXPECT_NEAR(search.maximize_from(k, own).value, best.value, tolerance) << seed;
+    const EulerZyz near[] = {
+        {best.angles.alpha + 0.08, best.angles.beta - 0.05, best.angles.gamma + 0.06}};
+    EXPECT_NEAR(search.maximize_from(k, near).value, best.value, tolerance) << seed;
+    const double slow = search.maximize_exhaustively(k, 36, 18, 16).value;
+    const EulerZyz anywhere[] = {{0.1, 0.2, 0.3}, {2.0, 2.5, -1.0}, {-2.5, 1.2, 0.4}};
+    double each = -std::numeric_limits<double>::infinity();
+    for (const EulerZyz& at : anywhere) {
+      const EulerZyz one[] = {at};
+      const double value = search.maximize_from(k, one).value;
+      EXPECT_LE(value, slow + tolerance) << seed;
+      each = std::max(each, value);
+    }
+    EXPECT_DOUBLE_EQ(search.maximize_from(k, anywhere).value, each) << seed;
+  }
 }
 
 // Newton's method stops where the analytic gradient vanishes: if the derivative sums were wrong,
