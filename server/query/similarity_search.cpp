@@ -40,7 +40,8 @@ using BestCandidates = BestMatches<std::size_t, std::function<bool(std::size_t, 
 // Scores `order` (candidates by increasing low-band bound) from its start on every core, each
 // worker taking the next candidate as soon as it is free (no batches waiting for their slowest),
 // until `budget` are scored (`scored` counts them) or the best are proven (the worst kept at most
-// the next bound and `rest`, what every model not bounded is at least). Each score stops once it
+// the next bound and `rest`, what every model not bounded is at least; -infinity: `order` is not
+// in bound order, and nothing is proven). Each score stops once it
 // cannot enter the best as they stand when it starts; those that finish are offered. Returns how
 // many of `order` were taken. Which candidates are scored does not depend on timing except that a
 // proof may come a score or two later.
@@ -178,21 +179,28 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   std::vector<LowBandBound::Detail> detail(bounded_limit);  // each sphere's bound, for step 3
   const LowBandBound::Query bound_query = low_band_bound_.prepare(query.signature);
 
-  // Step 3's score of a candidate: its D (registered on the grid), or with step 3a the estimate.
-  std::vector<std::optional<Dissimilarity>> registered(refine ? 0 : bounded_limit);
-  std::vector<char> estimated(refine ? bounded_limit : 0, 0);  // scored by step 3a
-  const Score score = [&](std::size_t c, double worst) -> std::optional<double> {
-    if (refine) {
-      estimated[c] = 1;
-      return comparer_.refine_unless(query.signature, ranked[c].signature, detail[c].starts, worst,
-                                     detail[c].floors);
-    }
+  // A candidate registered on the grid (step 3, or 3b), and estimated (step 3a).
+  std::vector<std::optional<Dissimilarity>> registered(bounded_limit);
+  const Score register_whole = [&](std::size_t c, double worst) -> std::optional<double> {
     registered[c] =
         comparer_.compare_unless(query.signature, ranked[c].signature, worst, detail[c].floors);
     return registered[c] ? std::optional(registered[c]->d) : std::nullopt;
   };
+  std::vector<char> estimated(refine ? bounded_limit : 0, 0);
+  const Score estimate = [&](std::size_t c, double worst) -> std::optional<double> {
+    estimated[c] = 1;
+    return comparer_.refine_unless(query.signature, ranked[c].signature, detail[c].starts, worst,
+                                   detail[c].floors);
+  };
+  const Score& score = refine ? estimate : register_whole;  // step 3's score of a candidate
   const std::function<bool(std::size_t, std::size_t)> by_id = [&](std::size_t a, std::size_t b) {
     return ranked[a].id < ranked[b].id;
+  };
+  auto finish = [&](std::vector<std::size_t> chosen) {  // their matches, and the report
+    std::vector<Match> out;
+    for (const std::size_t c : chosen) out.push_back(match_of(ranked[c], *registered[c]));
+    if (report) *report = done;
+    return out;
   };
   // The k best D (or the `candidates` best estimates) so far.
   BestCandidates best(refine ? candidates : k, by_id);
@@ -262,23 +270,14 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   std::vector<std::size_t> kept = std::move(best).take();
   if (!refine) {
     done.exact = proven;
-    std::vector<Match> out;
-    for (const std::size_t c : kept) out.push_back(match_of(ranked[c], *registered[c]));
-    if (report) *report = done;
-    return out;
+    return finish(std::move(kept));
   }
-  // 3b. The best estimated registered on the grid, best estimate first, on every core.
-  std::vector<std::optional<Dissimilarity>> found(ranked.size());
-  const Score full = [&](std::size_t c, double worst) -> std::optional<double> {
-    found[c] =
-        comparer_.compare_unless(query.signature, ranked[c].signature, worst, detail[c].floors);
-    return found[c] ? std::optional(found[c]->d) : std::nullopt;
-  };
+  // 3b. The best estimated registered on the grid, best estimate first, on every core; not in
+  // bound order, so no bound may end it early (`rest` -infinity).
   BestCandidates answer(k, by_id);
-  // Not in bound order: no bound may end it early (each taken as 0).
-  const std::vector<double> unproven(ranked.size(), 0.0);
   bool unused = false;
-  score_in_order(full, unproven, kept, infinity, kept.size(), answer, done.registered, unused);
+  score_in_order(register_whole, tight, kept, -infinity, kept.size(), answer, done.registered,
+                 unused);
   // Exact when no model left off the grid can undercut the k-th best D. The estimates are not
   // bounds: what is left off is at least its low-band bound (those estimated and not kept), or
   // what the models not estimated are at least (the next bound, the features of the rest).
@@ -289,12 +288,7 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     }
   }
   done.exact = answer.proves_exact(left_off);
-  std::vector<Match> out;
-  for (const std::size_t c : std::move(answer).take()) {
-    out.push_back(match_of(ranked[c], *found[c]));
-  }
-  if (report) *report = done;
-  return out;
+  return finish(std::move(answer).take());
 }
 
 }  // namespace vp::server
