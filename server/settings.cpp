@@ -160,27 +160,27 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "models registered on all bands per query, at most (default 32)",
+       "models registered on all bands per query, at most (default 64)",
        [](S& s, V v) {
          s.service.search.candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));
        }},
       {"--prefilter-bounds", nullptr, true,
-       "models given the low-band bound per query, at most (default 768)",
+       "models given the low-band bound per query, at most (default 1024)",
        [](S& s, V v) {
          s.service.search.bounds =
              static_cast<std::size_t>(integer("--prefilter-bounds", v, 1, 10000000));
        }},
       {"--prefilter-screen", nullptr, true,
        "feature neighbours screened by the coarse grid of their low bands for those bounds, at "
-       "most (default 8192; at most --prefilter-bounds: none)",
+       "most (default 16384; at most --prefilter-bounds: none)",
        [](S& s, V v) {
          s.service.search.screened =
              static_cast<std::size_t>(integer("--prefilter-screen", v, 0, 10000000));
        }},
       {"--prefilter-refine", nullptr, true,
        "bounded models registered by Newton's method from their low bands' rotations, to choose "
-       "the --prefilter registered whole, at most (default 768; at most --prefilter: none)",
+       "the --prefilter registered whole, at most (default 1024; at most --prefilter: none)",
        [](S& s, V v) {
          s.service.search.refined =
              static_cast<std::size_t>(integer("--prefilter-refine", v, 0, 10000000));

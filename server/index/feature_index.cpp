@@ -143,29 +143,58 @@ std::vector<std::pair<float, std::size_t>> FeatureIndex::scan(
     const std::vector<std::uint16_t>& query, std::size_t count) const {
   const flann::Matrix<std::uint16_t> asked(const_cast<std::uint16_t*>(query.data()), 1,
                                            query.size());
-  // Each shard's `count` nearest (distances, point numbers), then the `count` nearest of all: the
-  // same as one scan.
+  // Each shard's nearest (distances, point numbers), then the `count` nearest of all. A shard is
+  // first asked for a little more than its share of `count` (FLANN keeps a heap of as many as
+  // asked: asking each for all `count` took most of a query's first step); every point a shard
+  // left out is at least as far as the last it gave, so once the count-th nearest of all is
+  // nearer than the last of every shard cut short, the answer is that of one scan. A shard that
+  // may hold more is asked again for twice as many.
   std::array<std::vector<std::pair<float, std::size_t>>, kShards> found;
-  tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t s) {
+  std::array<std::size_t, kShards> asked_for{};
+  std::array<bool, kShards> again{};
+  const std::size_t share = count / kShards + count / (2 * kShards) + 32;
+  for (std::size_t s = 0; s < kShards; ++s) {
     const Shard& shard = shards_->shard[s];
-    if (!shard.built || shard.size == 0) return;
-    std::vector<std::vector<std::size_t>> points;
-    std::vector<std::vector<float>> distances;
-    // knnSearch only reads the index: concurrent searches are safe under the caller's shared lock.
-    shard.index.knnSearch(asked, points, distances, std::min(count, shard.size),
-                          flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
-    for (std::size_t i = 0; i < points[0].size(); ++i) {
-      // One block: the kernel's squared distance.
-      const float d = lanes_ == 1 ? std::sqrt(distances[0][i]) : distances[0][i];
-      found[s].emplace_back(d, point_of(s, points[0][i]));
-    }
-  });
+    again[s] = shard.built && shard.size > 0;
+    asked_for[s] = std::min({share, count, shard.size});
+  }
   std::vector<std::pair<float, std::size_t>> all;
-  for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
-  count = std::min(count, all.size());
-  std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(count), all.end());
-  all.resize(count);
-  return all;
+  for (;;) {
+    tbb::parallel_for(std::size_t{0}, kShards, [&](std::size_t s) {
+      if (!again[s]) return;
+      const Shard& shard = shards_->shard[s];
+      std::vector<std::vector<std::size_t>> points;
+      std::vector<std::vector<float>> distances;
+      // knnSearch only reads the index: concurrent searches are safe under the caller's shared
+      // lock.
+      shard.index.knnSearch(asked, points, distances, asked_for[s],
+                            flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+      found[s].clear();
+      for (std::size_t i = 0; i < points[0].size(); ++i) {
+        // One block: the kernel's squared distance.
+        const float d = lanes_ == 1 ? std::sqrt(distances[0][i]) : distances[0][i];
+        found[s].emplace_back(d, point_of(s, points[0][i]));
+      }
+    });
+    all.clear();
+    for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
+    const std::size_t kept = std::min(count, all.size());
+    std::partial_sort(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(kept), all.end());
+    all.resize(kept);
+    bool complete = true;
+    for (std::size_t s = 0; s < kShards; ++s) {
+      const Shard& shard = shards_->shard[s];
+      // Asked for fewer than it holds and than the scan wants (one asked for `count` has given
+      // all it could add).
+      const bool cut_short = !found[s].empty() && asked_for[s] < std::min(count, shard.size);
+      // Ties at the last distance are asked again too: equal distances order by point number.
+      again[s] = cut_short && (kept < count || !(all.back().first < found[s].back().first));
+      if (!again[s]) continue;
+      complete = false;
+      asked_for[s] = std::min({2 * asked_for[s], count, shard.size});
+    }
+    if (complete) return all;
+  }
 }
 
 std::vector<std::pair<std::size_t, double>> FeatureIndex::nearest(std::span<const float> query,

@@ -45,6 +45,11 @@ void Metrics::observe_ingestion_stage(const std::string& stage, double seconds) 
   stage_seconds_.try_emplace(stage, kIngestionBuckets).first->second.add(seconds);
 }
 
+void Metrics::observe_search_step(const std::string& step, double seconds) {
+  std::lock_guard lock(mutex_);
+  search_step_seconds_.try_emplace(step).first->second.add(seconds);
+}
+
 std::string Metrics::render(const Gauges& gauges) const {
   std::lock_guard lock(mutex_);
   std::ostringstream out;
@@ -79,6 +84,17 @@ std::string Metrics::render(const Gauges& gauges) const {
     write_histogram(out, "viewpoint_ingestion_stage_duration_seconds",
                     std::string("stage=\"") + stage + "\"",
                     it == stage_seconds_.end() ? Histogram(kIngestionBuckets) : it->second);
+  }
+  out << "# HELP viewpoint_search_step_duration_seconds Time of one step of a similarity search: "
+         "screen (the features' nearest and their screen), bounds (the low-band bounds), scores "
+         "(registrations or estimates in bound order), registration (the best estimated "
+         "registered).\n"
+      << "# TYPE viewpoint_search_step_duration_seconds histogram\n";
+  for (const char* step : {"screen", "bounds", "scores", "registration"}) {
+    const auto it = search_step_seconds_.find(step);
+    write_histogram(out, "viewpoint_search_step_duration_seconds",
+                    std::string("step=\"") + step + "\"",
+                    it == search_step_seconds_.end() ? Histogram() : it->second);
   }
   const StoreErrorCounts& errors = gauges.store_errors;
   out << "# HELP viewpoint_store_errors_total SQLite failures since start, by kind.\n"

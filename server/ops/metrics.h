@@ -1,7 +1,8 @@
 #pragma once
 // Request counters and latency histograms for /metrics (Prometheus text format 0.0.4), and the
-// ingestion's own: outcomes, total time and time per stage. Gauges and counts that live elsewhere
-// (jobs by state, models, index size, store errors) are passed in when the page is rendered.
+// ingestion's own: outcomes, total time and time per stage; the time of each step of a search.
+// Gauges and counts that live elsewhere (jobs by state, models, index size, store errors) are
+// passed in when the page is rendered.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -37,6 +38,10 @@ class Metrics {
   /// One stage of one ingestion: "queue" (waiting for a worker), "analysis" (the pipeline),
   /// "store" (the transaction that writes the model).
   void observe_ingestion_stage(const std::string& stage, double seconds);
+  /// One step of one similarity search within its budget: "screen" (the features' nearest and
+  /// their screen), "bounds" (the low-band bounds), "scores" (registrations or estimates in
+  /// bound order), "registration" (the best estimated registered on the grid).
+  void observe_search_step(const std::string& step, double seconds);
   std::string render(const Gauges& gauges) const;
 
   struct Histogram {
@@ -57,6 +62,7 @@ class Metrics {
   std::uint64_t ingestion_failed_ = 0;
   Histogram ingestion_seconds_{kIngestionBuckets};
   std::map<std::string, Histogram> stage_seconds_;
+  std::map<std::string, Histogram> search_step_seconds_;
 };
 
 }  // namespace vp::server

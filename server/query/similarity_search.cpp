@@ -5,6 +5,7 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <mutex>
@@ -23,6 +24,20 @@ constexpr std::size_t kBoundBatch = 32;
 // With step 3a, the candidates bounded (times those registered whole) before the best of them are
 // estimated out of order to set a threshold for the rest.
 constexpr std::size_t kWarmUp = 2;
+
+// Adds the wall time from its making to its end to `to`.
+class StepTimer {
+ public:
+  explicit StepTimer(double& to) : to_(to) {}
+  ~StepTimer() { to_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  StepTimer(const StepTimer&) = delete;
+  StepTimer& operator=(const StepTimer&) = delete;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double& to_;
+  Clock::time_point start_ = Clock::now();
+};
 
 struct ById {
   bool operator()(const Match& a, const Match& b) const { return a.id < b.id; }
@@ -165,8 +180,10 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   const std::size_t scores = refine ? std::min(budget.refined, bounds) : candidates;
   // 1. The models to bound, and what the features say of every model not among them.
   // (Named, not a structured binding: the lambdas below capture them.)
-  std::pair<std::vector<Candidate>, double> first =
-      first_step(query, bounds, budget.screened, done);
+  std::pair<std::vector<Candidate>, double> first = [&] {
+    const StepTimer timer(done.seconds.first);
+    return first_step(query, bounds, budget.screened, done);
+  }();
   const std::vector<Candidate>& ranked = first.first;
   const double beyond = first.second;
   const std::size_t bounded_limit = std::min(ranked.size(), bounds);
@@ -240,6 +257,7 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
         order.push_back(waiting.top());
         waiting.pop();
       }
+      const StepTimer timer(done.seconds.scores);
       const std::size_t taken =
           score_in_order(score, tight, order, rest, scores, best, scored, proven);
       for (std::size_t i = taken; i < order.size(); ++i) waiting.push(order[i]);
@@ -253,10 +271,13 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
     const std::size_t end = std::min(bounded_limit, next + kBoundBatch);
     const double enough =
         std::min(best.worst(), smallest.size() == scores ? smallest.top() : infinity);
-    tbb::parallel_for(next, end, [&](std::size_t i) {
-      tight[i] = std::max(ranked[i].bound,
-                          low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i]));
-    });
+    {
+      const StepTimer timer(done.seconds.bounds);
+      tbb::parallel_for(next, end, [&](std::size_t i) {
+        tight[i] = std::max(ranked[i].bound,
+                            low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i]));
+      });
+    }
     for (std::size_t i = next; i < end; ++i) done.bound_searches += detail[i].searches;
     for (std::size_t i = next; i < end; ++i) {
       waiting.push(i);
@@ -276,8 +297,11 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   // bound order, so no bound may end it early (`rest` -infinity).
   BestCandidates answer(k, by_id);
   bool unused = false;
-  score_in_order(register_whole, tight, kept, -infinity, kept.size(), answer, done.registered,
-                 unused);
+  {
+    const StepTimer timer(done.seconds.registration);
+    score_in_order(register_whole, tight, kept, -infinity, kept.size(), answer, done.registered,
+                   unused);
+  }
   // Exact when no model left off the grid can undercut the k-th best D. The estimates are not
   // bounds: what is left off is at least its low-band bound (those estimated and not kept), or
   // what the models not estimated are at least (the next bound, the features of the rest).

@@ -45,14 +45,14 @@ struct QueryDescriptor {
 
 /// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
 struct SearchBudget {
-  std::size_t candidates = 32;  ///< most models registered on all bands (at least k)
-  std::size_t bounds = 768;     ///< most models given the low-band bound (at least candidates)
+  std::size_t candidates = 64;  ///< most models registered on all bands (at least k)
+  std::size_t bounds = 1024;    ///< most models given the low-band bound (at least candidates)
   /// Feature neighbours screened for those bounds (query/grid_screen.h); at most `bounds`: none.
-  std::size_t screened = 8192;
+  std::size_t screened = 16384;
   /// Models registered from their low bands' rotations to choose the `candidates` registered on
   /// the grid (step 3a), at most `bounds`; at most `candidates`: none (each bounded model goes to
   /// the grid).
-  std::size_t refined = 768;
+  std::size_t refined = 1024;
 };
 
 /// What a query did (for figures and tests).
@@ -63,6 +63,12 @@ struct SearchReport {
   std::size_t refined = 0;         ///< registrations from the low bands' rotations (step 3a)
   std::size_t registered = 0;      ///< full registrations
   bool exact = false;              ///< the k best are provably the k best (given the bounds)
+  /// Wall time of each step: the features' nearest and their screens (1), the low-band bounds
+  /// (2), the scores in bound order (3, or 3a's estimates), the registration of the best
+  /// estimated (3b).
+  struct Seconds {
+    double first = 0, bounds = 0, scores = 0, registration = 0;
+  } seconds;
 };
 
 class SimilaritySearch {

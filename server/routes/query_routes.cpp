@@ -27,6 +27,21 @@ std::size_t result_count(const RouteCall& call, Services& services) {
       query_integer(call.target, "k", 10, 1, static_cast<long>(services.settings.max_results)));
 }
 
+// The k best matches (route code's one way to search): within the server's budget, each step's
+// time observed in /metrics, or exhaustive.
+std::vector<Match> best_matches(Services& services, const QueryDescriptor& query, std::size_t k,
+                                bool exhaustive) {
+  if (exhaustive) return services.search.search(query, k, true);
+  SearchReport report;
+  std::vector<Match> out = services.search.search(query, k, services.search.budget(), &report);
+  const SearchReport::Seconds& s = report.seconds;
+  services.metrics.observe_search_step("screen", s.first);
+  services.metrics.observe_search_step("bounds", s.bounds);
+  services.metrics.observe_search_step("scores", s.scores);
+  services.metrics.observe_search_step("registration", s.registration);
+  return out;
+}
+
 }  // namespace
 
 Response similar_models(const RouteCall& call, Services& services) {
@@ -36,7 +51,7 @@ Response similar_models(const RouteCall& call, Services& services) {
   if (!query) throw Error(ErrorCode::not_found, "no model " + id);
   const std::size_t k = result_count(call, services);
   const bool exhaustive = query_flag(call.target, "exhaustive", false);
-  return json_response(200, matches_json(services.search.search(*query, k, exhaustive)));
+  return json_response(200, matches_json(best_matches(services, *query, k, exhaustive)));
 }
 
 Response query_by_mesh(const RouteCall& call, Services& services) {
@@ -60,7 +75,7 @@ Response query_by_mesh(const RouteCall& call, Services& services) {
   const ModelAnalysis analysis = ingest_mesh(std::as_bytes(std::span(body.data(), body.size())),
                                              hint, settings, services.search.comparer());
   const QueryDescriptor query = services.search.from_signature(analysis.signature);
-  return json_response(200, matches_json(services.search.search(query, k, exhaustive)));
+  return json_response(200, matches_json(best_matches(services, query, k, exhaustive)));
 }
 
 }  // namespace vp::server

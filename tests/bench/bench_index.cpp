@@ -9,12 +9,17 @@
 // cached in the descriptor cache file CACHE when given). With --synthetic N (N > 1000), on N
 // synthetic models instead: how much of the exact 10 best the first M by features and by the
 // low-band bound hold; with --graph LINKS BREADTH as well, what a graph on the bound reaches; with
-// --budgets instead, recall@10 and time of several search budgets side by side.
+// --budgets instead, recall@10 and time of several search budgets side by side (those given by
+// --budget C/B/S/R, repeated, if any: registered, bounded, screened, refined); with --losses
+// instead, which step of the default budget drops each of the exact 10 best. --answers FILE keeps
+// the exact answers of the synthetic queries in FILE for the next run.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -28,6 +33,7 @@
 #include "index/feature_distance.h"
 #include "index/model_index.h"
 #include "query/best_matches.h"
+#include "query/grid_screen.h"
 #include "query/low_band_bound.h"
 #include "query/similarity_search.h"
 #include "similarity/dissimilarity.h"
@@ -125,16 +131,21 @@ void bound_figures(const char* what, const Matrix& d, const Matrix& bound) {
               share / static_cast<double>(pairs), above, pairs);
 }
 
-// The server's own search (ModelIndex in binary16, SimilaritySearch at its default budget) with
-// every model as a query against exhaustive registration of the same index.
-void server_search_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
-                           std::size_t k) {
-  server::ModelIndex index(comparer, server::CoefficientPrecision::half);
+// Every signature into `index`, model i as id and name "i".
+void insert_numbered(server::ModelIndex& index, const std::vector<HarmonicSignature>& full) {
   std::vector<server::IndexedModel> models;
   for (std::size_t i = 0; i < full.size(); ++i) {
     models.push_back({std::to_string(i), std::to_string(i), full[i]});
   }
   index.insert(std::move(models));
+}
+
+// The server's own search (ModelIndex in binary16, SimilaritySearch at its default budget) with
+// every model as a query against exhaustive registration of the same index.
+void server_search_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                           std::size_t k) {
+  server::ModelIndex index(comparer, server::CoefficientPrecision::half);
+  insert_numbered(index, full);
   const server::SearchBudget budget;
   const server::SimilaritySearch search(comparer, budget, index);
   double recall = 0, registered = 0, bounded = 0, searches = 0, exact = 0;
@@ -165,21 +176,40 @@ void server_search_figures(const Comparer& comparer, const std::vector<HarmonicS
 // The features' order at scale: for each query, the share of the exact 10 best (the multi-step
 // search without a budget) among the first M models by features (what the search bounds next).
 // The stored model that is query q of a figure (spread over the collection).
+// (--queries-from S shifts them all by S: another set of queries, e.g. to score on queries other
+// than those a budget was chosen on.)
+std::size_t queries_from = 0;
 std::size_t query_model(std::size_t q, std::size_t models) {
-  return (q * 7919) % models;
+  return (q * 7919 + queries_from) % models;
 }
 
 // The exact 10 best of each of `queries` stored models (the multi-step search without a budget
 // on an index of every model in float32), by model number.
+// Where exact_answers keeps them between runs (--answers FILE), empty: made each run.
+std::filesystem::path answers_file;
+
 std::vector<std::vector<std::size_t>> exact_answers(const Comparer& comparer,
                                                     const std::vector<HarmonicSignature>& full,
                                                     std::size_t queries) {
-  server::ModelIndex index(comparer, server::CoefficientPrecision::float32);
-  std::vector<server::IndexedModel> models;
-  for (std::size_t i = 0; i < full.size(); ++i) {
-    models.push_back({std::to_string(i), std::to_string(i), full[i]});
+  // The file: models, queries, the first query's shift, then each answer, its size first.
+  if (!answers_file.empty() && std::filesystem::exists(answers_file)) {
+    std::ifstream in(answers_file);
+    std::size_t models = 0, count = 0, from = 0;
+    in >> models >> count >> from;
+    if (models == full.size() && count == queries && from == queries_from) {
+      std::vector<std::vector<std::size_t>> answers(queries);
+      for (auto& answer : answers) {
+        std::size_t size = 0;
+        in >> size;
+        answer.resize(size);
+        for (auto& model : answer) in >> model;
+      }
+      if (in) return answers;
+    }
+    std::printf("bench_index: %s holds other answers, made again\n", answers_file.c_str());
   }
-  index.insert(std::move(models));
+  server::ModelIndex index(comparer, server::CoefficientPrecision::float32);
+  insert_numbered(index, full);
   const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
   constexpr auto unlimited = std::numeric_limits<std::size_t>::max();
   std::vector<std::vector<std::size_t>> answers;
@@ -190,6 +220,15 @@ std::vector<std::vector<std::size_t>> exact_answers(const Comparer& comparer,
       answers.back().push_back(std::stoul(m.id));
     }
   }
+  if (!answers_file.empty()) {
+    std::ofstream out(answers_file);
+    out << full.size() << ' ' << queries << ' ' << queries_from << '\n';
+    for (const auto& answer : answers) {
+      out << answer.size();
+      for (const std::size_t model : answer) out << ' ' << model;
+      out << '\n';
+    }
+  }
   return answers;
 }
 
@@ -197,21 +236,19 @@ std::vector<std::vector<std::size_t>> exact_answers(const Comparer& comparer,
 // exact 10 best and the wall time of a query on every core, the budgets taken in turn query by
 // query so that each sees the machine at the same speed.
 void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
-                    std::size_t queries) {
+                    std::size_t queries, std::vector<server::SearchBudget> budgets) {
   const std::vector<std::vector<std::size_t>> truths = exact_answers(comparer, full, queries);
   server::ModelIndex index(comparer, server::CoefficientPrecision::half);
-  std::vector<server::IndexedModel> models;
-  for (std::size_t i = 0; i < full.size(); ++i) {
-    models.push_back({std::to_string(i), std::to_string(i), full[i]});
+  insert_numbered(index, full);
+  if (budgets.empty()) {
+    budgets = {{64, 1024, 0, 0},        {96, 512, 8192, 0},      {32, 768, 8192, 768},
+               {48, 1024, 16384, 1024}, {64, 1024, 12288, 1024}, server::SearchBudget{}};
   }
-  index.insert(std::move(models));
-  const std::vector<server::SearchBudget> budgets = {
-      {64, 1024, 0, 0},     {96, 512, 8192, 0},     {32, 512, 8192, 512},   {32, 768, 8192, 768},
-      {48, 768, 8192, 768}, {32, 1024, 8192, 1024}, {48, 1024, 16384, 1024}};
   const server::SimilaritySearch search(comparer, server::SearchBudget{}, index);
   std::vector<std::vector<double>> seconds(budgets.size());
   std::vector<double> recall(budgets.size(), 0.0), bounded(budgets.size(), 0.0),
       registered(budgets.size(), 0.0), refined(budgets.size(), 0.0);
+  std::vector<std::array<double, 4>> steps(budgets.size(), std::array<double, 4>{});
   for (std::size_t q = 0; q < queries; ++q) {
     const auto query = search.stored(std::to_string(query_model(q, full.size())));
     for (std::size_t b = 0; b < budgets.size(); ++b) {
@@ -225,6 +262,10 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
       bounded[b] += static_cast<double>(report.bounded);
       registered[b] += static_cast<double>(report.registered);
       refined[b] += static_cast<double>(report.refined);
+      steps[b][0] += report.seconds.first;
+      steps[b][1] += report.seconds.bounds;
+      steps[b][2] += report.seconds.scores;
+      steps[b][3] += report.seconds.registration;
     }
   }
   const double n = static_cast<double>(queries);
@@ -234,11 +275,11 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
     std::printf(
         "  --prefilter %zu --prefilter-bounds %zu --prefilter-screen %zu --prefilter-refine %zu: "
         "recall@10 %.3f, p50 %.1f ms, p90 %.1f ms; %.0f bounded, %.1f refined, %.1f registered "
-        "a query\n",
+        "a query; mean ms in step 1 %.1f, 2 %.1f, 3 %.1f, 3b %.1f\n",
         budgets[b].candidates, budgets[b].bounds, budgets[b].screened, budgets[b].refined,
         recall[b] / n, 1e3 * bench::percentile(seconds[b], 0.5),
-        1e3 * bench::percentile(seconds[b], 0.9), bounded[b] / n, refined[b] / n,
-        registered[b] / n);
+        1e3 * bench::percentile(seconds[b], 0.9), bounded[b] / n, refined[b] / n, registered[b] / n,
+        1e3 * steps[b][0] / n, 1e3 * steps[b][1] / n, 1e3 * steps[b][2] / n, 1e3 * steps[b][3] / n);
   }
 }
 
@@ -380,6 +421,98 @@ void bench_set(const std::string& name, const std::vector<Descriptor>& descripto
       apart.within, apart.between, apart.ratio(), apart.nearest);
 }
 
+// Where the default search loses the exact 10 best, at `full.size()` synthetic models: for each
+// query, each of its exact 10 best is counted at the first step of the default budget that drops
+// it (not among the `screened` nearest by features; screened out of the `bounds` kept; bounded
+// above the `refined` smallest bounds; estimated outside the `candidates` best estimates) or as
+// found, with how far its estimate is above its D when the estimate drops it.
+void loss_figures(const Comparer& comparer, const std::vector<HarmonicSignature>& full,
+                  std::size_t queries) {
+  const std::vector<std::vector<std::size_t>> truths = exact_answers(comparer, full, queries);
+  server::ModelIndex index(comparer, server::CoefficientPrecision::half);
+  insert_numbered(index, full);
+  const server::SearchBudget budget;
+  const server::SimilaritySearch search(comparer, budget, index);
+  const server::GridScreen grid(comparer);
+  const server::LowBandBound bound(comparer);
+  enum Stage { features, screen, bounds, estimate, found, stages };
+  std::array<double, stages> lost{};
+  std::vector<double> excess;  // estimate / D - 1 of those the estimate drops
+  std::vector<double> screen_ranks, bound_ranks;
+  for (std::size_t q = 0; q < queries; ++q) {
+    const auto query = search.stored(std::to_string(query_model(q, full.size())));
+    const server::GridScreen::Query prepared = grid.prepare(query->signature, query->features);
+    const server::CandidateScreen screening{
+        grid.spheres(), grid.terms(), server::kGridBatch,
+        [&](std::span<const float* const> rows, std::span<const float> low,
+            std::span<double> values) { grid(prepared, rows, low, values); }};
+    // Every screened model but the last in screen order (keeping all of them would keep the
+    // features' order).
+    const server::ScreenedCandidates all =
+        index.screened(query->features, budget.screened, budget.screened - 1, screening);
+    const std::size_t kept = std::min(budget.bounds, all.kept.size());
+    std::vector<double> tight(kept), estimated(kept);
+    std::vector<server::LowBandBound::Detail> detail(kept);
+    const auto bound_query = bound.prepare(query->signature);
+    tbb::parallel_for(std::size_t{0}, kept, [&](std::size_t i) {
+      tight[i] = bound(bound_query, all.kept[i].signature, std::numeric_limits<double>::infinity(),
+                       &detail[i]);
+      estimated[i] = comparer
+                         .refine_unless(query->signature, all.kept[i].signature, detail[i].starts,
+                                        std::numeric_limits<double>::infinity(), detail[i].floors)
+                         .value_or(std::numeric_limits<double>::infinity());
+    });
+    auto rank_of = [](const std::vector<double>& values, std::size_t i) {
+      return static_cast<std::size_t>(
+          std::count_if(values.begin(), values.end(), [&](double v) { return v < values[i]; }));
+    };
+    for (const std::size_t model : truths[q]) {
+      const auto it = std::find_if(all.kept.begin(), all.kept.end(),
+                                   [&](const auto& c) { return c.id == std::to_string(model); });
+      if (it == all.kept.end()) {
+        lost[features] += 1;
+        continue;
+      }
+      const auto at = static_cast<std::size_t>(it - all.kept.begin());
+      screen_ranks.push_back(static_cast<double>(at));
+      if (at >= kept) {
+        lost[screen] += 1;
+        continue;
+      }
+      bound_ranks.push_back(static_cast<double>(rank_of(tight, at)));
+      if (rank_of(tight, at) >= budget.refined) {
+        lost[bounds] += 1;
+        continue;
+      }
+      if (rank_of(estimated, at) >= budget.candidates) {
+        lost[estimate] += 1;
+        const double d = comparer.compare(query->signature, it->signature).d;
+        excess.push_back(d > 0 ? estimated[at] / d - 1 : 0);
+        continue;
+      }
+      lost[found] += 1;
+    }
+  }
+  const double n = 10.0 * static_cast<double>(queries);
+  std::printf(
+      "losses of the default budget (%zu/%zu/%zu/%zu) at %zu synthetic models, %zu queries: of "
+      "the exact 10 best, not among the %zu nearest by features %.3f, screened out %.3f, bounded "
+      "out %.3f, estimated out %.3f, kept %.3f\n",
+      budget.candidates, budget.bounds, budget.screened, budget.refined, full.size(), queries,
+      budget.screened, lost[features] / n, lost[screen] / n, lost[bounds] / n, lost[estimate] / n,
+      lost[found] / n);
+  std::printf("  screen rank of the exact 10 best screened: median %.0f, p90 %.0f, p99 %.0f\n",
+              bench::percentile(screen_ranks, 0.5), bench::percentile(screen_ranks, 0.9),
+              bench::percentile(screen_ranks, 0.99));
+  std::printf("  bound rank of those bounded: median %.0f, p90 %.0f, p99 %.0f\n",
+              bench::percentile(bound_ranks, 0.5), bench::percentile(bound_ranks, 0.9),
+              bench::percentile(bound_ranks, 0.99));
+  if (!excess.empty()) {
+    std::printf("  estimate above D of those it drops: median %.3f, max %.3f\n",
+                bench::percentile(excess, 0.5), *std::max_element(excess.begin(), excess.end()));
+  }
+}
+
 // A graph on the low-band bound (bound_graph.h) as the first step instead of the features: for
 // each query, how many bounds a walk of each breadth takes and the share of the exact 10 best
 // among the first 64 it finds (what the search would register) and among all it finds.
@@ -426,7 +559,8 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::filesystem::path, std::optional<std::filesystem::path>>> sets;
   SimilaritySettings similarity;
   std::size_t synthetic = 0, graph_links = 0, graph_breadth = 0;
-  bool budgets = false;
+  bool budgets = false, losses = false;
+  std::vector<server::SearchBudget> chosen;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--synthetic" && i + 1 < argc) {
       synthetic = std::stoul(argv[++i]);
@@ -439,6 +573,29 @@ int main(int argc, char** argv) {
     }
     if (std::string(argv[i]) == "--budgets") {
       budgets = true;
+      continue;
+    }
+    if (std::string(argv[i]) == "--budget" && i + 1 < argc) {  // C/B/S/R: the budget
+      server::SearchBudget b;
+      if (std::sscanf(argv[++i], "%zu/%zu/%zu/%zu", &b.candidates, &b.bounds, &b.screened,
+                      &b.refined) != 4) {
+        std::fprintf(stderr, "bench_index: --budget takes C/B/S/R, not %s\n", argv[i]);
+        return 1;
+      }
+      chosen.push_back(b);
+      budgets = true;
+      continue;
+    }
+    if (std::string(argv[i]) == "--queries-from" && i + 1 < argc) {
+      queries_from = std::stoul(argv[++i]);
+      continue;
+    }
+    if (std::string(argv[i]) == "--answers" && i + 1 < argc) {
+      answers_file = argv[++i];
+      continue;
+    }
+    if (std::string(argv[i]) == "--losses") {
+      losses = true;
       continue;
     }
     if (std::string(argv[i]) == "--weights" && i + 1 < argc) {
@@ -474,8 +631,10 @@ int main(int argc, char** argv) {
                         [&](std::size_t i) { signatures[i] = comparer.signature(descriptors[i]); });
       if (graph_links > 0) {
         graph_figures(comparer, signatures, 40, graph_links, graph_breadth);
+      } else if (losses) {
+        loss_figures(comparer, signatures, 100);
       } else if (budgets) {
-        budget_figures(comparer, signatures, 100);
+        budget_figures(comparer, signatures, 100, chosen);
       } else {
         candidate_figures(comparer, signatures, 40);
       }

@@ -314,6 +314,32 @@ TEST(FeatureIndex, UnevenRunsAcrossTheShardsAnswerAsOneScan) {
   EXPECT_EQ(index.size(), 35u);
 }
 
+// Each shard is first asked for little more than its share of the nearest; when the nearest all
+// lie in one shard, that shard must be asked again (and again) until the answer is one scan's.
+TEST(FeatureIndex, NearestCrowdedIntoOneShardAnswerAsOneScan) {
+  const std::size_t dimension = 6, chunk = 16, points = 2048;
+  std::vector<float> rows = random_rows(points, dimension, 8);
+  // Shard 0 holds chunks 0, 4, 8, ... (FeatureIndex deals chunks in turn to four shards): its
+  // points lie near the origin, every other point far from it.
+  for (std::size_t p = 0; p < points; ++p) {
+    const float scale = p / chunk % 4 == 0 ? 0.01f : 10.0f;
+    for (std::size_t j = 0; j < dimension; ++j) rows[p * dimension + j] *= scale;
+  }
+  // Two points tied with one of shard 0 at the same distance from every query: they come in
+  // point order.
+  for (std::size_t j = 0; j < dimension; ++j) {
+    rows[17 * dimension + j] = rows[1 * dimension + j];
+    rows[1000 * dimension + j] = rows[1 * dimension + j];
+  }
+  FeatureIndex index(dimension, chunk);
+  index.add(rows.data(), points);
+  const std::vector<float> query(dimension, 0.0f);
+  for (std::size_t k : {1, 40, 200, 511, 512, 513, 700, 2048}) {
+    EXPECT_EQ(points_of(index.nearest(query, k)), brute_force(rows, dimension, {}, query.data(), k))
+        << k;
+  }
+}
+
 TEST(HalfFloat, RoundsToNearestAndBack) {
   for (float x : {0.0f, 1.0f, -2.5f, 65504.0f, 6.103515625e-05f, 5.9604645e-08f}) {
     EXPECT_EQ(half_to_float(float_to_half(x)), x) << x;  // representable: exact

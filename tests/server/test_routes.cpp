@@ -782,8 +782,13 @@ TEST(Routes, FullQueueAnswers503WithRetryAfter) {
 
 TEST(Routes, HealthAndMetrics) {
   ServerFixture server;
-  server.ingest(obj_text(make_cube()), "cube");
+  const std::string id = server.ingest(obj_text(make_cube()), "cube");
   server.request("GET", "/api/models/0000000000000000");
+  // Two searches within the budget and one exhaustive (not a budgeted search: not observed).
+  ASSERT_EQ(server.request("GET", "/api/models/" + id + "/similar?k=1").status, 200);
+  ASSERT_EQ(server.request("GET", "/api/models/" + id + "/similar?k=1").status, 200);
+  ASSERT_EQ(server.request("GET", "/api/models/" + id + "/similar?k=1&exhaustive=true").status,
+            200);
   const json health = body(server.request("GET", "/healthz"));
   EXPECT_EQ(health["status"], "ok");
   EXPECT_EQ(health["models"], 1);
@@ -799,6 +804,14 @@ TEST(Routes, HealthAndMetrics) {
   EXPECT_NE(
       metrics.body.find("viewpoint_ingestion_stage_duration_seconds_count{stage=\"store\"} 1"),
       std::string::npos);
+  for (const char* step : {"screen", "bounds", "scores", "registration"}) {
+    EXPECT_NE(
+        metrics.body.find(std::string("viewpoint_search_step_duration_seconds_count{step=\"") +
+                          step + "\"} 2"),
+        std::string::npos)
+        << step << "\n"
+        << metrics.body;
+  }
 }
 
 TEST(Routes, ModelsOfAnotherSphereSizeAreSkippedOrConflict) {
