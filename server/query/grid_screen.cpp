@@ -224,4 +224,10 @@ void GridScreen::operator()(const Query& query, std::span<const float* const> fe
   }
 }
 
+CandidateScreen GridScreen::candidate_screen(const Query& query) const {
+  return {kinds_, terms_, kGridBatch,
+          [this, &query](std::span<const float* const> rows, std::span<const float> low,
+                         std::span<double> values) { (*this)(query, rows, low, values); }};
+}
+
 }  // namespace vp::server

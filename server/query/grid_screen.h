@@ -21,6 +21,7 @@
 #include <span>
 #include <vector>
 
+#include "index/model_index.h"
 #include "similarity/dissimilarity.h"
 #include "similarity/so3_correlation.h"
 
@@ -57,6 +58,9 @@ class GridScreen {
   /// and, one candidate after the other, the first terms() coefficients of each of spheres().
   void operator()(const Query& query, std::span<const float* const> features,
                   std::span<const float> low, std::span<double> out) const;
+  /// The screen of one query as ModelIndex::screened takes it (it refers to `query` and to this
+  /// screen, which must outlive it).
+  CandidateScreen candidate_screen(const Query& query) const;
 
  private:
   struct Group {

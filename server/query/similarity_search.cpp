@@ -147,11 +147,8 @@ std::pair<std::vector<Candidate>, double> SimilaritySearch::first_step(const Que
   if (bounds != std::numeric_limits<std::size_t>::max() && screened > bounds + 1 &&
       index_.size() > bounds + 1) {
     const GridScreen::Query screen_query = grid_screen_.prepare(query.signature, query.features);
-    const CandidateScreen screen{
-        grid_screen_.spheres(), grid_screen_.terms(), kGridBatch,
-        [&](std::span<const float* const> rows, std::span<const float> low,
-            std::span<double> values) { grid_screen_(screen_query, rows, low, values); }};
-    ScreenedCandidates found = index_.screened(query.features, screened, bounds, screen);
+    ScreenedCandidates found = index_.screened(query.features, screened, bounds,
+                                               grid_screen_.candidate_screen(screen_query));
     done.screened = std::min(screened, index_.size());
     return {std::move(found.kept), found.rest};
   }
@@ -181,7 +178,7 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   // 1. The models to bound, and what the features say of every model not among them.
   // (Named, not a structured binding: the lambdas below capture them.)
   std::pair<std::vector<Candidate>, double> first = [&] {
-    const StepTimer timer(done.seconds.first);
+    const StepTimer timer(done.seconds.screen);
     return first_step(query, bounds, budget.screened, done);
   }();
   const std::vector<Candidate>& ranked = first.first;

@@ -67,7 +67,7 @@ struct SearchReport {
   /// (2), the scores in bound order (3, or 3a's estimates), the registration of the best
   /// estimated (3b).
   struct Seconds {
-    double first = 0, bounds = 0, scores = 0, registration = 0;
+    double screen = 0, bounds = 0, scores = 0, registration = 0;
   } seconds;
 };
 

@@ -35,7 +35,7 @@ std::vector<Match> best_matches(Services& services, const QueryDescriptor& query
   SearchReport report;
   std::vector<Match> out = services.search.search(query, k, services.search.budget(), &report);
   const SearchReport::Seconds& s = report.seconds;
-  services.metrics.observe_search_step("screen", s.first);
+  services.metrics.observe_search_step("screen", s.screen);
   services.metrics.observe_search_step("bounds", s.bounds);
   services.metrics.observe_search_step("scores", s.scores);
   services.metrics.observe_search_step("registration", s.registration);

@@ -262,7 +262,7 @@ void budget_figures(const Comparer& comparer, const std::vector<HarmonicSignatur
       bounded[b] += static_cast<double>(report.bounded);
       registered[b] += static_cast<double>(report.registered);
       refined[b] += static_cast<double>(report.refined);
-      steps[b][0] += report.seconds.first;
+      steps[b][0] += report.seconds.screen;
       steps[b][1] += report.seconds.bounds;
       steps[b][2] += report.seconds.scores;
       steps[b][3] += report.seconds.registration;
@@ -442,14 +442,10 @@ void loss_figures(const Comparer& comparer, const std::vector<HarmonicSignature>
   for (std::size_t q = 0; q < queries; ++q) {
     const auto query = search.stored(std::to_string(query_model(q, full.size())));
     const server::GridScreen::Query prepared = grid.prepare(query->signature, query->features);
-    const server::CandidateScreen screening{
-        grid.spheres(), grid.terms(), server::kGridBatch,
-        [&](std::span<const float* const> rows, std::span<const float> low,
-            std::span<double> values) { grid(prepared, rows, low, values); }};
     // Every screened model but the last in screen order (keeping all of them would keep the
     // features' order).
-    const server::ScreenedCandidates all =
-        index.screened(query->features, budget.screened, budget.screened - 1, screening);
+    const server::ScreenedCandidates all = index.screened(
+        query->features, budget.screened, budget.screened - 1, grid.candidate_screen(prepared));
     const std::size_t kept = std::min(budget.bounds, all.kept.size());
     std::vector<double> tight(kept), estimated(kept);
     std::vector<server::LowBandBound::Detail> detail(kept);
@@ -479,8 +475,9 @@ void loss_figures(const Comparer& comparer, const std::vector<HarmonicSignature>
         lost[screen] += 1;
         continue;
       }
-      bound_ranks.push_back(static_cast<double>(rank_of(tight, at)));
-      if (rank_of(tight, at) >= budget.refined) {
+      const std::size_t bound_rank = rank_of(tight, at);
+      bound_ranks.push_back(static_cast<double>(bound_rank));
+      if (bound_rank >= budget.refined) {
         lost[bounds] += 1;
         continue;
       }
