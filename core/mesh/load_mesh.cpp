@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "common/error.h"
+#include "mesh/canonical_obj.h"
 #include "mesh/mesh_header_checks.h"
 #include "mesh/printable_text.h"
 #include "mesh/read_off.h"
@@ -229,6 +230,12 @@ LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
   }
   for (Assimp::BaseImporter* reader : unwanted) {
     if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) other_formats.emplace_back(reader);
+  }
+  // assimp reads OBJ only in the form canonical_obj writes (every index checked first).
+  std::string canonical;
+  if (format == "obj") {
+    canonical = canonical_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+    bytes = std::as_bytes(std::span(canonical));
   }
   const std::string main_name = std::string(kMainName) + "." + format;
   importer.SetIOHandler(new SandboxedIoSystem(bytes, main_name, std::move(sibling_dir)));

@@ -1,6 +1,7 @@
 vp_test(test_sphere SOURCES test_sphere.cpp LIBS vp_sphere LABELS unit)
 vp_test(test_mesh SOURCES test_mesh_load.cpp test_mesh_bad_input.cpp test_bounding_sphere.cpp
-        test_mesh_ops.cpp test_read_stl.cpp test_ply_types.cpp LIBS vp_mesh LABELS unit)
+        test_mesh_ops.cpp test_read_stl.cpp test_ply_types.cpp test_canonical_obj.cpp LIBS vp_mesh
+        LABELS unit)
 vp_test(test_visibility SOURCES test_visibility.cpp test_row_compaction.cpp LIBS vp_visibility
         LABELS unit)
 # The same tests through the scalar kernels (the twins of the vector ones the CPU would pick).

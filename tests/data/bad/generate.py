@@ -168,6 +168,12 @@ add("obj_index_4g.obj", obj(faces=[]) + "f 1 2 4294967297\n", "bad_input",
 add("obj_zero_area.obj", obj(vertices=FLAT, faces=FLAT_F), "bad_input", "all triangles collinear")
 add("obj_lines_only.obj", obj(faces=[]) + "l 1 2\nl 2 3\np 4\n", "bad_input", "lines and points only")
 add("obj_face_words.obj", obj(faces=[]) + "f a b c\n", "bad_input", "face of words")
+# assimp 5.2.5 leaks the meshes made before one that fails (assimp issue 4131): the index checks
+# must come before it reads a second object (make sanitize loads these with leak detection on).
+add("obj_index_out_of_range_second_object.obj", obj() + "o second\nf 1 2 9\n", "bad_input",
+    "index past the end in a second object")
+add("obj_negative_index_second_object.obj", obj() + "o second\nf -1 -2 -9\n", "bad_input",
+    "relative index before the first vertex in a second object")
 
 # OFF.
 add("off_garbage.off", b"OFF\n" + garbage(2048, 4), "bad_input", "header then random bytes")
