@@ -5,8 +5,7 @@
 //   1. the `bounds` nearest models by their features (band norms: a lower bound of D, FLANN),
 //      or, with `screened` larger, the `screened` nearest by features and of those the `bounds`
 //      best by the coarse grid of their low bands (query/grid_screen.h: a tenth of a bound each);
-//   2. for those, the low-band bound (query/low_band_bound.h: ~0.9 D, a twelfth of the cost),
-//      started from the screen's grid when step 1 screened (GridScreen::starts);
+//   2. for those, the low-band bound (query/low_band_bound.h: ~0.9 D, a twelfth of the cost);
 //   3. registration over SO(3) on the whole signature (thesis 7.2 generalized) in order of that
 //      bound, until the k-th best D is at most the next bound (then no model left can enter the k
 //      best: exact) or `candidates` models are registered (near exact);
