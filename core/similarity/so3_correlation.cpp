@@ -507,22 +507,12 @@ CorrelationMaximum So3Correlation::maximize(const CrossPower& k) const {
   VP_CHECK(k.max_band() == max_band_);
   thread_local std::vector<float> values;
   grid_values(k, coarse_tables_, coarse_grid_, &coarse_d_, values);
-  return finish(k, best_local_maxima(values, coarse_grid_, settings_.peaks));
-}
-
-CorrelationMaximum So3Correlation::maximize_among(const CrossPower& k,
-                                                  std::span<const EulerZyz> starts) const {
-  VP_CHECK(k.max_band() == max_band_ && !starts.empty());
-  return finish(k, starts);
-}
-
-CorrelationMaximum So3Correlation::finish(const CrossPower& k,
-                                          std::span<const EulerZyz> points) const {
   // Every start screened by one evaluation (the quadratic model's maximum there); Newton finishes
   // the most promising few.
-  thread_local std::vector<Start> starts;
-  starts.clear();
-  for (const EulerZyz& at : points) starts.push_back(start_at(k, at));
+  std::vector<Start> starts;
+  for (const EulerZyz& at : best_local_maxima(values, coarse_grid_, settings_.peaks)) {
+    starts.push_back(start_at(k, at));
+  }
   std::sort(starts.begin(), starts.end(),
             [](const Start& a, const Start& b) { return a.predicted > b.predicted; });
   if (starts.size() > settings_.finished) starts.resize(settings_.finished);
@@ -556,12 +546,6 @@ void So3Correlation::coarse_values(const CrossPower& k, std::vector<float>& valu
 std::size_t So3Correlation::coarse_points() const {
   const auto steps = static_cast<std::size_t>(coarse_grid_.angle_steps);
   return coarse_grid_.betas.size() * steps * steps;
-}
-
-EulerZyz So3Correlation::coarse_angles(std::size_t point) const {
-  VP_CHECK(point < coarse_points());
-  const auto steps = static_cast<std::size_t>(coarse_grid_.angle_steps);
-  return coarse_grid_.angles(point / (steps * steps), point / steps % steps, point % steps);
 }
 
 CorrelationMaximum So3Correlation::maximize_exhaustively(const CrossPower& k, int angle_steps,

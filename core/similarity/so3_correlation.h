@@ -92,11 +92,6 @@ class So3Correlation {
   CorrelationMaximum maximize_from(const CrossPower& k, std::span<const EulerZyz> starts,
                                    int steps = 30) const;
 
-  /// The search from given points instead of the coarse grid's best local maxima (e.g. points of
-  /// the same grid found otherwise): each screened by one evaluation, Newton's method from the
-  /// `finished` most promising, as `maximize` does with its peaks. `starts` is not empty.
-  CorrelationMaximum maximize_among(const CrossPower& k, std::span<const EulerZyz> starts) const;
-
   /// The same by brute force (a dense grid of all bands, Newton from the `starts` best grid
   /// points): the reference the fast search is checked against. Slow.
   CorrelationMaximum maximize_exhaustively(const CrossPower& k, int angle_steps, int beta_steps,
@@ -108,9 +103,6 @@ class So3Correlation {
   void coarse_values(const CrossPower& k, std::vector<float>& values) const;
   /// Points of the coarse grid.
   std::size_t coarse_points() const;
-  /// The rotation of a point of the coarse grid (the order of coarse_values), e.g. where
-  /// maximize_from may start.
-  EulerZyz coarse_angles(std::size_t point) const;
 
   /// C(R) of each cross power at the angles (all bands).
   std::vector<double> correlations(std::span<const CrossPower* const> powers,
@@ -140,8 +132,6 @@ class So3Correlation {
   };
   Start start_at(const CrossPower& k, const EulerZyz& at) const;
   CorrelationMaximum newton(const CrossPower& k, const Start& start, int max_steps = 30) const;
-  // Screens the starts, then Newton from the `finished` most promising.
-  CorrelationMaximum finish(const CrossPower& k, std::span<const EulerZyz> starts) const;
 
   int max_band_ = 0;
   So3SearchSettings settings_;

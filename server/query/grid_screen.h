@@ -17,14 +17,11 @@
 // maximum is at most the search's), so it orders candidates as the bound would, roughly; it is not
 // a lower bound of D and prunes nothing on its own.
 #include <cstddef>
-#include <cstdint>
 #include <memory>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "index/model_index.h"
-#include "query/low_band_bound.h"
 #include "similarity/dissimilarity.h"
 #include "similarity/so3_correlation.h"
 
@@ -33,15 +30,6 @@ namespace vp::server {
 /// Candidates a screen takes at once, and what a grid's points are padded to a multiple of.
 inline constexpr std::size_t kGridBatch = 4;
 inline constexpr std::size_t kGridStride = 24;
-/// A start the screen did not find (no mirrored grid without --mirror).
-inline constexpr std::uint32_t kNoStart = 0xffffffff;
-/// A grid's largest values by the classes of its points modulo kGridSlots (the lanes of the
-/// screen's vectors), with where each is reached.
-inline constexpr std::size_t kGridSlots = 8;
-struct GridSlots {
-  float value[kGridSlots];
-  std::uint32_t point[kGridSlots];
-};
 
 class GridScreen {
  public:
@@ -70,13 +58,6 @@ class GridScreen {
   /// and, one candidate after the other, the first terms() coefficients of each of spheres().
   void operator()(const Query& query, std::span<const float* const> features,
                   std::span<const float> low, std::span<double> out) const;
-  /// The low-band bound's starts of 1..kGridBatch candidates (signatures of the comparer), from
-  /// the grid the screen evaluates, which is the bound's own: for each group, plain and mirrored,
-  /// the grid's largest point and then up to GridStarts::kMost - 1 more, each the largest of its
-  /// slots next to no point chosen before (another basin, roughly). The bound's Newton's method
-  /// from those stands for its grid and local maxima (LowBandBound::GridStarts).
-  void starts(const Query& query, std::span<const HarmonicSignature* const> candidates,
-              std::span<LowBandBound::GridStarts> out) const;
   /// The screen of one query as ModelIndex::screened takes it (it refers to `query` and to this
   /// screen, which must outlive it).
   CandidateScreen candidate_screen(const Query& query) const;
@@ -96,32 +77,12 @@ class GridScreen {
   std::size_t high_from_ = 0;   // first invariant above the low bands
   std::size_t points_ = 0;
   std::size_t stride_ = 0;
-  std::size_t angle_steps_ = 0, beta_steps_ = 0;
-  struct GridPoint {
-    int beta, alpha, gamma;  // indices on the grid
-  };
-  std::vector<GridPoint> grid_;  // of each point, in the order of So3Correlation::coarse_values
-  std::size_t words_ = 0;        // per row of adjacent_
-  std::vector<std::uint64_t> adjacent_;  // bit q of row p: neighbours(p, q)
-
-  // The slots of group k's grid for `count` candidates (their low coefficients one after the
-  // other in `b`), plain and, with mirrors, mirrored.
-  void slots_of(const Query& query, std::size_t k, std::size_t count, std::span<const float> b,
-                GridSlots* plain, GridSlots* flipped) const;
-  // The largest value of a grid; unless `to` is null, its GridStarts::kMost starts there: the
-  // point of the largest slot (ties to the first point), then each time the largest slot whose
-  // point is next to none chosen (kNoStart once there is none).
-  double best_starts(const GridSlots& slots, std::uint32_t* to) const;
-  // Whether two grid points are within one step along each axis (angles periodic; at a pole by
-  // the one angle that matters there).
-  bool neighbours(std::size_t p, std::size_t q) const;
   std::shared_ptr<const So3Correlation> correlation_;
 };
 
-/// For each of the kGridBatch candidates c, the values v_j = sum_i rows[i * stride + j] * b[c][i]
-/// (i < terms, j < stride, a multiple of kGridStride below 2^24) as out[c]: for each slot t, the
-/// largest v_j over the points j = t mod kGridSlots and the first point where it is reached.
+/// out[c] = max_j sum_i rows[i * stride + j] * b[c][i] over j < stride (a multiple of
+/// kGridStride), for i < terms and each of the kGridBatch candidates c.
 void largest_grid_values(const float* rows, std::size_t terms, std::size_t stride,
-                         const float* const* b, GridSlots* out);
+                         const float* const* b, float* out);
 
 }  // namespace vp::server

@@ -84,27 +84,18 @@ LowBandBound::Query LowBandBound::prepare(const HarmonicSignature& query) const 
   return out;
 }
 
-std::pair<double, RotationStart> LowBandBound::best_correlation(const CrossPower& k,
-                                                                SphereKind kind,
-                                                                const GridStarts* starts) const {
-  const auto at = static_cast<std::size_t>(kind);
-  const bool started = starts != nullptr && starts->known[at];
-  auto maximize = [&](const CrossPower& power, const GridStarts::Branch* branch) {
-    return started && branch->count > 0
-               ? search_->maximize_among(power, std::span(branch->at).first(branch->count))
-               : search_->maximize(power);
-  };
-  CorrelationMaximum best = maximize(k, started ? &starts->plain[at] : nullptr);
+std::pair<double, RotationStart> LowBandBound::best_correlation(const CrossPower& k) const {
+  CorrelationMaximum best = search_->maximize(k);
   bool mirrored = false;
   if (mirror_) {
-    const CorrelationMaximum m = maximize(k.mirrored(), started ? &starts->mirrored[at] : nullptr);
+    const CorrelationMaximum m = search_->maximize(k.mirrored());
     if (m.value > best.value) best = m, mirrored = true;
   }
   return {best.value, RotationStart{best.angles, mirrored, true}};
 }
 
 double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, double enough,
-                                Detail* detail, const GridStarts* starts) const {
+                                Detail* detail) const {
   VP_CHECK(query.spheres.size() == spheres_.size());
   thread_local std::vector<Split> splits;
   thread_local std::unique_ptr<CrossPower> power;
@@ -122,7 +113,7 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
       energies += spheres_[i].weight * (f.low_energy + g.low_energy);
       high += spheres_[i].weight * squared_norm_gap(f, g);
     }
-    const auto [correlation, start] = best_correlation(*power, spheres_.front().kind, starts);
+    const auto [correlation, start] = best_correlation(*power);
     const double low = std::max(0.0, energies - 2 * correlation);
     if (detail != nullptr) {
       ++detail->searches;
@@ -147,7 +138,7 @@ double LowBandBound::operator()(const Query& query, const HarmonicSignature& b, 
     const Split &f = query.spheres[i], &g = splits[i];
     power->clear();
     power->add(f.low, g.low, 1.0);
-    const auto [correlation, start] = best_correlation(*power, spheres_[i].kind, starts);
+    const auto [correlation, start] = best_correlation(*power);
     const double low = std::max(0.0, f.low_energy + g.low_energy - 2 * correlation);
     const double registered = std::sqrt(scale_ * (low + squared_norm_gap(f, g)));
     sum += spheres_[i].weight * std::max(0.0, registered - by_norms[i]);

@@ -15,7 +15,6 @@
 // band 2 by its tensor's eigenvalues). The query's side (low-band coefficients, invariants) is
 // prepared once per query; each candidate then costs at most one small search per sphere and no
 // allocation after the first.
-#include <array>
 #include <complex>
 #include <limits>
 #include <memory>
@@ -59,26 +58,13 @@ class LowBandBound {
     /// search's, with a shared rotation): where a registration can start (Comparer::refine_unless).
     SphereStarts starts{};
   };
-  /// Where a sphere's small search may start instead of its coarse grid (by SphereKind): one or
-  /// two points of the same grid, plain and mirrored, e.g. from the grid screen
-  /// (query/grid_screen.h), which has already evaluated that grid. Those points then stand for the
-  /// grid's best local maxima (So3Correlation::maximize_among).
-  struct GridStarts {
-    static constexpr std::size_t kMost = 3;  ///< starts of one grid at most
-    struct Branch {
-      std::array<EulerZyz, kMost> at{};
-      std::size_t count = 0;
-    };
-    std::array<Branch, all_sphere_kinds.size()> plain{}, mirrored{};
-    std::array<bool, all_sphere_kinds.size()> known{};
-  };
   /// A lower bound of comparer.compare(query, b).d (signatures of the comparer). With each sphere
   /// on its own rotation the spheres' searches are made heaviest first and stop once the bound
   /// reaches `enough` (what is returned then is still a lower bound, at least `enough`): a
   /// candidate bounded that far can no longer matter to the search asking.
   double operator()(const Query& query, const HarmonicSignature& b,
                     double enough = std::numeric_limits<double>::infinity(),
-                    Detail* detail = nullptr, const GridStarts* starts = nullptr) const;
+                    Detail* detail = nullptr) const;
   double operator()(const HarmonicSignature& a, const HarmonicSignature& b) const {
     return (*this)(prepare(a), b);
   }
@@ -89,9 +75,7 @@ class LowBandBound {
     double weight;  // w_s / scale_s^2 (shared rotation) or w_s / scale_s (each its own)
   };
   // The largest correlation over the rotations and, with --mirror, the mirrored ones.
-  // From the sphere's grid starts when known (then Newton alone), else by the whole search.
-  std::pair<double, RotationStart> best_correlation(const CrossPower& k, SphereKind kind,
-                                                    const GridStarts* starts) const;
+  std::pair<double, RotationStart> best_correlation(const CrossPower& k) const;
 
   std::vector<Sphere> spheres_;  // the weighted spheres, heaviest first
   bool shared_rotation_ = true;

@@ -5,7 +5,6 @@
 #include <tbb/task_group.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <functional>
 #include <limits>
@@ -141,14 +140,15 @@ std::vector<Match> SimilaritySearch::register_all(const QueryDescriptor& query,
 // The models nearest by features (or the best screened of more of them, best first), and
 // `beyond`: what the features say of every model not among the first `bounds` of them (the one
 // after the last to be bounded, the least of those screened out; infinity when none is left).
-std::pair<std::vector<Candidate>, double> SimilaritySearch::first_step(
-    const QueryDescriptor& query, std::size_t bounds, std::size_t screened,
-    std::optional<GridScreen::Query>& screen_query, SearchReport& done) const {
+std::pair<std::vector<Candidate>, double> SimilaritySearch::first_step(const QueryDescriptor& query,
+                                                                       std::size_t bounds,
+                                                                       std::size_t screened,
+                                                                       SearchReport& done) const {
   if (bounds != std::numeric_limits<std::size_t>::max() && screened > bounds + 1 &&
       index_.size() > bounds + 1) {
-    screen_query = grid_screen_.prepare(query.signature, query.features);
+    const GridScreen::Query screen_query = grid_screen_.prepare(query.signature, query.features);
     ScreenedCandidates found = index_.screened(query.features, screened, bounds,
-                                               grid_screen_.candidate_screen(*screen_query));
+                                               grid_screen_.candidate_screen(screen_query));
     done.screened = std::min(screened, index_.size());
     return {std::move(found.kept), found.rest};
   }
@@ -177,11 +177,9 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   const std::size_t scores = refine ? std::min(budget.refined, bounds) : candidates;
   // 1. The models to bound, and what the features say of every model not among them.
   // (Named, not a structured binding: the lambdas below capture them.)
-  // The screen's side of the query, when step 1 screens: its grid also starts the bounds.
-  std::optional<GridScreen::Query> screen_query;
   std::pair<std::vector<Candidate>, double> first = [&] {
     const StepTimer timer(done.seconds.screen);
-    return first_step(query, bounds, budget.screened, screen_query, done);
+    return first_step(query, bounds, budget.screened, done);
   }();
   const std::vector<Candidate>& ranked = first.first;
   const double beyond = first.second;
@@ -272,23 +270,9 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
         std::min(best.worst(), smallest.size() == scores ? smallest.top() : infinity);
     {
       const StepTimer timer(done.seconds.bounds);
-      // kGridBatch candidates at a time: with a screen, Newton's method from its grid's best
-      // points stands for each bound's grid (GridScreen::starts).
-      const std::size_t batches = (end - next + kGridBatch - 1) / kGridBatch;
-      tbb::parallel_for(std::size_t{0}, batches, [&](std::size_t n) {
-        const std::size_t from = next + n * kGridBatch, to = std::min(end, from + kGridBatch);
-        std::array<LowBandBound::GridStarts, kGridBatch> starts{};
-        if (screen_query) {
-          std::array<const HarmonicSignature*, kGridBatch> signatures{};
-          for (std::size_t i = from; i < to; ++i) signatures[i - from] = &ranked[i].signature;
-          grid_screen_.starts(*screen_query, std::span(signatures).first(to - from),
-                              std::span(starts).first(to - from));
-        }
-        for (std::size_t i = from; i < to; ++i) {
-          tight[i] = std::max(ranked[i].bound,
-                              low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i],
-                                              screen_query ? &starts[i - from] : nullptr));
-        }
+      tbb::parallel_for(next, end, [&](std::size_t i) {
+        tight[i] = std::max(ranked[i].bound,
+                            low_band_bound_(bound_query, ranked[i].signature, enough, &detail[i]));
       });
     }
     for (std::size_t i = next; i < end; ++i) done.bound_searches += detail[i].searches;

@@ -91,9 +91,9 @@ class SimilaritySearch {
 
  private:
   std::vector<Match> register_all(const QueryDescriptor& query, std::size_t k) const;
-  std::pair<std::vector<Candidate>, double> first_step(
-      const QueryDescriptor& query, std::size_t bounds, std::size_t screened,
-      std::optional<GridScreen::Query>& screen_query, SearchReport& done) const;
+  std::pair<std::vector<Candidate>, double> first_step(const QueryDescriptor& query,
+                                                       std::size_t bounds, std::size_t screened,
+                                                       SearchReport& done) const;
 
   Comparer comparer_;
   LowBandBound low_band_bound_;

@@ -34,25 +34,17 @@ TEST(GridScreen, LargestGridValuesAreTheLargestProducts) {
       for (float& x : b) x = normal(random);
       const float* each[kGridBatch];
       for (std::size_t c = 0; c < kGridBatch; ++c) each[c] = b.data() + c * terms;
-      GridSlots out[kGridBatch];
+      float out[kGridBatch];
       largest_grid_values(rows.data(), terms, stride, each, out);
       for (std::size_t c = 0; c < kGridBatch; ++c) {
-        std::vector<double> sums(stride, 0.0);
+        double expected = -std::numeric_limits<double>::infinity();
         for (std::size_t j = 0; j < stride; ++j) {
-          for (std::size_t i = 0; i < terms; ++i)
-            sums[j] += double(rows[i * stride + j]) * each[c][i];
+          double sum = 0;
+          for (std::size_t i = 0; i < terms; ++i) sum += double(rows[i * stride + j]) * each[c][i];
+          expected = std::max(expected, sum);
         }
-        // Each slot: the largest of its class of points, and a point of that class reaching it.
-        for (std::size_t t = 0; t < kGridSlots; ++t) {
-          double expected = -std::numeric_limits<double>::infinity();
-          for (std::size_t j = t; j < stride; j += kGridSlots)
-            expected = std::max(expected, sums[j]);
-          EXPECT_NEAR(out[c].value[t], expected, 1e-5 * (1 + std::abs(expected)))
-              << terms << " terms, stride " << stride << ", candidate " << c << ", slot " << t;
-          ASSERT_LT(out[c].point[t], stride);
-          EXPECT_EQ(out[c].point[t] % kGridSlots, t);
-          EXPECT_NEAR(sums[out[c].point[t]], expected, 1e-5 * (1 + std::abs(expected)));
-        }
+        EXPECT_NEAR(out[c], expected, 1e-5 * (1 + std::abs(expected)))
+            << terms << " terms, stride " << stride << ", candidate " << c;
       }
     }
   }
@@ -136,19 +128,15 @@ std::vector<double> screens(const GridScreen& screen, const GridScreen::Query& q
   return out;
 }
 
-// Two weighted spheres, in kind order as the screen's blocks (and the features') are.
-SimilaritySettings two_spheres(bool shared, bool mirror) {
-  SimilaritySettings settings;
-  settings.shared_rotation = shared;
-  settings.registration.mirror = mirror;
-  settings.weights = {{SphereKind::vmi, 0.6, 1.5}, {SphereKind::saliency, 0.4, 0.8}};
-  return settings;
-}
-
 TEST(GridScreen, MatchesEachPairsOwnCoarseGridAndLiesAboveTheLowBandBound) {
   for (const bool shared : {false, true}) {
     for (const bool mirror : {false, true}) {
-      const Collection c(two_spheres(shared, mirror));
+      SimilaritySettings settings;
+      settings.shared_rotation = shared;
+      settings.registration.mirror = mirror;
+      // In kind order, as the screen's blocks (and the features') are.
+      settings.weights = {{SphereKind::vmi, 0.6, 1.5}, {SphereKind::saliency, 0.4, 0.8}};
+      const Collection c(settings);
       const GridScreen screen(c.comparer, 3);
       const LowBandBound bound(c.comparer, 3);
       ASSERT_EQ(screen.spheres().size(), 2u);
@@ -169,90 +157,6 @@ TEST(GridScreen, MatchesEachPairsOwnCoarseGridAndLiesAboveTheLowBandBound) {
           // The grid's maximum is at most the search's: the screen is at least the bound.
           EXPECT_GE(values[j], bound(a, b[j]) * (1 - 1e-4)) << "pair " << i << "/" << j;
         }
-      }
-    }
-  }
-}
-
-// The screen's best grid points, as starts of the bound: each is where its grid (plain or
-// mirrored) is largest, so Newton's method from it climbs from the grid's maximum and the bound
-// from it lies below the screen.
-TEST(GridScreen, ItsStartsAreItsGridsLargestPointsAndTheBoundFromThemLiesBelowIt) {
-  for (const bool shared : {false, true}) {
-    for (const bool mirror : {false, true}) {
-      const Collection c(two_spheres(shared, mirror));
-      const GridScreen screen(c.comparer, 3);
-      const LowBandBound bound(c.comparer, 3);
-      So3SearchSettings grid;
-      grid.coarse_band = 3;
-      grid.coarse_angle_steps = 12;
-      grid.coarse_beta_steps = 6;
-      const So3Correlation correlation(3, grid);
-      for (unsigned i = 0; i < 3; ++i) {
-        const HarmonicSignature a = randomized(c.member(0, 0), 7 + i);
-        const HarmonicSignature b = i % 2 ? c.member(i % 3, 30 + i) : randomized(a, 40 + i);
-        const GridScreen::Query query = screen.prepare(a, c.comparer.features(a));
-        const std::vector<float> features = c.comparer.features(b);
-        const float* rows[] = {features.data()};
-        std::vector<float> low;
-        for (const SphereKind kind : screen.spheres()) {
-          const auto sphere = b.sphere(b.position(kind)).first(screen.terms());
-          low.insert(low.end(), sphere.begin(), sphere.end());
-        }
-        double value = 0;
-        screen(query, rows, low, std::span(&value, 1));
-        LowBandBound::GridStarts starts;
-        const HarmonicSignature* candidates[] = {&b};
-        screen.starts(query, candidates, std::span(&starts, 1));
-        for (const SphereKind kind : screen.spheres()) {
-          const auto at = static_cast<std::size_t>(kind);
-          EXPECT_GE(starts.plain[at].count, 1u);
-          EXPECT_EQ(starts.mirrored[at].count == 0, !mirror);
-        }
-        if (!shared) {
-          // Each sphere's own grid: its largest value is the correlation at the first start.
-          for (const SphereKind kind : screen.spheres()) {
-            const auto sa = a.sphere(a.position(kind)), sb = b.sphere(b.position(kind));
-            const std::vector<double> ra(sa.begin(), sa.begin() + 16),
-                rb(sb.begin(), sb.begin() + 16);
-            CrossPower k(3);
-            k.add(complex_coefficients(ra), complex_coefficients(rb), 1.0);
-            const CrossPower m = k.mirrored();
-            const auto at = static_cast<std::size_t>(kind);
-            ASSERT_TRUE(starts.known[at]);
-            const std::pair<const CrossPower*, const LowBandBound::GridStarts::Branch*> branches[] =
-                {{&k, &starts.plain[at]}, {&m, &starts.mirrored[at]}};
-            for (const auto& [power, branch] : branches) {
-              if (power == &m && !mirror) {
-                EXPECT_EQ(branch->count, 0u);
-                continue;
-              }
-              std::vector<float> values;
-              correlation.coarse_values(*power, values);
-              const double largest = *std::max_element(values.begin(), values.end());
-              ASSERT_GE(branch->count, 1u);
-              const CrossPower* one[] = {power};
-              EXPECT_NEAR(correlation.correlations(one, branch->at[0])[0], largest,
-                          1e-4 * (1 + std::abs(largest)))
-                  << "mirror " << mirror << " pair " << i << " " << sphere_name(kind);
-              // Further starts are other grid points, at most as high, apart from each other.
-              for (std::size_t n = 1; n < branch->count; ++n) {
-                EXPECT_LE(correlation.correlations(one, branch->at[n])[0],
-                          largest + 1e-4 * (1 + std::abs(largest)));
-                for (std::size_t e = 0; e < n; ++e) {
-                  EXPECT_GT(rotation_angle_between(rotation_from_euler(branch->at[e]),
-                                                   rotation_from_euler(branch->at[n])),
-                            1.0);
-                }
-              }
-            }
-          }
-        }
-        const double from_starts =
-            bound(bound.prepare(a), b, std::numeric_limits<double>::infinity(), nullptr, &starts);
-        EXPECT_LE(from_starts, value * (1 + 1e-4))
-            << "shared " << shared << " mirror " << mirror << " pair " << i;
-        EXPECT_GT(from_starts, 0.0);
       }
     }
   }
