@@ -231,14 +231,17 @@ LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
   for (Assimp::BaseImporter* reader : unwanted) {
     if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) other_formats.emplace_back(reader);
   }
-  // assimp reads OBJ only in the form canonical_obj writes (every index checked first).
-  std::string canonical;
-  if (format == "obj") {
-    canonical = canonical_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
-    bytes = std::as_bytes(std::span(canonical));
-  }
   const std::string main_name = std::string(kMainName) + "." + format;
-  importer.SetIOHandler(new SandboxedIoSystem(bytes, main_name, std::move(sibling_dir)));
+  {
+    // assimp reads OBJ only in the form canonical_obj writes (every index checked first). The
+    // handler keeps its own copy, so the rewritten text is freed before assimp parses.
+    const std::string canonical =
+        format == "obj" ? canonical_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()})
+                        : std::string();
+    const std::span<const std::byte> main =
+        format == "obj" ? std::as_bytes(std::span(canonical)) : bytes;
+    importer.SetIOHandler(new SandboxedIoSystem(main, main_name, std::move(sibling_dir)));
+  }
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // Validation first: the later steps index without checking, and hostile files carry bad indices.
