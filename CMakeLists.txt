@@ -22,6 +22,9 @@ target_compile_options(vp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $
 if(VP_SANITIZE)
   add_compile_options(-fsanitize=${VP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${VP_SANITIZE})
+  if(VP_SANITIZE MATCHES "thread")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/tsan_ignorelist.txt)
+  endif()
 endif()
 
 find_package(Threads REQUIRED)

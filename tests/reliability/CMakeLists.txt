@@ -24,3 +24,12 @@ if(TARGET vp_server)
           LIBS vp_server_test_support LABELS integration sanitize TIMEOUT 600)
   add_dependencies(test_server_store_safety viewpoint-server)
 endif()
+# The thread sanitizer build's own configuration: a probe program and the test that runs it.
+if(VP_SANITIZE MATCHES "thread")
+  add_executable(tsan_probe tsan_probe.cpp)
+  target_link_libraries(tsan_probe PRIVATE vp_common TBB::tbb vp_warnings)
+  vp_test(test_tsan_probe SOURCES test_tsan_probe.cpp LABELS tsan TIMEOUT 300)
+  target_compile_definitions(test_tsan_probe PRIVATE VP_TSAN_PROBE="$<TARGET_FILE:tsan_probe>"
+                             VP_TSAN_SUPPRESSIONS="${PROJECT_SOURCE_DIR}/tests/tsan.supp")
+  add_dependencies(test_tsan_probe tsan_probe)
+endif()

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <deque>
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 #include <thread>
 
@@ -103,7 +104,11 @@ int ServerProcess::stop() {
   int status = 0;
   waitpid(pid_, &status, 0);
   pid_ = -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  // A sanitizer's report or a failed shutdown is in the log: show it beside the failed check.
+  if (code != 0)
+    std::cerr << "viewpoint-server stopped with status " << code << "\n" << log_tail(200);
+  return code;
 }
 
 void ServerProcess::kill() {
@@ -154,12 +159,12 @@ vp::cli::HttpReply ServerProcess::exchange(const vp::cli::HttpCall& call) const 
   }
 }
 
-std::string ServerProcess::log_tail() const {
+std::string ServerProcess::log_tail(std::size_t max_lines) const {
   std::ifstream in(log_);
   std::deque<std::string> lines;
   for (std::string line; std::getline(in, line);) {
     lines.push_back(line);
-    if (lines.size() > 40) lines.pop_front();
+    if (lines.size() > max_lines) lines.pop_front();
   }
   std::string tail = "server log " + log_ + " ends with:\n";
   for (const auto& line : lines) tail += "  | " + line + "\n";

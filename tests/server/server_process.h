@@ -54,7 +54,7 @@ class ServerProcess {
   /// Performs a call; when the server cannot be reached, throws std::runtime_error with the end of
   /// its log (the reason it died, if it did).
   vp::cli::HttpReply exchange(const vp::cli::HttpCall& call) const;
-  std::string log_tail() const;
+  std::string log_tail(std::size_t max_lines = 40) const;
 
   std::string log_;
   pid_t pid_ = -1;
