@@ -575,4 +575,12 @@ std::vector<double> So3Correlation::correlations(std::span<const CrossPower* con
   return out;
 }
 
+So3SearchSettings low_band_search(int band, int angle_steps, int beta_steps) {
+  So3SearchSettings search;
+  search.coarse_band = band;
+  search.coarse_angle_steps = std::max(angle_steps, 2 * band + 1);
+  search.coarse_beta_steps = std::max(beta_steps, 2);
+  return search;
+}
+
 }  // namespace vp

@@ -61,6 +61,10 @@ struct So3SearchSettings {
   std::size_t finished = 4;     ///< of those, the most promising refined by Newton's method
 };
 
+/// The settings of a search limited to `band` on a coarse grid of `angle_steps` x `beta_steps` x
+/// `angle_steps`, raised to the least that band needs (2 band + 1 angle steps, 2 beta steps).
+So3SearchSettings low_band_search(int band, int angle_steps, int beta_steps);
+
 /// C and its derivatives in (alpha, beta, gamma) at one point.
 struct CorrelationDerivatives {
   double value = 0;

@@ -125,11 +125,8 @@ GridScreen::GridScreen(const Comparer& comparer, int low_band, int angle_steps, 
   for (int l = 0; l <= low_band_; ++l) {
     for (int m = -l; m <= l; ++m) mirror_signs_.push_back((l + m) % 2 == 0 ? 1.0f : -1.0f);
   }
-  So3SearchSettings search;
-  search.coarse_band = low_band_;
-  search.coarse_angle_steps = std::max(angle_steps, 2 * low_band_ + 1);
-  search.coarse_beta_steps = std::max(beta_steps, 2);
-  correlation_ = std::make_shared<const So3Correlation>(low_band_, search);
+  correlation_ = std::make_shared<const So3Correlation>(
+      low_band_, low_band_search(low_band_, angle_steps, beta_steps));
   points_ = correlation_->coarse_points();
   stride_ = (points_ + kGridStride - 1) / kGridStride * kGridStride;
 }

@@ -66,10 +66,7 @@ LowBandBound::LowBandBound(const Comparer& comparer, int low_band, int angle_ste
   }
   std::stable_sort(spheres_.begin(), spheres_.end(),
                    [](const Sphere& a, const Sphere& b) { return a.weight > b.weight; });
-  So3SearchSettings search;
-  search.coarse_band = low_band_;
-  search.coarse_angle_steps = std::max(angle_steps, 2 * low_band_ + 1);
-  search.coarse_beta_steps = std::max(beta_steps, 2);
+  So3SearchSettings search = low_band_search(low_band_, angle_steps, beta_steps);
   search.peaks = 2;
   search.finished = 1;
   search_ = std::make_shared<const So3Correlation>(low_band_, search);

@@ -43,8 +43,8 @@ struct ById {
   bool operator()(const Match& a, const Match& b) const { return a.id < b.id; }
 };
 
-Match match_of(const Candidate& c, const Dissimilarity& r) {
-  return {c.id, c.name, r.d, r.d_vmi, r.d_saliency, r.rotation};
+Match match_of(const std::string& id, const std::string& name, const Dissimilarity& r) {
+  return {id, name, r.d, r.d_vmi, r.d_saliency, r.rotation};
 }
 
 // A candidate's D, or an estimate of it, unless it is at least `worst` (nullopt).
@@ -127,8 +127,8 @@ std::vector<Match> SimilaritySearch::register_all(const QueryDescriptor& query,
   tbb::parallel_for(std::size_t{0}, ids.size(), [&](std::size_t i) {
     const auto model = index_.find(ids[i]);  // deleted meanwhile: skipped
     if (!model) return;
-    const Dissimilarity r = comparer_.compare(query.signature, model->signature);
-    scored[i] = Match{model->id, model->name, r.d, r.d_vmi, r.d_saliency, r.rotation};
+    scored[i] =
+        match_of(model->id, model->name, comparer_.compare(query.signature, model->signature));
   });
   BestMatches<Match, ById> best(k);
   for (auto& match : scored) {
@@ -212,7 +212,8 @@ std::vector<Match> SimilaritySearch::search(const QueryDescriptor& query, std::s
   };
   auto finish = [&](std::vector<std::size_t> chosen) {  // their matches, and the report
     std::vector<Match> out;
-    for (const std::size_t c : chosen) out.push_back(match_of(ranked[c], *registered[c]));
+    for (const std::size_t c : chosen)
+      out.push_back(match_of(ranked[c].id, ranked[c].name, *registered[c]));
     if (report) *report = done;
     return out;
   };
