@@ -160,7 +160,7 @@ std::vector<Option> options() {
              static_cast<int>(integer("--thumbnail-size", v, 16, 2048));
        }},
       {"--prefilter", nullptr, true,
-       "models registered on all bands per query, at most (default 64)",
+       "models registered on all bands per query, at most (default 80)",
        [](S& s, V v) {
          s.service.search.candidates =
              static_cast<std::size_t>(integer("--prefilter", v, 1, 100000));

@@ -45,7 +45,7 @@ struct QueryDescriptor {
 
 /// How much of the multi-step search a query may do; SIZE_MAX in both: until exact.
 struct SearchBudget {
-  std::size_t candidates = 64;  ///< most models registered on all bands (at least k)
+  std::size_t candidates = 80;  ///< most models registered on all bands (at least k)
   std::size_t bounds = 1024;    ///< most models given the low-band bound (at least candidates)
   /// Feature neighbours screened for those bounds (query/grid_screen.h); at most `bounds`: none.
   std::size_t screened = 16384;
