@@ -2,7 +2,7 @@
 // (limited by serialize_tbb_under_thread_sanitizer, run from several threads, threads that ran a
 // parallel_for exiting while others start one), with or without a deliberate data race inside the
 // parallel_for bodies. `tsan_probe clean` must exit 0 with no report; `tsan_probe race` must be
-// reported at the racing line.
+// reported on shared_total.
 #include <tbb/parallel_for.h>
 
 #include <cstdio>

@@ -44,7 +44,7 @@ endif()
 # The PostgreSQL store and several nodes on one database, against a throwaway cluster
 # (postgres_cluster.h; skipped with the reason when PostgreSQL cannot be started).
 add_library(vp_postgres_cluster STATIC postgres_cluster.cpp)
-target_link_libraries(vp_postgres_cluster PUBLIC vp_server PRIVATE vp_warnings)
+target_link_libraries(vp_postgres_cluster PUBLIC vp_server PRIVATE vp_test_support vp_warnings)
 vp_test(test_postgres_store SOURCES test_postgres_store.cpp
         LIBS vp_server_test_support vp_postgres_cluster LABELS postgres TIMEOUT 300)
 vp_test(test_multi_node SOURCES test_multi_node.cpp

@@ -4,11 +4,11 @@
 #include <pwd.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 #include <pqxx/pqxx>
+
+#include "support/run_viewpoint.h"
 
 namespace vp::server::test {
 namespace {
@@ -29,17 +29,10 @@ std::string postgres_bin() {
 }  // namespace
 
 bool PostgresCluster::run(const std::string& command, std::string* output) const {
-  const std::string line = (geteuid() == 0 ? "runuser -u postgres -- " : "") + command + " 2>&1";
-  FILE* pipe = popen(line.c_str(), "r");
-  if (!pipe) return false;
-  std::array<char, 4096> buffer{};
-  std::string text;
-  while (const std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) {
-    text.append(buffer.data(), n);
-  }
-  const int status = pclose(pipe);
-  if (output) *output = text;
-  return status == 0;
+  const vp::test::CommandResult r =
+      vp::test::run_shell((geteuid() == 0 ? "runuser -u postgres -- " : "") + command + " 2>&1");
+  if (output) *output = r.out;
+  return r.status == 0;
 }
 
 PostgresCluster::PostgresCluster() {

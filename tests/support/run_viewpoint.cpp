@@ -11,10 +11,7 @@
 
 namespace vp::test {
 
-CommandResult run_viewpoint(const std::string& arguments) {
-  const auto dir = temporary_directory("cli");
-  const std::string command = (binary_dir() / "bin" / "viewpoint").string() + " " + arguments +
-                              " 2>" + (dir / "stderr").string();
+CommandResult run_shell(const std::string& command) {
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -23,6 +20,13 @@ CommandResult run_viewpoint(const std::string& arguments) {
     r.out.append(buffer.data(), n);
   const int status = pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+CommandResult run_viewpoint(const std::string& arguments) {
+  const auto dir = temporary_directory("cli");
+  CommandResult r = run_shell((binary_dir() / "bin" / "viewpoint").string() + " " + arguments +
+                              " 2>" + (dir / "stderr").string());
   std::ifstream err(dir / "stderr");
   r.err.assign(std::istreambuf_iterator<char>(err), {});
   return r;

@@ -1,6 +1,6 @@
 #pragma once
-// Runs the built `viewpoint` command line (build/bin/viewpoint) and captures its exit status and
-// output.
+// Runs a shell command, or the built `viewpoint` command line (build/bin/viewpoint), and captures
+// its exit status and output.
 #include <string>
 
 namespace vp::test {
@@ -10,6 +10,10 @@ struct CommandResult {
   std::string out;  ///< stdout
   std::string err;  ///< stderr
 };
+
+/// Runs `command` with /bin/sh; `out` is what it writes to stdout (redirect stderr in the command
+/// to have it there too, e.g. "... 2>&1"), `err` stays empty.
+CommandResult run_shell(const std::string& command);
 
 /// `arguments` is appended to the command line as is (quote paths with spaces yourself).
 CommandResult run_viewpoint(const std::string& arguments);
