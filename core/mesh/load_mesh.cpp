@@ -235,11 +235,12 @@ LoadedMesh import(std::span<const std::byte> bytes, const std::string& format,
   {
     // assimp reads OBJ only in the form canonical_obj writes (every index checked first). The
     // handler keeps its own copy, so the rewritten text is freed before assimp parses.
-    const std::string canonical =
-        format == "obj" ? canonical_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()})
-                        : std::string();
-    const std::span<const std::byte> main =
-        format == "obj" ? std::as_bytes(std::span(canonical)) : bytes;
+    std::string canonical;
+    std::span<const std::byte> main = bytes;
+    if (format == "obj") {
+      canonical = canonical_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()});
+      main = std::as_bytes(std::span(canonical));
+    }
     importer.SetIOHandler(new SandboxedIoSystem(main, main_name, std::move(sibling_dir)));
   }
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
